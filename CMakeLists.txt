@@ -59,6 +59,8 @@ if(HRVO_WITH_DDS)
   add_subdirectory(services/simulator)
   add_subdirectory(services/agent)
   add_subdirectory(services/localization)
+  add_subdirectory(services/lab)
+  add_subdirectory(deploy/systemd)
 endif()
 
 if(HRVO_BUILD_TESTS)

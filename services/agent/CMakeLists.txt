@@ -21,3 +21,5 @@ if(HRVO_BUILD_BENCHMARKS)
   hrvo_add_benchmark(agent_bench SOURCES bench/agent_bench.cpp LIBS agent_core hrvo::dds)
   target_compile_definitions(agent_bench PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 endif()
+
+install(TARGETS hrvo-agent COMPONENT hrvo_agent)

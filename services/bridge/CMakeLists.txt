@@ -15,7 +15,7 @@ hrvo_target_warnings(bridge_config)
 
 add_executable(hrvo-bridge main.cpp bridge_node.cpp)
 target_link_libraries(hrvo-bridge PRIVATE hrvo::bridge_core hrvo::bridge_config hrvo::dds
-                                          hrvo::serial Threads::Threads)
+                                          hrvo::serial hrvo::world Threads::Threads)
 hrvo_target_warnings(hrvo-bridge)
 
 if(HRVO_BUILD_TESTS)
@@ -26,3 +26,5 @@ if(HRVO_BUILD_TESTS)
   target_compile_definitions(bridge_config_test PRIVATE
     HRVO_BRIDGE_EXAMPLE_CONFIG="${PROJECT_SOURCE_DIR}/config/bridge/bridge.yaml")
 endif()
+
+install(TARGETS hrvo-bridge COMPONENT hrvo_bridge)

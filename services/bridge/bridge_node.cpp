@@ -13,6 +13,7 @@
 #include <limits>
 
 #include "hrvo/serial/serial_port.h"
+#include "hrvo/world/output_file.h"
 
 namespace hrvo::bridge {
 namespace {
@@ -42,10 +43,19 @@ int pollTimeoutMs(Time now, Time until) {
   return static_cast<int>(std::min<long long>(ms, 1000));
 }
 
+std::int64_t nanosSinceEpoch(WallTime t) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
+}
+
 }  // namespace
 
-BridgeNode::BridgeNode(BridgeConfig config)
-    : config_(std::move(config)), core_(config_.robots, config_.timing) {
+BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
+    : config_(std::move(config)),
+      core_(config_.robots, config_.timing),
+      command_log_path_(std::move(command_log)) {
+  if (!command_log_path_.empty()) {
+    command_log_ << "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n";
+  }
   fds_.resize(core_.links().size());
   for (const RobotConfig& robot : config_.robots) {
     known_ids_.insert(robot.id);
@@ -100,10 +110,15 @@ void BridgeNode::onWheelCommand(const msg::WheelCommand& sample) {
     ++dropped_unknown_id_;
     return;
   }
-  CommandSample command;
+  ReceivedCommand received;
+  received.received_ns = nanosSinceEpoch(std::chrono::system_clock::now());
+  CommandSample& command = received.command;
   command.robot_id = sample.robot_id();
   if (dds::isValidStamp(sample.stamp())) {
     command.stamp = dds::fromStamp(sample.stamp());
+  }
+  if (dds::isValidStamp(sample.state_capture_stamp())) {
+    received.state_capture_ns = nanosSinceEpoch(dds::fromStamp(sample.state_capture_stamp()));
   }
   command.sequence_number = sample.sequence_number();
   command.left_speed = sample.left_speed();
@@ -114,7 +129,7 @@ void BridgeNode::onWheelCommand(const msg::WheelCommand& sample) {
       ++dropped_overflow_;
       return;
     }
-    events_.emplace_back(command);
+    events_.emplace_back(received);
   }
   wake();
 }
@@ -143,8 +158,15 @@ void BridgeNode::drainEvents(Time now) {
   }
   const WallTime wall_now = std::chrono::system_clock::now();
   for (const Event& event : events) {
-    if (const auto* command = std::get_if<CommandSample>(&event)) {
+    if (const auto* received = std::get_if<ReceivedCommand>(&event)) {
+      const CommandSample* command = &received->command;
       const CommandVerdict verdict = core_.onCommand(now, wall_now, *command);
+      if (verdict == CommandVerdict::kAccepted && !command_log_path_.empty()) {
+        command_log_ << command->robot_id << ',' << command->sequence_number << ','
+                     << received->state_capture_ns << ','
+                     << (command->stamp ? nanosSinceEpoch(*command->stamp) : 0) << ','
+                     << received->received_ns << '\n';
+      }
       if (verdict != CommandVerdict::kAccepted) {
         static constexpr const char* kWhy[] = {"", "unknown robot id", "speed not finite",
                                                "stamp unset or in the future", "stamp stale"};
@@ -371,6 +393,10 @@ void BridgeNode::shutdown() {
   publishOutputs(now);
   publishHealth();
   for (serial::UniqueFd& fd : fds_) fd.reset();
+  if (!command_log_path_.empty() &&
+      !world::writeFileAtomically(command_log_path_, command_log_.str())) {
+    log(command_log_path_.string() + ": cannot write the command log");
+  }
 }
 
 }  // namespace hrvo::bridge

@@ -5,9 +5,11 @@
 
 #include <atomic>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <variant>
 #include <vector>
 
@@ -30,7 +32,10 @@ class BridgeNode {
  public:
   /// Creates the participant, readers and writers.
   /// @throws dds::DdsError
-  explicit BridgeNode(BridgeConfig config);
+  /// `command_log`: if set, every accepted WheelCommand is logged there at exit, CSV
+  /// "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns" (received = wall
+  /// clock when the DDS callback got it; 0 = unset), to measure latency end to end.
+  explicit BridgeNode(BridgeConfig config, std::filesystem::path command_log = {});
   ~BridgeNode();
   BridgeNode(const BridgeNode&) = delete;
   BridgeNode& operator=(const BridgeNode&) = delete;
@@ -43,7 +48,12 @@ class BridgeNode {
   struct EstopEvent {
     bool engaged = false;
   };
-  using Event = std::variant<CommandSample, EstopEvent>;
+  struct ReceivedCommand {
+    CommandSample command;
+    std::int64_t state_capture_ns = 0;  // 0: unset
+    std::int64_t received_ns = 0;
+  };
+  using Event = std::variant<ReceivedCommand, EstopEvent>;
 
   void onWheelCommand(const hrvo_msgs::msg::WheelCommand& sample);
   void onEmergencyStop(const hrvo_msgs::msg::EmergencyStop& sample);
@@ -71,6 +81,9 @@ class BridgeNode {
   std::atomic<std::uint64_t> dropped_overflow_{0};
   std::atomic<std::uint64_t> samples_lost_{0};
   std::atomic<std::uint64_t> deadline_misses_{0};
+
+  std::filesystem::path command_log_path_;
+  std::ostringstream command_log_;
 
   std::string last_error_;
   std::optional<builtin_interfaces::msg::Time> last_error_stamp_;

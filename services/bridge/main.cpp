@@ -1,5 +1,5 @@
 // hrvo-bridge: owns the robots' serial links and speaks the iRobot Open Interface.
-// Usage: hrvo-bridge --config <bridge.yaml>
+// Usage: hrvo-bridge --config <bridge.yaml> [--command-log OUT.csv]
 
 #include <csignal>
 #include <cstring>
@@ -12,12 +12,15 @@
 
 int main(int argc, char** argv) {
   std::string config_path;
+  std::string command_log;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if ((arg == "--config" || arg == "-c") && i + 1 < argc) {
       config_path = argv[++i];
+    } else if (arg == "--command-log" && i + 1 < argc) {
+      command_log = argv[++i];
     } else if (arg == "--help" || arg == "-h") {
-      std::cout << "usage: hrvo-bridge --config <bridge.yaml>\n";
+      std::cout << "usage: hrvo-bridge --config <bridge.yaml> [--command-log OUT.csv]\n";
       return 0;
     } else {
       std::cerr << "hrvo-bridge: unknown argument '" << arg
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   try {
-    hrvo::bridge::BridgeNode node(std::move(config));
+    hrvo::bridge::BridgeNode node(std::move(config), command_log);
     return node.run();
   } catch (const std::exception& e) {
     std::cerr << "hrvo-bridge: " << e.what() << '\n';

@@ -40,3 +40,5 @@ if(HRVO_BUILD_BENCHMARKS)
                      LIBS localization_node)
   target_compile_definitions(localization_bench PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 endif()
+
+install(TARGETS hrvo-localization hrvo-localization-calibrate COMPONENT hrvo_localization)

@@ -29,3 +29,5 @@ if(HRVO_BUILD_TESTS)
             test/simulator_core_test.cpp pty_port.cpp
     LIBS simulator_core)
 endif()
+
+install(TARGETS hrvo-simulator COMPONENT hrvo_simulator)

@@ -27,6 +27,9 @@ constexpr const char* kUsage =
     "usage: hrvo-simulator --config SIM.yaml [--scenario FILE.yaml] [--run-dir DIR]\n"
     "                      [--trace OUT.csv] [--metrics OUT.json] [--latency S]\n"
     "                      [--frame-rate HZ] [--real-time-factor X] [--fault SPEC]... [--quiet]\n"
+    "                      [--start-on-goals] [--frame-truth OUT.csv]\n"
+    "  --start-on-goals: hold the world still until a Goal arrived over DDS for every robot;\n"
+    "                    mission time, trace, metrics, faults and max_time count from then.\n"
     "  SPEC: link_drop:ROBOT:START:DURATION | camera_stall:START:DURATION |\n"
     "        latency:ROBOT:START:DURATION:LATENCY | wheel_drop:ROBOT:START:DURATION\n"
     "Exit status: 0 all robots arrived without collision, 1 max_time passed or collisions,\n"
@@ -61,6 +64,8 @@ int main(int argc, char** argv) {
   namespace sim = hrvo::simulator;
   std::string config_path;
   std::optional<std::filesystem::path> scenario_path, run_dir, trace, metrics;
+  std::filesystem::path frame_truth;
+  bool start_on_goals = false;
   std::optional<double> latency, frame_rate, real_time_factor;
   std::vector<sim::FaultSpec> faults;
   bool quiet = false;
@@ -72,6 +77,10 @@ int main(int argc, char** argv) {
     }
     if (flag == "--quiet") {
       quiet = true;
+      continue;
+    }
+    if (flag == "--start-on-goals") {
+      start_on_goals = true;
       continue;
     }
     if (i + 1 >= argc) fail(std::string(flag) + ": missing value\n" + kUsage);
@@ -86,6 +95,8 @@ int main(int argc, char** argv) {
       trace = value;
     } else if (flag == "--metrics") {
       metrics = value;
+    } else if (flag == "--frame-truth") {
+      frame_truth = value;
     } else if (flag == "--latency") {
       latency = parseNumber(flag, value, -1e-300, 5.0);
     } else if (flag == "--frame-rate") {
@@ -118,7 +129,9 @@ int main(int argc, char** argv) {
     config.faults.insert(config.faults.end(), faults.begin(), faults.end());
     if (config.scenario.empty()) fail(config_path + ": scenario: missing required key (or --scenario)");
     scenario = hrvo::config::loadScenario(config.scenario);
-    core.emplace(scenario, config);
+    core.emplace(scenario, config,
+                 start_on_goals ? sim::SimulatorCore::Start::kOnRequest
+                                : sim::SimulatorCore::Start::kNow);
     participant = config.dds.value_or(
         hrvo::dds::ParticipantConfig{HRVO_DDS_QOS_FILE, std::string(hrvo::dds::kDefaultParticipantProfile), 0});
     participant = hrvo::dds::applyEnvironment(participant);
@@ -132,7 +145,7 @@ int main(int argc, char** argv) {
 
   std::optional<sim::SimulatorNode> node;
   try {
-    node.emplace(*core, config, participant, sim::NodeOptions{quiet});
+    node.emplace(*core, config, participant, sim::NodeOptions{quiet, start_on_goals, frame_truth});
   } catch (const std::exception& error) {
     fail(error.what());
   }

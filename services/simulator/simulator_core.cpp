@@ -69,7 +69,8 @@ int tagIdOf(const AppearanceConfig& appearance, int robot_id) {
   return found != appearance.tag_ids.end() ? found->second : robot_id;
 }
 
-SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config)
+SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config,
+                             Start start)
     : scenario_(scenario),
       config_(config),
       world_(scenario),
@@ -77,6 +78,7 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
       recorder_(scenario.time_step),
       renderer_(makeCamera(scenario, config.camera), frameStyle(config.camera)),
       frame_period_(1.0 / config.camera.frame_rate),
+      mission_started_(start == Start::kNow),
       trace_period_(config.trace_period > 0.0 ? config.trace_period : scenario.time_step) {
   if (scenario.kinematics != config::Kinematics::kDifferentialDrive) {
     throw SimulatorConfigError(scenario.name +
@@ -165,26 +167,29 @@ bool SimulatorCore::linkUp(std::size_t link) const {
 
 void SimulatorCore::step() {
   applyFaults();
-  const double t = world_.time();
   for (std::size_t i = 0; i < links_.size(); ++i) {
-    links_[i].advance(t);
+    links_[i].advance(clock_);
     world_.setWheelSpeeds(world_index_[i], links_[i].robot().wheelSpeeds());
   }
-  world_.step(config_.physics_step);
-  recorder_.observe(world_);
-  for (RobotLink& link : links_) link.advance(world_.time());
-  if (world_.time() + kTimeEpsilon >= next_trace_time_) {
-    world::writeTraceRows(world_, trace_);
-    next_trace_time_ += trace_period_;
+  clock_ += config_.physics_step;
+  if (mission_started_) {
+    world_.step(config_.physics_step);
+    recorder_.observe(world_);
+    if (world_.time() + kTimeEpsilon >= next_trace_time_) {
+      world::writeTraceRows(world_, trace_);
+      next_trace_time_ += trace_period_;
+    }
   }
+  for (RobotLink& link : links_) link.advance(clock_);
 }
 
 bool SimulatorCore::finished() const {
-  return world_.allArrived() || world_.time() + kTimeEpsilon >= scenario_.max_time;
+  return mission_started_ &&
+         (world_.allArrived() || world_.time() + kTimeEpsilon >= scenario_.max_time);
 }
 
 bool SimulatorCore::frameDue() {
-  while (world_.time() + kTimeEpsilon >= next_frame_index_ * frame_period_) {
+  while (clock_ + kTimeEpsilon >= next_frame_index_ * frame_period_) {
     bool stalled = false;
     for (const FaultSpec& fault : config_.faults) {
       if (fault.kind == FaultSpec::Kind::kCameraStall && active(fault)) stalled = true;
@@ -210,16 +215,43 @@ std::uint32_t SimulatorCore::renderFrame(cv::Mat& frame) {
     appearances_.push_back(appearance);
   }
   renderer_.render(appearances_, frame);
-  last_frame_time_ = world_.time();
+  last_frame_time_ = clock_;
   return next_frame_index_++;
 }
 
+std::string SimulatorCore::cameraViewYaml() const {
+  const vision::CameraModel& camera = renderer_.camera();
+  const vision::Intrinsics& k = camera.intrinsics();
+  const vision::Distortion& d = camera.distortion();
+  const Eigen::Vector3d p = camera.X_FloorCamera().translation();
+  std::ostringstream out;
+  out.precision(17);
+  out << "# Written by hrvo-simulator: what its camera sees, in hrvo-localization's schema.\n"
+      << "camera:\n"
+      << "  width: " << camera.width() << "\n  height: " << camera.height() << "\n"
+      << "  intrinsics: {fx: " << k.fx << ", fy: " << k.fy << ", cx: " << k.cx
+      << ", cy: " << k.cy << "}\n"
+      << "  distortion: {k1: " << d.k1 << ", k2: " << d.k2 << ", p1: " << d.p1
+      << ", p2: " << d.p2 << ", k3: " << d.k3 << "}\n"
+      << "  position: [" << p.x() << ", " << p.y() << ", " << p.z() << "]\n"
+      << "  yaw: " << config_.camera.yaw << "\n"
+      << "tags:\n";
+  for (std::size_t i = 0; i < world_.robots().size(); ++i) {
+    const config::RobotSpec& spec = world_.robots()[i].spec;
+    out << "  - {tag_id: " << tag_ids_[i] << ", robot_id: " << spec.id
+        << ", radius: " << spec.radius << ", cooperative: " << (spec.cooperative ? "true" : "false")
+        << ", height: " << config_.appearance.robot_height
+        << ", size: " << config_.appearance.tag_size << "}\n";
+  }
+  return out.str();
+}
+
 void SimulatorCore::fromHost(std::size_t link, std::span<const std::uint8_t> bytes) {
-  links_.at(link).fromHost(bytes, world_.time());
+  links_.at(link).fromHost(bytes, clock_);
 }
 
 std::vector<std::uint8_t> SimulatorCore::toHost(std::size_t link) {
-  return links_.at(link).toHost(world_.time());
+  return links_.at(link).toHost(clock_);
 }
 
 void SimulatorCore::dropLink(std::size_t link) { links_.at(link).drop(); }

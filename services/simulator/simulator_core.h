@@ -28,24 +28,37 @@ int tagIdOf(const AppearanceConfig& appearance, int robot_id);
 /// The simulator without I/O, threads or clocks: the world of a scenario driven by emulated
 /// Create robots (one RobotLink per robot with a goal; moving obstacles keep their constant
 /// velocity), faults, the camera schedule and the ground-truth trace and metrics. Time is the
-/// world's time [s] from 0, advanced by step() in fixed physics steps.
+/// simulator's clock [s] from 0, advanced by step() in fixed physics steps.
+///
+/// Two times: the clock (links, camera schedule) always runs; the mission time (world, trace,
+/// metrics, faults, max_time) starts at 0 when the mission starts. Until then the world stands
+/// still — robots and moving obstacles alike — while the camera and the links already work, so
+/// the services can lock on before anything moves, and the run is measured from its start.
 class SimulatorCore {
  public:
+  enum class Start { kNow, kOnRequest };
+
   /// @throws SimulatorConfigError if the scenario cannot be run here (not differential drive,
   /// a tag id out of range or shared, a fault naming a robot that is not in the scenario).
-  SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config);
+  SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config,
+                Start start = Start::kNow);
 
-  /// [s] current simulator time.
-  [[nodiscard]] double time() const { return world_.time(); }
-  /// [s] time after the next step().
-  [[nodiscard]] double nextStepTime() const { return world_.time() + config_.physics_step; }
+  /// [s] the simulator's clock.
+  [[nodiscard]] double time() const { return clock_; }
+  /// [s] clock after the next step().
+  [[nodiscard]] double nextStepTime() const { return clock_ + config_.physics_step; }
+  /// [s] time since the mission started (0 before).
+  [[nodiscard]] double missionTime() const { return world_.time(); }
+  [[nodiscard]] bool missionStarted() const { return mission_started_; }
+  /// Starts the mission at the current clock (no-op once started).
+  void startMission() { mission_started_ = true; }
 
   /// One physics step: faults at the current time, host bytes due delivered to the robots, the
   /// world integrated over physics_step from the robots' wheel speeds, robots advanced, metrics
   /// and (at the trace period) trace rows.
   void step();
 
-  /// All robots arrived, or max_time reached.
+  /// The mission started and all robots arrived, or max_time of mission time was reached.
   [[nodiscard]] bool finished() const;
   [[nodiscard]] bool allArrived() const { return world_.allArrived(); }
 
@@ -54,8 +67,12 @@ class SimulatorCore {
   [[nodiscard]] bool frameDue();
   /// Renders the current world and consumes the due frame. Returns its sequence number.
   std::uint32_t renderFrame(cv::Mat& frame);
-  /// [s] capture time of the last rendered frame.
+  /// [s] clock at the capture of the last rendered frame.
   [[nodiscard]] double lastFrameTime() const { return last_frame_time_; }
+  /// What the camera sees, in the localization service's schema (services/localization/
+  /// README.md): the `camera:` block (size, intrinsics, distortion, position, yaw) and the
+  /// `tags:` list (tag id, robot id, radius, cooperative, height, size) of every robot.
+  [[nodiscard]] std::string cameraViewYaml() const;
 
   /// Emulated robots, in scenario order.
   [[nodiscard]] std::size_t linkCount() const { return links_.size(); }
@@ -96,6 +113,8 @@ class SimulatorCore {
   double frame_period_;
   std::uint32_t next_frame_index_ = 0;
   double last_frame_time_ = 0.0;
+  double clock_ = 0.0;
+  bool mission_started_;
   double trace_period_;
   double next_trace_time_ = 0.0;
   std::ostringstream trace_;

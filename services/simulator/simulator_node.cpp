@@ -2,6 +2,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,7 @@
 #include <fstream>
 
 #include "hrvo/dds/dds.h"
+#include "hrvo/world/output_file.h"
 
 namespace hrvo::simulator {
 namespace {
@@ -22,6 +24,7 @@ struct SimulatorNode::Dds {
       : participant(config, "simulator"), camera_writer(participant) {}
   dds::Participant participant;
   dds::Writer<hrvo_msgs::msg::CameraFrame> camera_writer;
+  std::unique_ptr<dds::Reader<hrvo_msgs::msg::Goal>> goal_reader;
   hrvo_msgs::msg::CameraFrame frame_msg;
   cv::Mat frame;
   dds::WallTime epoch;
@@ -32,8 +35,11 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
     : core_(core), config_(config), options_(options), dds_(std::make_unique<Dds>(participant)) {
   std::filesystem::create_directories(config.run_dir);
   const std::filesystem::path run_dir = std::filesystem::absolute(config.run_dir);
+  if (!world::writeFileAtomically(run_dir / "camera.yaml", core.cameraViewYaml())) {
+    throw std::runtime_error((run_dir / "camera.yaml").string() + ": cannot write");
+  }
   ports_.reserve(core.linkCount());
-  std::ofstream ports_file(run_dir / "ports.yaml", std::ios::trunc);
+  std::ostringstream ports_file;
   ports_file << "# Written by hrvo-simulator: the serial port of each emulated robot.\nrobots:\n";
   for (std::size_t i = 0; i < core.linkCount(); ++i) {
     const std::filesystem::path link =
@@ -44,8 +50,22 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
     std::printf("hrvo-simulator: robot %d port %s (%s)\n", core.robotId(i), link.c_str(),
                 ports_.back().isOpen() ? ports_.back().slavePath().c_str() : "link down");
   }
+  if (!world::writeFileAtomically(run_dir / "ports.yaml", ports_file.str())) {
+    throw std::runtime_error((run_dir / "ports.yaml").string() + ": cannot write");
+  }
   std::printf("hrvo-simulator: ports file %s\n", (run_dir / "ports.yaml").c_str());
   std::fflush(stdout);
+
+  if (options.start_on_goals) {
+    for (const world::RobotTruth& robot : core.world().robots()) {
+      if (robot.spec.goal_W) goals_expected_.insert(robot.spec.id);
+    }
+    dds_->goal_reader = std::make_unique<dds::Reader<hrvo_msgs::msg::Goal>>(
+        dds_->participant, [this](const hrvo_msgs::msg::Goal& goal, const dds::SampleInfo&) {
+          onGoal(goal.robot_id(), goal.x(), goal.y());
+        });
+  }
+  if (!options.frame_truth.empty()) frame_truth_ << "sequence,capture_stamp_ns,t,id,x,y,theta\n";
 
   hrvo_msgs::msg::CameraFrame& msg = dds_->frame_msg;
   msg.camera_id(config.camera.id);
@@ -56,7 +76,34 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
   msg.data().resize(static_cast<std::size_t>(config.camera.width) * config.camera.height);
 }
 
-SimulatorNode::~SimulatorNode() = default;
+SimulatorNode::~SimulatorNode() {
+  // No goal callback may run into a half-destroyed node.
+  if (dds_) dds_->goal_reader.reset();
+  if (!options_.frame_truth.empty() &&
+      !world::writeFileAtomically(options_.frame_truth, frame_truth_.str())) {
+    std::fprintf(stderr, "hrvo-simulator: %s: cannot write frame truth\n",
+                 options_.frame_truth.c_str());
+  }
+}
+
+void SimulatorNode::onGoal(int robot_id, double x, double y) {
+  const std::lock_guard lock(goals_mutex_);
+  if (goals_expected_.count(robot_id) == 0) return;
+  // The world judges arrival at the scenario's goal; a different one would never count.
+  const auto& robots = core_.world().robots();
+  const auto robot = std::find_if(robots.begin(), robots.end(),
+                                  [&](const world::RobotTruth& r) { return r.spec.id == robot_id; });
+  if (!std::isfinite(x) || !std::isfinite(y) ||
+      (Eigen::Vector2d(x, y) - *robot->spec.goal_W).norm() > 1e-6) {
+    std::fprintf(stderr,
+                 "hrvo-simulator: goal of robot %d is not the scenario's goal (got '%g, %g'); "
+                 "the mission starts only with the scenario's goals\n",
+                 robot_id, x, y);
+    return;
+  }
+  goals_received_.insert(robot_id);
+  if (goals_received_.size() == goals_expected_.size()) all_goals_received_.store(true);
+}
 
 std::vector<std::filesystem::path> SimulatorNode::portPaths() const {
   std::vector<std::filesystem::path> paths;
@@ -99,6 +146,20 @@ void SimulatorNode::publishFrame() {
     std::memcpy(msg.data().data() + static_cast<std::size_t>(r) * frame.cols,
                 frame.ptr<std::uint8_t>(r), static_cast<std::size_t>(frame.cols));
   }
+  if (!options_.frame_truth.empty() && core_.missionStarted()) {
+    const std::int64_t stamp_ns =
+        std::chrono::duration_cast<std::chrono::nanoseconds>(
+            (dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start))
+                .time_since_epoch())
+            .count();
+    char row[160];
+    for (const world::RobotTruth& robot : core_.world().robots()) {
+      std::snprintf(row, sizeof row, "%u,%lld,%.4f,%d,%.6f,%.6f,%.6f\n", sequence,
+                    static_cast<long long>(stamp_ns), core_.missionTime(), robot.spec.id,
+                    robot.pose.x, robot.pose.y, robot.pose.theta);
+      frame_truth_ << row;
+    }
+  }
   if (dds_->camera_writer.write(msg)) {
     ++frames_published_;
   } else {
@@ -118,6 +179,14 @@ void SimulatorNode::run() {
   std::vector<std::size_t> fd_links;
   if (core_.frameDue()) publishFrame();
   while (!core_.finished() && !stop_requested_.load()) {
+    if (!core_.missionStarted() && all_goals_received_.load()) {
+      core_.startMission();
+      if (!options_.quiet) {
+        std::printf("hrvo-simulator: every goal received: mission starts (clock %.3f s)\n",
+                    core_.time());
+        std::fflush(stdout);
+      }
+    }
     // Wait for host bytes until the next physics step is due.
     fds.clear();
     fd_links.clear();
@@ -148,9 +217,9 @@ void SimulatorNode::run() {
     }
   }
   if (!options_.quiet) {
-    std::printf("hrvo-simulator: t = %.3f s, %llu frames published, %llu refused, %llu bytes "
+    std::printf("hrvo-simulator: mission t = %.3f s, %llu frames published, %llu refused, %llu bytes "
                 "to hosts dropped\n",
-                core_.time(), static_cast<unsigned long long>(frames_published_),
+                core_.missionTime(), static_cast<unsigned long long>(frames_published_),
                 static_cast<unsigned long long>(frames_refused_),
                 static_cast<unsigned long long>(bytes_dropped_));
   }

@@ -3,6 +3,9 @@
 #include <atomic>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <set>
+#include <sstream>
 #include <vector>
 
 #include "hrvo/dds/participant_config.h"
@@ -13,15 +16,24 @@ namespace hrvo::simulator {
 
 struct NodeOptions {
   bool quiet = false;  ///< no progress lines on stdout besides the port list
+  /// Start the mission (SimulatorCore::Start::kOnRequest) once a Goal has arrived over DDS for
+  /// every robot of the scenario that has one.
+  bool start_on_goals = false;
+  /// If set: the ground truth at every frame captured during the mission, CSV
+  /// "sequence,capture_stamp_ns,t,id,x,y,theta" (t = mission time), to compare estimates with.
+  std::filesystem::path frame_truth;
 };
 
 /// The simulator's adapter to the outside: a wall-clock loop that keeps the core's simulator
 /// time in lock-step with wall time (times real_time_factor), serves one pty per robot with
 /// poll(), and publishes CameraFrame on DDS.
 ///
-/// Clock: simulator time t = 0 is the wall-clock instant T0 (CLOCK_REALTIME) at which run()
-/// starts; a frame rendered at simulator time t carries capture_stamp = T0 + t /
-/// real_time_factor, the wall time at which the world was in that state.
+/// Clock: simulator clock t = 0 is the wall-clock instant T0 (CLOCK_REALTIME) at which run()
+/// starts; a frame rendered at clock t carries capture_stamp = T0 + t / real_time_factor, the
+/// wall time at which the world was in that state.
+///
+/// Start-up files in run_dir: camera.yaml (SimulatorCore::cameraViewYaml), then ports.yaml,
+/// each written atomically; ports.yaml appearing means the ports are open.
 class SimulatorNode {
  public:
   /// Creates the participant and the CameraFrame writer and opens the ports
@@ -46,6 +58,7 @@ class SimulatorNode {
 
   void serviceLinks();
   void publishFrame();
+  void onGoal(int robot_id, double x, double y);
 
   SimulatorCore& core_;
   SimulatorConfig config_;
@@ -53,6 +66,11 @@ class SimulatorNode {
   std::unique_ptr<Dds> dds_;
   std::vector<PtyPort> ports_;
   std::atomic<bool> stop_requested_{false};
+  std::atomic<bool> all_goals_received_{false};
+  std::mutex goals_mutex_;
+  std::set<int> goals_received_;  // guarded by goals_mutex_
+  std::set<int> goals_expected_;
+  std::ostringstream frame_truth_;
   std::uint64_t frames_published_ = 0;
   std::uint64_t frames_refused_ = 0;
   std::uint64_t bytes_dropped_ = 0;

@@ -1,0 +1,28 @@
+# hrvo-lab: the simulated lab end to end (README.md). lab_core is the launcher without DDS
+# (settings, processes, metrics); hrvo-lab adds the DDS side and the run itself.
+add_subdirectory(figure)
+
+add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp child_process.cpp fastdds_shm.cpp)
+add_library(hrvo::lab_core ALIAS lab_core)
+target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers).
+target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds PRIVATE yaml-cpp)
+hrvo_target_warnings(lab_core)
+
+add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)
+target_link_libraries(hrvo-lab PRIVATE hrvo::lab_core hrvo::lab_figure hrvo::dds hrvo::world
+                                       hrvo::serial yaml-cpp Threads::Threads)
+target_compile_definitions(hrvo-lab PRIVATE
+  HRVO_LAB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
+hrvo_target_warnings(hrvo-lab)
+# The services it starts are found next to it (build/services/<service>/hrvo-<service>).
+add_dependencies(hrvo-lab hrvo-simulator hrvo-localization hrvo-bridge hrvo-agent)
+
+if(HRVO_BUILD_TESTS)
+  hrvo_add_test(lab_test
+    SOURCES test/lab_plan_test.cpp test/lab_metrics_test.cpp test/child_process_test.cpp
+            test/fastdds_shm_test.cpp
+    LIBS hrvo::lab_core yaml-cpp)
+  target_compile_definitions(lab_test PRIVATE
+    HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
+endif()

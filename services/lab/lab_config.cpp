@@ -1,0 +1,34 @@
+#include "lab_config.h"
+
+#include "hrvo/config/yaml_map.h"
+
+namespace hrvo::lab {
+namespace {
+
+std::filesystem::path existingFile(const config::YamlMap& map, std::string_view key) {
+  const std::filesystem::path path = map.baseDirectory() / map.string(key);
+  if (!std::filesystem::is_regular_file(path)) map.fail(key, "no such file");
+  return std::filesystem::absolute(path);
+}
+
+}  // namespace
+
+LabConfig loadLabConfig(const std::filesystem::path& file) {
+  const config::YamlMap root = config::YamlMap::loadFile(file);
+  LabConfig lab;
+  lab.dds = dds::readParticipantConfig(root.map("dds"));
+  lab.dds.profiles_file = std::filesystem::absolute(lab.dds.profiles_file);
+  const config::YamlMap templates = root.map("templates");
+  lab.simulator_template = existingFile(templates, "simulator");
+  lab.localization_template = existingFile(templates, "localization");
+  lab.bridge_template = existingFile(templates, "bridge");
+  lab.agent_template = existingFile(templates, "agent");
+  lab.startup_timeout = root.positive("startup_timeout", lab.startup_timeout);
+  lab.shutdown_timeout = root.positive("shutdown_timeout", lab.shutdown_timeout);
+  lab.progress_period = root.positive("progress_period", lab.progress_period);
+  lab.figure_disc_period = root.positive("figure_disc_period", lab.figure_disc_period);
+  root.finish();
+  return lab;
+}
+
+}  // namespace hrvo::lab

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "hrvo/dds/participant_config.h"
+
+namespace hrvo::lab {
+
+/// How the simulated lab runs a scenario (config/lab/lab.yaml; keys in services/lab/README.md).
+struct LabConfig {
+  dds::ParticipantConfig dds;  ///< every process of the run uses this participant profile
+  /// Each service's settings file; the launcher replaces the scenario-specific parts.
+  std::filesystem::path simulator_template;
+  std::filesystem::path localization_template;
+  std::filesystem::path bridge_template;
+  std::filesystem::path agent_template;
+  double startup_timeout = 60.0;   ///< [s] processes started, discovered and locked on
+  double shutdown_timeout = 5.0;   ///< [s] from SIGTERM to SIGKILL
+  double progress_period = 1.0;    ///< [s] between progress lines
+  double figure_disc_period = 1.25;  ///< [s] between the discs of the trace figure (Fig. 6)
+};
+
+/// Loads a lab file strictly; relative paths are taken from the file's directory.
+/// @throws config::ConfigError naming file, key and value
+LabConfig loadLabConfig(const std::filesystem::path& file);
+
+}  // namespace hrvo::lab

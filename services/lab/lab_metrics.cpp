@@ -1,0 +1,175 @@
+#include "lab_metrics.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace hrvo::lab {
+namespace {
+
+// Splits a CSV file into rows of `columns` fields, checking the header.
+class CsvReader {
+ public:
+  CsvReader(const std::string& text, const std::string& origin, const std::string& header)
+      : in_(text), origin_(origin) {
+    std::string first;
+    std::getline(in_, first);
+    ++line_;
+    if (first != header) fail("expected the header '" + header + "' (got '" + first + "')");
+    columns_ = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  }
+
+  bool next(std::vector<std::string>& fields) {
+    std::string row;
+    while (std::getline(in_, row)) {
+      ++line_;
+      if (row.empty()) continue;
+      fields.clear();
+      std::size_t begin = 0;
+      for (;;) {
+        const std::size_t comma = row.find(',', begin);
+        fields.push_back(row.substr(begin, comma - begin));
+        if (comma == std::string::npos) break;
+        begin = comma + 1;
+      }
+      if (fields.size() != columns_) {
+        fail("expected " + std::to_string(columns_) + " fields (got '" + row + "')");
+      }
+      return true;
+    }
+    return false;
+  }
+
+  std::int64_t integer(const std::string& field) const {
+    std::int64_t value = 0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (error != std::errc() || end != field.data() + field.size()) {
+      fail("expected an integer (got '" + field + "')");
+    }
+    return value;
+  }
+
+  double number(const std::string& field) const {
+    double value = 0.0;
+    const auto [end, error] = std::from_chars(field.data(), field.data() + field.size(), value);
+    if (error != std::errc() || end != field.data() + field.size() || !std::isfinite(value)) {
+      fail("expected a finite number (got '" + field + "')");
+    }
+    return value;
+  }
+
+  [[noreturn]] void fail(const std::string& problem) const {
+    throw std::runtime_error(origin_ + ": line " + std::to_string(line_) + ": " + problem);
+  }
+
+ private:
+  std::istringstream in_;
+  std::string origin_;
+  std::size_t columns_ = 0;
+  int line_ = 0;
+};
+
+constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
+constexpr const char* kCommandLogHeader =
+    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
+
+double quantile(const std::vector<double>& sorted, double q) {
+  const double rank = q * static_cast<double>(sorted.size() - 1);
+  const auto low = static_cast<std::size_t>(std::floor(rank));
+  const std::size_t high = std::min(low + 1, sorted.size() - 1);
+  return sorted[low] + (rank - static_cast<double>(low)) * (sorted[high] - sorted[low]);
+}
+
+}  // namespace
+
+Distribution distributionOf(std::vector<double> values) {
+  Distribution d;
+  d.samples = values.size();
+  if (values.empty()) return d;
+  std::sort(values.begin(), values.end());
+  d.p50 = quantile(values, 0.50);
+  d.p95 = quantile(values, 0.95);
+  d.p99 = quantile(values, 0.99);
+  d.max = values.back();
+  return d;
+}
+
+Distribution localizationError(const std::string& frame_truth_csv, const std::string& origin,
+                               const std::vector<StateSample>& states) {
+  std::map<std::pair<std::int64_t, int>, std::pair<double, double>> truth;
+  CsvReader csv(frame_truth_csv, origin, kFrameTruthHeader);
+  std::vector<std::string> f;
+  while (csv.next(f)) {
+    truth[{csv.integer(f[1]), static_cast<int>(csv.integer(f[3]))}] = {csv.number(f[4]),
+                                                                       csv.number(f[5])};
+  }
+  std::vector<double> errors;
+  for (const StateSample& state : states) {
+    const auto found = truth.find({state.capture_ns, state.robot_id});
+    if (found == truth.end()) continue;  // a frame before the mission
+    errors.push_back(std::hypot(state.x - found->second.first, state.y - found->second.second));
+  }
+  return distributionOf(std::move(errors));
+}
+
+std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin) {
+  CsvReader csv(frame_truth_csv, origin, kFrameTruthHeader);
+  std::vector<std::string> f;
+  std::int64_t first = 0;
+  while (csv.next(f)) {
+    const std::int64_t stamp = csv.integer(f[1]);
+    if (first == 0 || stamp < first) first = stamp;
+  }
+  return first;
+}
+
+Distribution commandLatency(const std::string& command_log_csv, const std::string& origin,
+                            std::int64_t since_ns) {
+  CsvReader csv(command_log_csv, origin, kCommandLogHeader);
+  std::vector<std::string> f;
+  std::vector<double> latencies;
+  std::set<std::pair<std::int64_t, std::int64_t>> seen;  // (robot, capture stamp)
+  while (csv.next(f)) {
+    const std::int64_t robot = csv.integer(f[0]);
+    const std::int64_t capture = csv.integer(f[2]);
+    const std::int64_t received = csv.integer(f[4]);
+    if (capture <= 0 || capture < since_ns) continue;  // a stop without a state, or pre-mission
+    // Only the command the state triggered: the agent's periodic repeats of it are not latency.
+    if (!seen.insert({robot, capture}).second) continue;
+    latencies.push_back(1e-9 * static_cast<double>(received - capture));
+  }
+  return distributionOf(std::move(latencies));
+}
+
+std::string appendJsonFields(const std::string& json,
+                             const std::vector<std::pair<std::string, std::string>>& fields) {
+  const std::size_t close = json.find_last_of('}');
+  const std::size_t open = json.find('{');
+  if (close == std::string::npos || open == std::string::npos || open > close) {
+    throw std::runtime_error("metrics: expected a JSON object");
+  }
+  std::string body = json.substr(0, close);
+  while (!body.empty() && (body.back() == '\n' || body.back() == ' ')) body.pop_back();
+  const bool empty_object = body.back() == '{';
+  std::string out = body;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    out += (i == 0 && empty_object) ? "\n" : ",\n";
+    out += "  \"" + fields[i].first + "\": " + fields[i].second;
+  }
+  out += "\n}\n";
+  return out;
+}
+
+std::string jsonNumber(double value) {
+  if (!std::isfinite(value)) return "null";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
+}  // namespace hrvo::lab

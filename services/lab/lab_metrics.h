@@ -1,0 +1,53 @@
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hrvo::lab {
+
+/// One RobotState as the launcher received it.
+struct StateSample {
+  int robot_id = 0;
+  std::int64_t capture_ns = 0;  ///< capture_stamp, ns since the Unix epoch
+  double x = 0.0, y = 0.0;      ///< [m] in W
+};
+
+/// Order statistics of a sample set (0 when empty).
+struct Distribution {
+  std::size_t samples = 0;
+  double p50 = 0.0, p95 = 0.0, p99 = 0.0, max = 0.0;
+};
+
+/// Linear-interpolated quantiles (q in [0, 1]) of `values`.
+Distribution distributionOf(std::vector<double> values);
+
+/// [m] position error of every state whose frame is in the simulator's frame-truth CSV
+/// ("sequence,capture_stamp_ns,t,id,x,y,theta"; matched on capture stamp and robot id).
+/// @throws std::runtime_error "<origin>: line <n>: <problem>" on a malformed file
+Distribution localizationError(const std::string& frame_truth_csv, const std::string& origin,
+                               const std::vector<StateSample>& states);
+
+/// [s] camera capture -> WheelCommand received at the bridge, for every command in the bridge's
+/// command log ("robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns") whose
+/// state was captured at or after `since_ns` (the mission's first frame). Only the first command
+/// per robot and state counts: repeats of it (sent while no newer state came) are not latency.
+/// @throws std::runtime_error "<origin>: line <n>: <problem>" on a malformed file
+Distribution commandLatency(const std::string& command_log_csv, const std::string& origin,
+                            std::int64_t since_ns);
+
+/// The earliest capture stamp of the frame-truth CSV (the mission's first frame), or 0.
+std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin);
+
+/// `json` (one object, as world::writeMetricsJson writes it) with `fields` (key, JSON value text)
+/// appended at the end of the object.
+/// @throws std::runtime_error if `json` is not an object
+std::string appendJsonFields(const std::string& json,
+                             const std::vector<std::pair<std::string, std::string>>& fields);
+
+/// A number as JSON (non-finite values become null).
+std::string jsonNumber(double value);
+
+}  // namespace hrvo::lab

@@ -1,0 +1,147 @@
+#include "lab_node.h"
+
+#include <sys/eventfd.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+
+#include "hrvo/dds/dds.h"
+
+namespace hrvo::lab {
+namespace msg = hrvo_msgs::msg;
+
+struct LabNode::Dds {
+  explicit Dds(const dds::ParticipantConfig& config)
+      : participant(config, "lab_launcher"), goal_writer(participant) {}
+  dds::Participant participant;
+  dds::Writer<msg::Goal> goal_writer;
+  std::unique_ptr<dds::Reader<msg::RobotState>> state_reader;
+  std::unique_ptr<dds::Reader<msg::RobotTelemetry>> telemetry_reader;
+  std::unique_ptr<dds::Reader<msg::WheelCommand>> command_reader;
+};
+
+LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenario& scenario)
+    : scenario_(scenario), event_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
+  if (!event_fd_) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
+  for (const config::RobotSpec& robot : scenario_.robots) robots_[robot.id] = RobotView{};
+  dds_ = std::make_unique<Dds>(participant);
+  dds_->state_reader = std::make_unique<dds::Reader<msg::RobotState>>(
+      dds_->participant, [this](const msg::RobotState& state, const dds::SampleInfo&) {
+        {
+          const std::lock_guard lock(mutex_);
+          const auto robot = robots_.find(state.robot_id());
+          if (robot == robots_.end() || !dds::isValidStamp(state.capture_stamp())) return;
+          ++robot->second.states;
+          robot->second.x = state.x();
+          robot->second.y = state.y();
+          states_.push_back(StateSample{
+              state.robot_id(),
+              std::chrono::duration_cast<std::chrono::nanoseconds>(
+                  dds::fromStamp(state.capture_stamp()).time_since_epoch())
+                  .count(),
+              state.x(), state.y()});
+        }
+        ring();
+      });
+  dds_->telemetry_reader = std::make_unique<dds::Reader<msg::RobotTelemetry>>(
+      dds_->participant, [this](const msg::RobotTelemetry& telemetry, const dds::SampleInfo&) {
+        {
+          const std::lock_guard lock(mutex_);
+          const auto robot = robots_.find(telemetry.robot_id());
+          if (robot == robots_.end()) return;
+          robot->second.link_state = telemetry.link_state();
+          robot->second.oi_mode = telemetry.oi_mode();
+        }
+        ring();
+      });
+  dds_->command_reader = std::make_unique<dds::Reader<msg::WheelCommand>>(
+      dds_->participant, [this](const msg::WheelCommand& command, const dds::SampleInfo&) {
+        {
+          const std::lock_guard lock(mutex_);
+          const auto robot = robots_.find(command.robot_id());
+          if (robot == robots_.end()) return;
+          ++robot->second.commands;
+        }
+        ring();
+      });
+}
+
+LabNode::~LabNode() {
+  if (!dds_) return;
+  // Readers first: no callback may run once the members they touch are gone.
+  dds_->command_reader.reset();
+  dds_->telemetry_reader.reset();
+  dds_->state_reader.reset();
+}
+
+void LabNode::ring() {
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = ::write(event_fd_.get(), &one, sizeof one);
+}
+
+void LabNode::clearEvents() const {
+  std::uint64_t count = 0;
+  [[maybe_unused]] const ssize_t n = ::read(event_fd_.get(), &count, sizeof count);
+}
+
+std::string LabNode::missing(int goal_readers) const {
+  std::string states, links, commands;
+  {
+    const std::lock_guard lock(mutex_);
+    for (const config::RobotSpec& spec : scenario_.robots) {
+      const RobotView& robot = robots_.at(spec.id);
+      // Appended piecewise: GCC 12 warns (-Wrestrict, falsely) on " " + std::to_string().
+      const auto append = [&](std::string& list) {
+        list += ' ';
+        list += std::to_string(spec.id);
+      };
+      if (robot.states == 0) append(states);
+      if (!spec.goal_W) continue;
+      const bool driving = robot.oi_mode == msg::RobotTelemetry_Constants::OI_MODE_SAFE ||
+                           robot.oi_mode == msg::RobotTelemetry_Constants::OI_MODE_FULL;
+      if (robot.link_state != msg::RobotTelemetry_Constants::LINK_UP || !driving) append(links);
+      if (robot.commands == 0) append(commands);
+    }
+  }
+  std::string what;
+  const int matched = dds_->goal_writer.matchedCount();
+  if (matched < goal_readers) {
+    what += "goal readers " + std::to_string(matched) + "/" + std::to_string(goal_readers) + "; ";
+  }
+  if (!states.empty()) what += "states of" + states + "; ";
+  if (!links.empty()) what += "links (up, Safe) of" + links + "; ";
+  if (!commands.empty()) what += "commands of" + commands + "; ";
+  if (!what.empty()) what.resize(what.size() - 2);
+  return what;
+}
+
+bool LabNode::publishGoals() {
+  const builtin_interfaces::msg::Time stamp = dds::toStamp(std::chrono::system_clock::now());
+  bool all = true;
+  for (const config::RobotSpec& spec : scenario_.robots) {
+    if (!spec.goal_W) continue;
+    msg::Goal goal;
+    goal.robot_id(spec.id);
+    goal.stamp(stamp);
+    goal.x(spec.goal_W->x());
+    goal.y(spec.goal_W->y());
+    goal.preferred_speed(spec.pref_speed);
+    all = dds_->goal_writer.write(goal) && all;
+  }
+  return all;
+}
+
+std::map<int, RobotView> LabNode::robots() const {
+  const std::lock_guard lock(mutex_);
+  return robots_;
+}
+
+std::vector<StateSample> LabNode::states() const {
+  const std::lock_guard lock(mutex_);
+  return states_;
+}
+
+}  // namespace hrvo::lab

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "hrvo/config/scenario.h"
+#include "hrvo/dds/participant_config.h"
+#include "hrvo/serial/unique_fd.h"
+#include "lab_metrics.h"
+
+namespace hrvo::lab {
+
+/// What the launcher knows of one robot from the topics.
+struct RobotView {
+  std::uint64_t states = 0;     ///< RobotState samples received
+  double x = 0.0, y = 0.0;      ///< [m] last estimate
+  std::uint64_t commands = 0;   ///< WheelCommand samples seen
+  std::uint8_t link_state = 0;  ///< RobotTelemetry.link_state (0: none yet)
+  std::uint8_t oi_mode = 255;   ///< RobotTelemetry.oi_mode (255: unknown)
+};
+
+/// The launcher's DDS side: publishes the scenario's goals, watches states, telemetry and
+/// commands (to know when the lab is ready and to show progress) and records every state for the
+/// localization error. Every update rings an eventfd, so the launcher's loop waits on events.
+class LabNode {
+ public:
+  /// @throws dds::DdsError
+  LabNode(const dds::ParticipantConfig& participant, const config::Scenario& scenario);
+  ~LabNode();
+  LabNode(const LabNode&) = delete;
+  LabNode& operator=(const LabNode&) = delete;
+
+  /// Readable whenever something was received or matched; read() it to reset.
+  [[nodiscard]] int eventFd() const { return event_fd_.get(); }
+  void clearEvents() const;
+
+  /// What the lab still lacks before the goals can go out ("" when ready): `goal_readers`
+  /// matched Goal readers (every agent and the simulator), a state of every robot and obstacle,
+  /// every robot's link up in Safe mode, a command from every robot's agent.
+  [[nodiscard]] std::string missing(int goal_readers) const;
+  /// Publishes the Goal of every robot that has one (transient local: late joiners get it too).
+  /// @return false if DDS refused one
+  bool publishGoals();
+
+  [[nodiscard]] std::map<int, RobotView> robots() const;
+  /// Every state received so far.
+  [[nodiscard]] std::vector<StateSample> states() const;
+
+ private:
+  struct Dds;
+  void ring();
+
+  config::Scenario scenario_;
+  serial::UniqueFd event_fd_;
+  mutable std::mutex mutex_;
+  std::map<int, RobotView> robots_;   // guarded by mutex_
+  std::vector<StateSample> states_;   // guarded by mutex_
+  std::unique_ptr<Dds> dds_;          // last: its callbacks use the members above
+};
+
+}  // namespace hrvo::lab

@@ -1,0 +1,111 @@
+#include "lab_plan.h"
+
+#include <algorithm>
+
+#include <yaml-cpp/yaml.h>
+
+#include "hrvo/config/yaml_map.h"
+
+namespace hrvo::lab {
+namespace {
+
+std::string emit(const YAML::Node& node, const std::string& header) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);
+  out << node;
+  return "# " + header + "\n" + out.c_str() + "\n";
+}
+
+YAML::Node ddsSection(const dds::ParticipantConfig& dds) {
+  YAML::Node node;
+  node["profiles_file"] = std::filesystem::absolute(dds.profiles_file).string();
+  node["profile"] = dds.profile;
+  node["domain_id"] = dds.domain_id;
+  return node;
+}
+
+// A mapping under `key`, created if absent.
+YAML::Node section(YAML::Node& parent, const std::string& key) {
+  if (!parent[key] || !parent[key].IsMap()) parent[key] = YAML::Node(YAML::NodeType::Map);
+  return parent[key];
+}
+
+double commandPeriod(const config::Scenario& scenario) { return scenario.time_step; }
+
+}  // namespace
+
+std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_template) {
+  if (plan.scenario.kinematics != config::Kinematics::kDifferentialDrive) {
+    throw config::ConfigError(plan.scenario_file.string() +
+                              ": kinematics: the lab drives Create robots and needs "
+                              "differential_drive (got 'holonomic')");
+  }
+  YAML::Node node = YAML::Clone(simulator_template);
+  node["scenario"] = std::filesystem::absolute(plan.scenario_file).string();
+  node["run_dir"] = std::filesystem::absolute(plan.run_dir).string();
+  node["dds"] = ddsSection(plan.dds);
+  YAML::Node camera = section(node, "camera");
+  camera["frame_rate"] = 1.0 / commandPeriod(plan.scenario);
+  return emit(node, "hrvo-simulator settings written by hrvo-lab for " + plan.scenario.name);
+}
+
+std::string localizationSettings(const RunPlan& plan, const YAML::Node& localization_template,
+                                 const YAML::Node& camera_view, int camera_id) {
+  YAML::Node node = YAML::Clone(localization_template);
+  node["dds"] = ddsSection(plan.dds);
+  YAML::Node source(YAML::NodeType::Map);
+  source["kind"] = "dds";
+  source["camera_id"] = camera_id;
+  node["source"] = source;
+  node["camera"] = YAML::Clone(camera_view["camera"]);
+  node["tags"] = YAML::Clone(camera_view["tags"]);
+  return emit(node, "hrvo-localization settings written by hrvo-lab for " + plan.scenario.name);
+}
+
+std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_template,
+                           const std::string& link_model) {
+  YAML::Node node = YAML::Clone(bridge_template);
+  node["dds"] = ddsSection(plan.dds);
+  const double period = commandPeriod(plan.scenario);
+  node["command_period"] = period;
+  // Three missed commands stop a robot (the bridge's default rule).
+  node["stale_after"] = 3.0 * period;
+  YAML::Node robots(YAML::NodeType::Sequence);
+  for (const config::RobotSpec& spec : plan.scenario.robots) {
+    if (!spec.goal_W) continue;  // a moving obstacle has no link
+    YAML::Node robot;
+    robot["id"] = spec.id;
+    robot["device"] =
+        (std::filesystem::absolute(plan.run_dir) / ("robot_" + std::to_string(spec.id) + ".tty"))
+            .string();
+    robot["model"] = link_model;
+    robot["wheel_base"] = spec.wheel_base;
+    robot["max_wheel_speed"] = std::min(spec.max_speed, kCreateMaxWheelSpeed);
+    robots.push_back(robot);
+  }
+  node["robots"] = robots;
+  return emit(node, "hrvo-bridge settings written by hrvo-lab for " + plan.scenario.name);
+}
+
+std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
+                          const config::RobotSpec& robot) {
+  YAML::Node node = YAML::Clone(agent_template);
+  node["dds"] = ddsSection(plan.dds);
+  YAML::Node robot_node = section(node, "robot");
+  robot_node["wheel_base"] = robot.wheel_base;
+  robot_node["max_wheel_speed"] = std::min(robot.max_speed, kCreateMaxWheelSpeed);
+  robot_node["goal_radius"] = robot.goal_radius;
+  YAML::Node avoidance = section(node, "avoidance");
+  avoidance["neighbor_dist"] = robot.neighbor_dist;
+  avoidance["max_neighbors"] = robot.max_neighbors;
+  YAML::Node timing = section(node, "timing");
+  const double period = commandPeriod(plan.scenario);
+  timing["command_period"] = period;
+  // Own state older than three periods stops the robot, but never sooner than the template says.
+  const double stale_after = timing["stale_after"] ? timing["stale_after"].as<double>() : 0.0;
+  timing["stale_after"] = std::max(stale_after, 3.0 * period);
+  return emit(node, "hrvo-agent settings written by hrvo-lab for robot " +
+                        std::to_string(robot.id) + " of " + plan.scenario.name);
+}
+
+}  // namespace hrvo::lab

@@ -1,0 +1,527 @@
+#include "lab_runner.h"
+
+#include <poll.h>
+#include <sys/inotify.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "child_process.h"
+#include "fastdds_shm.h"
+#include "hrvo/config/scenario.h"
+#include "hrvo/config/yaml_map.h"
+#include "hrvo/dds/dds.h"
+#include "hrvo/lab/trace_figure.h"
+#include "hrvo/world/output_file.h"
+#include "lab_config.h"
+#include "lab_metrics.h"
+#include "lab_node.h"
+#include "lab_plan.h"
+
+namespace hrvo::lab {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  if (!world::writeFileAtomically(path, text)) {
+    throw std::runtime_error(path.string() + ": cannot write file");
+  }
+}
+
+YAML::Node loadYaml(const fs::path& path) {
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& error) {
+    throw config::ConfigError(path.string() + ": " + error.what());
+  }
+}
+
+// A service binary: in bin_dir if given, else next to hrvo-lab (installed) or in its sibling
+// build directory (build/services/<service>/hrvo-<service>).
+fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
+  std::vector<fs::path> candidates;
+  if (!bin_dir.empty()) {
+    candidates.push_back(bin_dir / name);
+  } else {
+    std::error_code error;
+    const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+    candidates.push_back(self / name);
+    candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
+  }
+  for (const fs::path& candidate : candidates) {
+    if (::access(candidate.c_str(), X_OK) == 0) return fs::absolute(candidate).lexically_normal();
+  }
+  throw config::ConfigError(name + ": not found (looked at " + candidates.front().string() +
+                            (candidates.size() > 1 ? ", " + candidates.back().string() : "") +
+                            "; --bin-dir DIR names the services' directory)");
+}
+
+class SignalFd {
+ public:
+  SignalFd() {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGCHLD);
+    sigaddset(&set, SIGINT);
+    sigaddset(&set, SIGTERM);
+    fd_ = ::signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
+    if (fd_ < 0) throw std::runtime_error("signalfd failed");
+  }
+  ~SignalFd() { ::close(fd_); }
+  SignalFd(const SignalFd&) = delete;
+  SignalFd& operator=(const SignalFd&) = delete;
+  [[nodiscard]] int fd() const { return fd_; }
+  /// Drains the queue; true if SIGINT or SIGTERM was among the signals.
+  bool interrupted() const {
+    bool stop = false;
+    signalfd_siginfo info{};
+    while (::read(fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
+      stop = stop || info.ssi_signo == SIGINT || info.ssi_signo == SIGTERM;
+    }
+    return stop;
+  }
+
+ private:
+  int fd_ = -1;
+};
+
+class Interrupted : public std::runtime_error {
+ public:
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+
+class RunFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class LabRun {
+ public:
+  explicit LabRun(const LabOptions& options) : options_(options) {}
+
+  int run();
+
+ private:
+  void prepare();
+  void startSimulator();
+  void startServices();
+  void waitUntilReady();
+  void runMission();
+  void shutdown();
+  int report();
+
+  /// Waits for any of: a signal, a DDS update, `extra_fd` readable, or `seconds`.
+  /// Throws Interrupted on SIGINT/SIGTERM, RunFailed if a child died that should not have.
+  void waitForEvents(double seconds, int extra_fd = -1);
+  void checkChildren();
+  void progress(const std::string& line) const;
+
+  LabOptions options_;
+  LabConfig lab_;
+  config::Scenario scenario_;
+  fs::path out_, run_dir_, config_dir_, log_dir_;
+  fs::path scenario_file_;
+  std::unique_ptr<SignalFd> signals_;
+  ProcessGroup processes_;
+  std::set<std::string> expected_exits_;  // planned kills
+  std::unique_ptr<LabNode> node_;
+  std::optional<Clock::time_point> mission_start_;
+  std::vector<std::string> services_order_;  // stop order
+  std::string failure_;
+  bool interrupted_ = false;
+  int shm_files_left_ = 0;
+  int shm_files_removed_ = 0;
+  std::vector<StateSample> node_states_;
+};
+
+void LabRun::progress(const std::string& line) const {
+  if (options_.quiet) return;
+  std::printf("hrvo-lab: %s\n", line.c_str());
+  std::fflush(stdout);
+}
+
+void LabRun::prepare() {
+  lab_ = loadLabConfig(options_.config);
+  if (options_.domain_id) lab_.dds.domain_id = *options_.domain_id;
+  lab_.dds = dds::applyEnvironment(lab_.dds);
+  if (options_.domain_id) lab_.dds.domain_id = *options_.domain_id;
+  scenario_file_ = fs::absolute(options_.scenario);
+  scenario_ = config::loadScenario(scenario_file_);
+  for (const auto& [robot_id, at] : options_.kill_agents) {
+    const auto robot = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
+                                    [&](const config::RobotSpec& r) { return r.id == robot_id; });
+    if (robot == scenario_.robots.end() || !robot->goal_W) {
+      throw config::ConfigError("--kill-agent: robot " + std::to_string(robot_id) +
+                                " has no agent in " + scenario_file_.string());
+    }
+  }
+  out_ = fs::absolute(options_.out_dir);
+  run_dir_ = out_ / "run";
+  config_dir_ = out_ / "config";
+  log_dir_ = out_ / "logs";
+  for (const fs::path& dir : {out_, run_dir_, config_dir_, log_dir_}) fs::create_directories(dir);
+  // Outputs of an earlier run in the same place must not pass for this run's.
+  for (const fs::path& old : {out_ / "trace.csv", out_ / "metrics.json", out_ / "trace.png",
+                              run_dir_ / "ports.yaml", run_dir_ / "camera.yaml",
+                              run_dir_ / "frame_truth.csv", run_dir_ / "commands.csv",
+                              run_dir_ / "simulator_metrics.json"}) {
+    fs::remove(old);
+  }
+  const RunPlan plan{scenario_, scenario_file_, run_dir_, lab_.dds};
+  writeFile(config_dir_ / "simulator.yaml",
+            simulatorSettings(plan, loadYaml(lab_.simulator_template)));
+}
+
+void LabRun::startSimulator() {
+  signals_ = std::make_unique<SignalFd>();
+  node_ = std::make_unique<LabNode>(lab_.dds, scenario_);
+  std::vector<std::string> argv = {findBinary("hrvo-simulator", options_.bin_dir).string(),
+                                   "--config", (config_dir_ / "simulator.yaml").string(),
+                                   "--start-on-goals",
+                                   "--trace", (out_ / "trace.csv").string(),
+                                   "--metrics", (run_dir_ / "simulator_metrics.json").string(),
+                                   "--frame-truth", (run_dir_ / "frame_truth.csv").string()};
+  for (const std::string& fault : options_.simulator_faults) {
+    argv.push_back("--fault");
+    argv.push_back(fault);
+  }
+  // inotify before the start, so the ports file cannot appear unseen.
+  const int inotify = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
+  if (inotify < 0) throw std::runtime_error("inotify_init1 failed");
+  ::inotify_add_watch(inotify, run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
+  processes_.start({"simulator", argv, log_dir_ / "simulator.log", {}});
+  progress("started the simulator (log " + (log_dir_ / "simulator.log").string() + ")");
+  const Clock::time_point start = Clock::now();
+  try {
+    while (!fs::exists(run_dir_ / "ports.yaml")) {
+      if (secondsSince(start) > lab_.startup_timeout) {
+        throw RunFailed("the simulator did not open its ports within " +
+                        std::to_string(lab_.startup_timeout) + " s");
+      }
+      waitForEvents(lab_.startup_timeout, inotify);
+      char buffer[4096];
+      while (::read(inotify, buffer, sizeof buffer) > 0) {
+      }
+    }
+  } catch (...) {
+    ::close(inotify);
+    throw;
+  }
+  ::close(inotify);
+}
+
+void LabRun::startServices() {
+  const RunPlan plan{scenario_, scenario_file_, run_dir_, lab_.dds};
+  const YAML::Node simulator_template = loadYaml(lab_.simulator_template);
+  const YAML::Node camera_view = loadYaml(run_dir_ / "camera.yaml");
+  const int camera_id = simulator_template["camera"] && simulator_template["camera"]["id"]
+                            ? simulator_template["camera"]["id"].as<int>()
+                            : 0;
+  const std::string link_model = simulator_template["link"] && simulator_template["link"]["model"]
+                                     ? simulator_template["link"]["model"].as<std::string>()
+                                     : "create1";
+  writeFile(config_dir_ / "localization.yaml",
+            localizationSettings(plan, loadYaml(lab_.localization_template), camera_view, camera_id));
+  writeFile(config_dir_ / "bridge.yaml",
+            bridgeSettings(plan, loadYaml(lab_.bridge_template), link_model));
+  const YAML::Node agent_template = loadYaml(lab_.agent_template);
+
+  processes_.start({"localization",
+                    {findBinary("hrvo-localization", options_.bin_dir).string(), "--config",
+                     (config_dir_ / "localization.yaml").string()},
+                    log_dir_ / "localization.log",
+                    {}});
+  processes_.start({"bridge",
+                    {findBinary("hrvo-bridge", options_.bin_dir).string(), "--config",
+                     (config_dir_ / "bridge.yaml").string(), "--command-log",
+                     (run_dir_ / "commands.csv").string()},
+                    log_dir_ / "bridge.log",
+                    {}});
+  const fs::path agent_binary = findBinary("hrvo-agent", options_.bin_dir);
+  for (const config::RobotSpec& robot : scenario_.robots) {
+    if (!robot.goal_W) continue;
+    const std::string id = std::to_string(robot.id);
+    const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
+    writeFile(settings, agentSettings(plan, agent_template, robot));
+    std::vector<std::string> argv;
+    for (std::string word : options_.agent_prefix) {
+      for (std::size_t at; (at = word.find("{id}")) != std::string::npos;) word.replace(at, 4, id);
+      argv.push_back(word);
+    }
+    for (const std::string& word :
+         {agent_binary.string(), std::string("--robot-id"), id, std::string("--config"),
+          settings.string()}) {
+      argv.push_back(word);
+    }
+    processes_.start({"agent_" + id, argv, log_dir_ / ("agent_" + id + ".log"), {}});
+    services_order_.push_back("agent_" + id);
+  }
+  services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
+  progress("started localization, bridge and " +
+           std::to_string(services_order_.size() - 3) + " agents (logs in " + log_dir_.string() +
+           ")");
+}
+
+void LabRun::waitUntilReady() {
+  int agents = 0;
+  for (const config::RobotSpec& robot : scenario_.robots) agents += robot.goal_W ? 1 : 0;
+  const Clock::time_point start = Clock::now();
+  Clock::time_point last_progress = start;
+  for (;;) {
+    const std::string missing = node_->missing(agents + 1);
+    if (missing.empty()) break;
+    if (secondsSince(start) > lab_.startup_timeout) {
+      throw RunFailed("the lab was not ready within " + std::to_string(lab_.startup_timeout) +
+                      " s; still waiting for " + missing);
+    }
+    if (secondsSince(last_progress) >= lab_.progress_period) {
+      last_progress = Clock::now();
+      progress("waiting for " + missing);
+    }
+    waitForEvents(lab_.progress_period);
+    node_->clearEvents();
+  }
+  if (!node_->publishGoals()) throw RunFailed("DDS refused a Goal");
+  mission_start_ = Clock::now();
+  char line[128];
+  std::snprintf(line, sizeof line, "ready after %.2f s: goals published, mission starts",
+                secondsSince(start));
+  progress(line);
+}
+
+void LabRun::runMission() {
+  Clock::time_point last_progress = Clock::now();
+  std::map<int, bool> killed;
+  while (processes_.find("simulator")->running()) {
+    const double t = secondsSince(*mission_start_);
+    for (const auto& [robot_id, at] : options_.kill_agents) {
+      if (t < at || killed[robot_id]) continue;
+      killed[robot_id] = true;
+      const std::string name = "agent_" + std::to_string(robot_id);
+      expected_exits_.insert(name);
+      processes_.find(name)->signal(SIGKILL);
+      char line[96];
+      std::snprintf(line, sizeof line, "[%6.1f s] fault: SIGKILL to %s", t, name.c_str());
+      progress(line);
+    }
+    if (t > scenario_.max_time + lab_.startup_timeout) {
+      throw RunFailed("the simulator did not end the run by max_time");
+    }
+    if (secondsSince(last_progress) >= lab_.progress_period) {
+      last_progress = Clock::now();
+      const std::map<int, RobotView> robots = node_->robots();
+      int arrived = 0, with_goal = 0, links_up = 0;
+      std::uint64_t states = 0, commands = 0;
+      double closest = INFINITY;
+      for (const config::RobotSpec& a : scenario_.robots) {
+        const RobotView& view = robots.at(a.id);
+        states += view.states;
+        for (const config::RobotSpec& b : scenario_.robots) {
+          if (b.id <= a.id) continue;
+          const RobotView& other = robots.at(b.id);
+          closest = std::min(closest, std::hypot(view.x - other.x, view.y - other.y) -
+                                          a.radius - b.radius);
+        }
+        if (!a.goal_W) continue;
+        ++with_goal;
+        commands += view.commands;
+        links_up += view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP;
+        arrived += std::hypot(view.x - a.goal_W->x(), view.y - a.goal_W->y()) <=
+                   a.goal_radius + 0.02;
+      }
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "[%6.1f s] arrived %d/%d  closest gap %.2f m  links up %d/%d  states %llu  "
+                    "commands %llu",
+                    t, arrived, with_goal, closest, links_up, with_goal,
+                    static_cast<unsigned long long>(states),
+                    static_cast<unsigned long long>(commands));
+      progress(line);
+    }
+    double next = lab_.progress_period - secondsSince(last_progress);
+    for (const auto& [robot_id, at] : options_.kill_agents) {
+      if (!killed[robot_id]) next = std::min(next, at - t);
+    }
+    waitForEvents(std::max(0.001, next));
+    node_->clearEvents();
+  }
+}
+
+void LabRun::waitForEvents(double seconds, int extra_fd) {
+  std::vector<pollfd> fds = {{signals_->fd(), POLLIN, 0}};
+  if (node_) fds.push_back({node_->eventFd(), POLLIN, 0});
+  if (extra_fd >= 0) fds.push_back({extra_fd, POLLIN, 0});
+  const int timeout_ms = static_cast<int>(std::ceil(std::clamp(seconds, 0.0, 3600.0) * 1000.0));
+  ::poll(fds.data(), fds.size(), timeout_ms);
+  if (signals_->interrupted()) throw Interrupted();
+  checkChildren();
+}
+
+void LabRun::checkChildren() {
+  for (ChildProcess* child : processes_.reap()) {
+    if (child->name() == "simulator" && mission_start_) continue;  // the run's end
+    if (expected_exits_.count(child->name()) != 0) continue;
+    throw RunFailed(child->name() + " exited unexpectedly (" + child->describe() + "); see " +
+                    (log_dir_ / (child->name() + ".log")).string());
+  }
+}
+
+void LabRun::shutdown() {
+  const std::vector<std::string> killed = processes_.stopAll(services_order_, lab_.shutdown_timeout);
+  for (const std::string& name : killed) {
+    std::fprintf(stderr, "hrvo-lab: %s did not stop within %.1f s: killed\n", name.c_str(),
+                 lab_.shutdown_timeout);
+  }
+  node_.reset();
+  // Files of a process that was killed stay behind; a process that stopped cleanly removed its
+  // own. Every process of the run has exited now, so whatever of theirs is left is unlocked.
+  shm_files_removed_ = removeZombieShmFiles();
+  shm_files_left_ = static_cast<int>(zombieShmFiles().size());
+}
+
+int LabRun::report() {
+  // Every service must have stopped cleanly on SIGTERM, except the agents killed on purpose.
+  for (const ChildProcess& child : processes_.children()) {
+    if (child.name() == "simulator" || expected_exits_.count(child.name()) != 0) continue;
+    if (!child.succeeded() && failure_.empty()) {
+      failure_ = child.name() + " did not stop cleanly (" + child.describe() + ")";
+    }
+  }
+  const ChildProcess* simulator = processes_.find("simulator");
+  const fs::path simulator_metrics = run_dir_ / "simulator_metrics.json";
+  if (!fs::exists(simulator_metrics) || !fs::exists(out_ / "trace.csv")) {
+    std::fprintf(stderr, "hrvo-lab: %s\n",
+                 (failure_.empty() ? "the simulator wrote no metrics" : failure_).c_str());
+    return interrupted_ ? kExitInterrupted : kExitRunFailed;
+  }
+  std::vector<std::pair<std::string, std::string>> fields;
+  const std::string truth = fs::exists(run_dir_ / "frame_truth.csv")
+                                ? readFile(run_dir_ / "frame_truth.csv")
+                                : "sequence,capture_stamp_ns,t,id,x,y,theta\n";
+  const std::string truth_origin = (run_dir_ / "frame_truth.csv").string();
+  const Distribution localization = localizationError(truth, truth_origin, node_states_);
+  const std::string commands = fs::exists(run_dir_ / "commands.csv")
+                                   ? readFile(run_dir_ / "commands.csv")
+                                   : "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n";
+  const Distribution latency = commandLatency(commands, (run_dir_ / "commands.csv").string(),
+                                              firstCaptureNs(truth, truth_origin));
+  fields.emplace_back("localization_error_p50_m", jsonNumber(localization.p50));
+  fields.emplace_back("localization_error_p95_m", jsonNumber(localization.p95));
+  fields.emplace_back("localization_error_max_m", jsonNumber(localization.max));
+  fields.emplace_back("localization_samples", std::to_string(localization.samples));
+  fields.emplace_back("e2e_latency_p50_ms", jsonNumber(1e3 * latency.p50));
+  fields.emplace_back("e2e_latency_p99_ms", jsonNumber(1e3 * latency.p99));
+  fields.emplace_back("e2e_latency_max_ms", jsonNumber(1e3 * latency.max));
+  fields.emplace_back("latency_samples", std::to_string(latency.samples));
+  fields.emplace_back("shm_zombie_files_removed", std::to_string(shm_files_removed_));
+  fields.emplace_back("shm_zombie_files_left", std::to_string(shm_files_left_));
+  std::string processes = "{";
+  for (const ChildProcess& child : processes_.children()) {
+    processes += (processes.size() > 1 ? ", \"" : "\"") + child.name() + "\": \"" +
+                 child.describe() + "\"";
+  }
+  fields.emplace_back("processes", processes + "}");
+  const std::string metrics = appendJsonFields(readFile(simulator_metrics), fields);
+  writeFile(out_ / "metrics.json", metrics);
+
+  const std::vector<TraceRow> rows = [&] {
+    std::ifstream trace(out_ / "trace.csv");
+    return parseTraceCsv(trace, (out_ / "trace.csv").string());
+  }();
+  FigureOptions figure;
+  figure.disc_period = lab_.figure_disc_period;
+  writeTraceFigure(out_ / "trace.png", scenario_, rows, figure);
+
+  const YAML::Node m = YAML::Load(metrics);
+  const bool arrived = m["all_reached"].as<bool>();
+  const int collisions = m["collisions"].as<int>();
+  std::printf(
+      "hrvo-lab: %s: %s, %d collisions, min clearance %.3f m, makespan %.1f s, time ratio %.2f, "
+      "path ratio %.3f, oscillations/robot %.2f\n"
+      "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end latency "
+      "capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n"
+      "hrvo-lab: wrote %s, %s, %s\n",
+      scenario_.name.c_str(), arrived ? "all arrived" : "NOT all arrived", collisions,
+      m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
+      m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
+      m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50, 1e3 * localization.p95,
+      localization.samples, 1e3 * latency.p50, 1e3 * latency.p99, latency.samples,
+      (out_ / "trace.csv").c_str(), (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());
+  if (shm_files_left_ > 0) {
+    std::fprintf(stderr, "hrvo-lab: %d unused Fast DDS files could not be removed from /dev/shm\n",
+                 shm_files_left_);
+  }
+  std::fflush(stdout);
+  if (interrupted_) return kExitInterrupted;
+  if (!failure_.empty()) {
+    std::fprintf(stderr, "hrvo-lab: %s\n", failure_.c_str());
+    return kExitRunFailed;
+  }
+  const bool success = arrived && collisions == 0 && simulator != nullptr &&
+                       simulator->succeeded() && shm_files_left_ == 0;
+  return success ? kExitSuccess : kExitRunFailed;
+}
+
+int LabRun::run() {
+  try {
+    prepare();
+  } catch (const config::ConfigError& error) {
+    std::fprintf(stderr, "hrvo-lab: %s\n", error.what());
+    return kExitBadInput;
+  }
+  try {
+    startSimulator();
+    startServices();
+    waitUntilReady();
+    runMission();
+  } catch (const Interrupted&) {
+    interrupted_ = true;
+    std::fprintf(stderr, "hrvo-lab: interrupted: stopping every process\n");
+  } catch (const config::ConfigError& error) {
+    failure_ = error.what();
+  } catch (const std::exception& error) {
+    failure_ = error.what();
+  }
+  if (!failure_.empty()) std::fprintf(stderr, "hrvo-lab: %s: stopping every process\n", failure_.c_str());
+  if (node_) node_states_ = node_->states();
+  shutdown();
+  try {
+    return report();
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "hrvo-lab: %s\n", error.what());
+    return kExitRunFailed;
+  }
+}
+
+}  // namespace
+
+int runLab(const LabOptions& options) { return LabRun(options).run(); }
+
+}  // namespace hrvo::lab

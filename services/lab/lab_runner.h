@@ -1,0 +1,37 @@
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace hrvo::lab {
+
+/// `hrvo-lab run` arguments.
+struct LabOptions {
+  std::filesystem::path scenario;
+  std::filesystem::path out_dir;
+  std::filesystem::path config;   ///< the lab file (config/lab/lab.yaml)
+  std::filesystem::path bin_dir;  ///< the services' binaries; empty: found next to hrvo-lab
+  std::vector<std::string> simulator_faults;  ///< hrvo-simulator --fault specs
+  /// (robot id, mission time [s]): SIGKILL that robot's agent then (a fault test).
+  std::vector<std::pair<int, double>> kill_agents;
+  /// Run every agent through this command, "{id}" replaced by the robot id (e.g. a network
+  /// namespace wrapper: `deploy/netns/hrvo-netns exec --lab L --host {id} --`).
+  std::vector<std::string> agent_prefix;
+  std::optional<int> domain_id;   ///< overrides the lab file's (and HRVO_DDS_DOMAIN)
+  bool quiet = false;             ///< no progress lines
+};
+
+inline constexpr int kExitSuccess = 0;
+inline constexpr int kExitRunFailed = 1;  ///< a robot did not arrive, a collision, a service died
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kExitInterrupted = 130;
+
+/// Runs the scenario through every service and writes out_dir/{trace.csv, metrics.json,
+/// trace.png}, logs/ and config/. The caller must have blocked SIGCHLD, SIGINT and SIGTERM in
+/// every thread. Returns the exit status (messages on stderr, progress on stdout).
+int runLab(const LabOptions& options);
+
+}  // namespace hrvo::lab

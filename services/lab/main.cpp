@@ -1,0 +1,96 @@
+// hrvo-lab: runs a scenario through the whole simulated lab (services/lab/README.md).
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+#include <string_view>
+
+#include "lab_runner.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: hrvo-lab run SCENARIO.yaml --out DIR [--config LAB.yaml] [--bin-dir DIR]\n"
+    "                [--fault SPEC]... [--kill-agent ROBOT:T]... [--agent-prefix 'CMD ...']\n"
+    "                [--domain N] [--quiet]\n"
+    "  Starts the simulator, localization, the bridge and one agent per robot, publishes the\n"
+    "  goals once all are up, and writes DIR/trace.csv, DIR/metrics.json and DIR/trace.png.\n"
+    "  --fault SPEC        passed to hrvo-simulator (link_drop:ROBOT:START:DURATION,\n"
+    "                      camera_stall:START:DURATION, ...; times in mission seconds)\n"
+    "  --kill-agent ROBOT:T  SIGKILL robot ROBOT's agent T s into the mission\n"
+    "  --agent-prefix CMD  run each agent as CMD... hrvo-agent ...; {id} = the robot id\n"
+    "Exit status: 0 all robots arrived without collision and every process stopped cleanly,\n"
+    "1 the run failed, 2 bad input, 130 interrupted.\n";
+
+[[noreturn]] void fail(const std::string& message) {
+  std::fprintf(stderr, "hrvo-lab: %s\n%s", message.c_str(), kUsage);
+  std::exit(hrvo::lab::kExitBadInput);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  hrvo::lab::LabOptions options;
+  options.config = HRVO_LAB_DEFAULT_CONFIG;
+  if (argc < 2 || std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h") {
+    std::fputs(kUsage, argc < 2 ? stderr : stdout);
+    return argc < 2 ? hrvo::lab::kExitBadInput : 0;
+  }
+  if (std::string_view(argv[1]) != "run") fail("unknown command '" + std::string(argv[1]) + "'");
+  for (int i = 2; i < argc; ++i) {
+    const std::string_view flag = argv[i];
+    if (flag == "--quiet") {
+      options.quiet = true;
+      continue;
+    }
+    if (!flag.starts_with("--")) {
+      if (!options.scenario.empty()) fail("one scenario only (got '" + std::string(flag) + "')");
+      options.scenario = flag;
+      continue;
+    }
+    if (i + 1 >= argc) fail(std::string(flag) + ": missing value");
+    const std::string value = argv[++i];
+    if (flag == "--out") {
+      options.out_dir = value;
+    } else if (flag == "--config") {
+      options.config = value;
+    } else if (flag == "--bin-dir") {
+      options.bin_dir = value;
+    } else if (flag == "--fault") {
+      options.simulator_faults.push_back(value);
+    } else if (flag == "--kill-agent") {
+      int robot = 0;
+      double at = 0.0;
+      char extra = 0;
+      if (std::sscanf(value.c_str(), "%d:%lf%c", &robot, &at, &extra) != 2 || at < 0.0) {
+        fail("--kill-agent: expected ROBOT:SECONDS (got '" + value + "')");
+      }
+      options.kill_agents.emplace_back(robot, at);
+    } else if (flag == "--agent-prefix") {
+      std::istringstream words(value);
+      for (std::string word; words >> word;) options.agent_prefix.push_back(word);
+    } else if (flag == "--domain") {
+      char* end = nullptr;
+      const long domain = std::strtol(value.c_str(), &end, 10);
+      if (end == value.c_str() || *end != '\0' || domain < 0 || domain > 232) {
+        fail("--domain: expected an integer in [0, 232] (got '" + value + "')");
+      }
+      options.domain_id = static_cast<int>(domain);
+    } else {
+      fail("unknown option '" + std::string(flag) + "'");
+    }
+  }
+  if (options.scenario.empty()) fail("missing SCENARIO.yaml");
+  if (options.out_dir.empty()) fail("missing --out DIR");
+
+  // Signals go to the launcher's signalfd: block them before any thread (DDS) starts.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGCHLD);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return hrvo::lab::runLab(options);
+}

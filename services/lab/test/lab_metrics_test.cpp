@@ -1,0 +1,91 @@
+#include "lab_metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hrvo::lab {
+namespace {
+
+TEST(Distribution, QuantilesInterpolateBetweenOrderStatistics) {
+  // 0..100: the q-quantile is 100 q exactly.
+  std::vector<double> values;
+  for (int i = 100; i >= 0; --i) values.push_back(i);
+  const Distribution d = distributionOf(values);
+  EXPECT_EQ(d.samples, 101u);
+  EXPECT_DOUBLE_EQ(d.p50, 50.0);
+  EXPECT_DOUBLE_EQ(d.p95, 95.0);
+  EXPECT_DOUBLE_EQ(d.p99, 99.0);
+  EXPECT_DOUBLE_EQ(d.max, 100.0);
+  EXPECT_EQ(distributionOf({}).samples, 0u);
+  // Two values: the median is their mean.
+  EXPECT_DOUBLE_EQ(distributionOf({1.0, 3.0}).p50, 2.0);
+}
+
+TEST(LocalizationError, MatchesStatesToTheirFrameByStampAndId) {
+  const std::string truth =
+      "sequence,capture_stamp_ns,t,id,x,y,theta\n"
+      "5,1000,0.0,1,1.0,2.0,0.0\n"
+      "5,1000,0.0,2,-1.0,0.0,0.0\n"
+      "6,2000,0.1,1,1.1,2.0,0.0\n";
+  const std::vector<StateSample> states = {
+      {1, 1000, 1.003, 2.004},  // 5 mm off
+      {2, 1000, -1.0, 0.0},     // exact
+      {1, 2000, 1.1, 2.01},     // 10 mm off
+      {1, 500, 9.0, 9.0},       // a frame before the mission: not in the truth, ignored
+      {3, 1000, 0.0, 0.0},      // no such robot in that frame: ignored
+  };
+  const Distribution d = localizationError(truth, "truth.csv", states);
+  EXPECT_EQ(d.samples, 3u);
+  EXPECT_NEAR(d.p50, 0.005, 1e-12);
+  EXPECT_NEAR(d.max, 0.010, 1e-12);
+  EXPECT_EQ(firstCaptureNs(truth, "truth.csv"), 1000);
+}
+
+TEST(LocalizationError, MalformedTruthNamesFileLineAndValue) {
+  try {
+    localizationError("sequence,capture_stamp_ns,t,id,x,y,theta\n1,2,3,4,abc,6,7\n", "run/f.csv",
+                      {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(), "run/f.csv: line 2: expected a finite number (got 'abc')");
+  }
+  try {
+    localizationError("t,id\n", "run/f.csv", {});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& error) {
+    EXPECT_STREQ(error.what(),
+                 "run/f.csv: line 1: expected the header 'sequence,capture_stamp_ns,t,id,x,y,"
+                 "theta' (got 't,id')");
+  }
+  EXPECT_THROW(localizationError("sequence,capture_stamp_ns,t,id,x,y,theta\n1,2,3\n", "f", {}),
+               std::runtime_error);
+}
+
+TEST(CommandLatency, CountsCommandsFromStatesOfTheMissionOnly) {
+  const std::string log =
+      "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n"
+      "1,1,1000000000,0,1012000000\n"   // 12 ms
+      "1,2,1000000000,0,1070000000\n"   // the same state again 58 ms later: a repeat, ignored
+      "1,3,0,0,1050000000\n"            // a stop without a state: ignored
+      "2,1,900000000,0,905000000\n"     // before the mission's first frame: ignored
+      "2,2,1100000000,0,1104000000\n";  // 4 ms
+  const Distribution d = commandLatency(log, "commands.csv", 1000000000);
+  EXPECT_EQ(d.samples, 2u);
+  EXPECT_NEAR(d.p50, 0.008, 1e-12);
+  EXPECT_NEAR(d.max, 0.012, 1e-12);
+  EXPECT_THROW(commandLatency("robot_id\n", "c.csv", 0), std::runtime_error);
+}
+
+TEST(AppendJsonFields, AddsFieldsBeforeTheClosingBrace) {
+  EXPECT_EQ(appendJsonFields("{\n  \"a\": 1\n}\n", {{"b", "2"}, {"c", "\"x\""}}),
+            "{\n  \"a\": 1,\n  \"b\": 2,\n  \"c\": \"x\"\n}\n");
+  EXPECT_EQ(appendJsonFields("{}", {{"b", "2"}}), "{\n  \"b\": 2\n}\n");
+  EXPECT_THROW(appendJsonFields("[1]", {{"b", "2"}}), std::runtime_error);
+  EXPECT_EQ(jsonNumber(0.25), "0.25");
+  EXPECT_EQ(jsonNumber(std::nan("")), "null");
+}
+
+}  // namespace
+}  // namespace hrvo::lab

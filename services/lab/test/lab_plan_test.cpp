@@ -1,0 +1,114 @@
+#include "lab_plan.h"
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "hrvo/config/yaml_map.h"
+#include "lab_config.h"
+
+namespace hrvo::lab {
+namespace {
+
+const char* kScenario = R"(
+name: two
+time_step: 0.2
+max_time: 30
+kinematics: differential_drive
+robots:
+  - {id: 1, start: [0, 0, 0], goal: [2, 0], max_speed: 0.7, wheel_base: 0.3, goal_radius: 0.04}
+  - {id: 7, start: [0, 1, 0], goal: [2, 1], neighbor_dist: 3.0, max_neighbors: 4}
+  - {id: 9, start: [1, -2, 1.57], velocity: [0, 0.3], cooperative: false}
+)";
+
+class LabPlanTest : public ::testing::Test {
+ protected:
+  LabPlanTest()
+      : scenario_(config::parseScenario(kScenario, "two.yaml")),
+        plan_{scenario_, "/lab/scenarios/two.yaml", "/lab/out/run",
+              dds::ParticipantConfig{"/lab/qos.xml", "hrvo_default", 7}} {}
+  config::Scenario scenario_;
+  RunPlan plan_;
+};
+
+TEST_F(LabPlanTest, SimulatorRunsTheScenarioAtItsRateInTheRunDirectory) {
+  const YAML::Node settings = YAML::Load(simulatorSettings(
+      plan_, YAML::Load("scenario: other.yaml\ncamera: {id: 3, frame_rate: 15}\nrun_dir: /tmp/x\n")));
+  EXPECT_EQ(settings["scenario"].as<std::string>(), "/lab/scenarios/two.yaml");
+  EXPECT_EQ(settings["run_dir"].as<std::string>(), "/lab/out/run");
+  EXPECT_DOUBLE_EQ(settings["camera"]["frame_rate"].as<double>(), 5.0);  // 1 / time_step
+  EXPECT_EQ(settings["camera"]["id"].as<int>(), 3);                      // template kept
+  EXPECT_EQ(settings["dds"]["domain_id"].as<int>(), 7);
+  EXPECT_EQ(settings["dds"]["profiles_file"].as<std::string>(), "/lab/qos.xml");
+}
+
+TEST_F(LabPlanTest, HolonomicScenariosAreRefused) {
+  scenario_.kinematics = config::Kinematics::kHolonomic;
+  try {
+    simulatorSettings(plan_, YAML::Load("{}"));
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    EXPECT_STREQ(error.what(),
+                 "/lab/scenarios/two.yaml: kinematics: the lab drives Create robots and needs "
+                 "differential_drive (got 'holonomic')");
+  }
+}
+
+TEST_F(LabPlanTest, BridgeHasOneLinkPerRobotWithAGoalAndTheScenarioPeriod) {
+  const YAML::Node settings = YAML::Load(bridgeSettings(
+      plan_, YAML::Load("instance: bridge\ncommand_period: 0.0667\nstale_after: 0.2\n"
+                        "robots: [{id: 99, device: /dev/rfcomm0, model: create2}]\n"),
+      "create1"));
+  EXPECT_DOUBLE_EQ(settings["command_period"].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(settings["stale_after"].as<double>(), 0.6);
+  ASSERT_EQ(settings["robots"].size(), 2u);  // the obstacle has no link; id 99 replaced
+  EXPECT_EQ(settings["robots"][0]["id"].as<int>(), 1);
+  EXPECT_EQ(settings["robots"][0]["device"].as<std::string>(), "/lab/out/run/robot_1.tty");
+  EXPECT_EQ(settings["robots"][0]["model"].as<std::string>(), "create1");
+  EXPECT_DOUBLE_EQ(settings["robots"][0]["max_wheel_speed"].as<double>(), 0.5);  // 0.7 clamped
+  EXPECT_DOUBLE_EQ(settings["robots"][0]["wheel_base"].as<double>(), 0.3);
+  EXPECT_EQ(settings["robots"][1]["id"].as<int>(), 7);
+  EXPECT_EQ(settings["instance"].as<std::string>(), "bridge");
+}
+
+TEST_F(LabPlanTest, AgentTakesItsRobotFromTheScenario) {
+  const YAML::Node agent_template = YAML::Load(
+      "robot: {wheel_base: 0.26}\navoidance: {mode: rvo, neighbor_dist: 5.0}\n"
+      "timing: {command_period: 0.0667, stale_after: 0.5}\nownership_strength: 10\n");
+  const YAML::Node one = YAML::Load(agentSettings(plan_, agent_template, scenario_.robots[0]));
+  EXPECT_DOUBLE_EQ(one["robot"]["wheel_base"].as<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(one["robot"]["max_wheel_speed"].as<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(one["robot"]["goal_radius"].as<double>(), 0.04);
+  EXPECT_EQ(one["avoidance"]["mode"].as<std::string>(), "rvo");
+  EXPECT_DOUBLE_EQ(one["timing"]["command_period"].as<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(one["timing"]["stale_after"].as<double>(), 0.6);  // 3 periods > 0.5
+  const YAML::Node seven = YAML::Load(agentSettings(plan_, agent_template, scenario_.robots[1]));
+  EXPECT_DOUBLE_EQ(seven["avoidance"]["neighbor_dist"].as<double>(), 3.0);
+  EXPECT_EQ(seven["avoidance"]["max_neighbors"].as<int>(), 4);
+  EXPECT_EQ(seven["ownership_strength"].as<int>(), 10);
+}
+
+TEST_F(LabPlanTest, LocalizationSeesWhatTheSimulatorCameraSees) {
+  const YAML::Node view = YAML::Load(
+      "camera: {width: 640, height: 480, position: [1, 2, 3.5]}\n"
+      "tags: [{tag_id: 1, robot_id: 1}, {tag_id: 7, robot_id: 7}, {tag_id: 9, robot_id: 9}]\n");
+  const YAML::Node settings = YAML::Load(localizationSettings(
+      plan_, YAML::Load("source: {kind: camera, device: 0}\ncamera: {width: 1}\ntags: []\n"
+                        "filter: {lost_after: 0.5}\n"),
+      view, 3));
+  EXPECT_EQ(settings["source"]["kind"].as<std::string>(), "dds");
+  EXPECT_EQ(settings["source"]["camera_id"].as<int>(), 3);
+  EXPECT_FALSE(settings["source"]["device"]);
+  EXPECT_EQ(settings["camera"]["width"].as<int>(), 640);
+  EXPECT_EQ(settings["tags"].size(), 3u);
+  EXPECT_DOUBLE_EQ(settings["filter"]["lost_after"].as<double>(), 0.5);
+}
+
+TEST(LabConfig, ShippedFileLoadsAndErrorsNameTheKey) {
+  const LabConfig lab = loadLabConfig(HRVO_LAB_CONFIG);
+  EXPECT_TRUE(std::filesystem::is_regular_file(lab.agent_template));
+  EXPECT_TRUE(std::filesystem::is_regular_file(lab.dds.profiles_file));
+  EXPECT_DOUBLE_EQ(lab.figure_disc_period, 1.25);
+}
+
+}  // namespace
+}  // namespace hrvo::lab
