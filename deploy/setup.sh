@@ -15,7 +15,7 @@ packages=(
   # Vision: camera frames, rendering, AprilTag detection
   libopencv-dev libapriltag-dev
   # Serial links, lab deployment and its tests
-  iproute2 systemd openssl
+  iproute2 procps systemd openssl
 )
 
 if [ "$(id -u)" -ne 0 ]; then

@@ -6,6 +6,7 @@ if(HRVO_WITH_DDS)
   add_subdirectory(integration/bridge)
   add_subdirectory(integration/simulator)
   add_subdirectory(integration/localization)
+  add_subdirectory(integration/lab)
   add_subdirectory(deploy)
 endif()
 

@@ -95,6 +95,7 @@ void RobotLink::onOpened(Time now) {
   ++counters_.opens;
   phase_ = Phase::kHandshake;
   opened_at_ = now;
+  handshake_raw_mode_.reset();
   last_frame_time_.reset();
   mode_.reset();
   driving_ = false;
@@ -173,9 +174,18 @@ void RobotLink::onFrame(Time now, const oi::SensorData& data) {
   const std::uint8_t raw_mode = data.oi_mode_raw.value_or(0);
 
   if (phase_ == Phase::kHandshake && now - opened_at_ >= kStartSettle) {
-    if (const auto encoding = oi::inferOiModeEncoding(raw_mode)) {
-      encoding_ = encoding;
-      sendSafe(now);
+    if (encoding_) {
+      if (oi::decodeOiMode(raw_mode, *encoding_) == oi::OiMode::kPassive) sendSafe(now);
+    } else {
+      if (handshake_raw_mode_ != raw_mode) {
+        handshake_raw_mode_ = raw_mode;
+        handshake_raw_since_ = now;
+      }
+      const auto encoding = oi::inferOiModeEncoding(raw_mode);
+      if (encoding && now - handshake_raw_since_ >= kEncodingSettle) {
+        encoding_ = encoding;
+        sendSafe(now);
+      }
     }
   }
   mode_ = encoding_ ? oi::decodeOiMode(raw_mode, *encoding_) : std::nullopt;

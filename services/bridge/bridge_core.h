@@ -61,6 +61,11 @@ std::span<const std::uint8_t> streamPacketIds();
 /// Stream frames come every 15 ms; after Start the bridge ignores frames younger than this for
 /// inferring the OI-mode encoding (frames sent before the robot saw Start).
 inline constexpr Duration kStartSettle = std::chrono::milliseconds(15);
+/// The first handshake learns the OI-mode encoding from the mode byte after Start, once it has
+/// stayed the same this long: a robot still streaming from an earlier session (a bridge restart)
+/// sends its old mode until Start reaches it, one radio round trip (~100 ms) later. Later
+/// handshakes know the encoding and send Safe at the first Passive frame.
+inline constexpr Duration kEncodingSettle = std::chrono::milliseconds(250);
 /// After Safe was sent, Passive that lasts longer than this means the robot refused Safe.
 inline constexpr Duration kSafeSettle = std::chrono::milliseconds(150);
 
@@ -184,7 +189,9 @@ class RobotLink {
   Time safe_sent_at_{};
   std::optional<Time> last_frame_time_;  // this connection
   std::optional<Time> last_frame_ever_;  // for telemetry
-  std::optional<oi::OiModeEncoding> encoding_;
+  std::optional<oi::OiModeEncoding> encoding_;  // kept across reconnects: same firmware
+  std::optional<std::uint8_t> handshake_raw_mode_;  // the mode byte, and since when, while
+  Time handshake_raw_since_{};                      // learning the encoding
   std::optional<oi::OiMode> mode_;
   std::optional<std::uint16_t> charge_mah_;
   std::optional<std::uint16_t> capacity_mah_;

@@ -177,6 +177,7 @@ void SimulatorCore::step() {
     recorder_.observe(world_);
     if (world_.time() + kTimeEpsilon >= next_trace_time_) {
       world::writeTraceRows(world_, trace_);
+      last_trace_time_ = world_.time();
       next_trace_time_ += trace_period_;
     }
   }
@@ -255,6 +256,13 @@ std::vector<std::uint8_t> SimulatorCore::toHost(std::size_t link) {
 }
 
 void SimulatorCore::dropLink(std::size_t link) { links_.at(link).drop(); }
+
+std::string SimulatorCore::trace() const {
+  if (world_.time() <= last_trace_time_ + kTimeEpsilon) return trace_.str();
+  std::ostringstream last;
+  world::writeTraceRows(world_, last);
+  return trace_.str() + last.str();
+}
 
 world::Metrics SimulatorCore::metrics() const {
   world::Metrics metrics = recorder_.finish(world_);

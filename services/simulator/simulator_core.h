@@ -92,8 +92,9 @@ class SimulatorCore {
   [[nodiscard]] const vision::CameraModel& camera() const { return renderer_.camera(); }
   /// Metrics so far ("simulator" mode).
   [[nodiscard]] world::Metrics metrics() const;
-  /// The ground-truth trace CSV so far (header and rows as the batch simulator writes them).
-  [[nodiscard]] std::string trace() const { return trace_.str(); }
+  /// The ground-truth trace CSV so far (header and rows as the batch simulator writes them),
+  /// ending with the current state (rows come every trace period, and the run may end between).
+  [[nodiscard]] std::string trace() const;
 
  private:
   void applyFaults();
@@ -117,6 +118,7 @@ class SimulatorCore {
   bool mission_started_;
   double trace_period_;
   double next_trace_time_ = 0.0;
+  double last_trace_time_ = 0.0;
   std::ostringstream trace_;
 };
 

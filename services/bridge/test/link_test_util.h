@@ -66,6 +66,10 @@ inline Time bringUp(RobotLink& link, Time t,
   drainBytes(link);
   t += 20ms;
   link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
+  if (!link.oiModeEncoding()) {
+    t += kEncodingSettle;  // the first handshake learns the encoding from a settled mode byte
+    link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
+  }
   drainBytes(link);  // Safe
   t += 15ms;
   link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));

@@ -33,6 +33,56 @@ TEST(RobotLink, OpenSendsFlushAndStopBeforeStartThenStream) {
   EXPECT_EQ(link.phase(), Phase::kHandshake);
 }
 
+// A bridge restarted while the robot still streams Safe (spec byte 2, which would read as
+// Passive in the +1 encoding): the old frames must not decide the encoding.
+TEST(RobotLink, FramesOfAnEarlierSessionDoNotDecideTheEncoding) {
+  RobotLink link(testRobot(), LinkTiming{});
+  oi::CommandParser robot;
+  link.tick(kT0);
+  link.takeActions();
+  link.onOpened(kT0);
+  drain(link, robot);
+  Time t = kT0 + 15ms;
+  for (; t < kT0 + 100ms; t += 15ms) {  // old Safe frames until Start arrives
+    link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kSafe, oi::OiModeEncoding::kSpec)));
+  }
+  const Time passive_from = t;
+  for (; link.pendingOutput().empty() && t < kT0 + 1s; t += 15ms) {
+    link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kPassive, oi::OiModeEncoding::kSpec)));
+  }
+  EXPECT_EQ(link.oiModeEncoding(), oi::OiModeEncoding::kSpec);
+  EXPECT_GE(t - passive_from, kEncodingSettle);
+  EXPECT_EQ(drainBytes(link), std::vector<std::uint8_t>{131});  // Safe
+}
+
+// After a link drop the robot is still in Safe and streaming; the reconnect's Start takes it to
+// Passive a round trip later. The known encoding reads the old frames right, and Safe goes out
+// at the first Passive frame.
+TEST(RobotLink, ReconnectWaitsForPassiveWithTheKnownEncoding) {
+  for (const auto encoding : {oi::OiModeEncoding::kSpec, oi::OiModeEncoding::kPlusOne}) {
+    RobotLink link(testRobot(), LinkTiming{});
+    Time t = bringUp(link, kT0, encoding);
+    ASSERT_EQ(link.phase(), Phase::kActive);
+    link.onLinkError(t, "hang-up");
+    t += 1s;
+    link.tick(t);
+    ASSERT_EQ(link.takeActions(), (std::vector<LinkAction>{LinkAction::kClose, LinkAction::kOpen}));
+    link.onOpened(t);
+    drainBytes(link);
+    for (int i = 0; i < 6; ++i) {  // 90 ms of old Safe frames
+      t += 15ms;
+      link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));
+      EXPECT_TRUE(link.pendingOutput().empty());
+    }
+    t += 15ms;
+    link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
+    EXPECT_EQ(drainBytes(link), std::vector<std::uint8_t>{131});
+    t += 15ms;
+    link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));
+    EXPECT_EQ(link.phase(), Phase::kActive);
+  }
+}
+
 TEST(RobotLink, PassiveFrameAfterStartGivesEncodingThenSafe) {
   for (const auto encoding : {oi::OiModeEncoding::kSpec, oi::OiModeEncoding::kPlusOne}) {
     RobotLink link(testRobot(), LinkTiming{});
@@ -45,10 +95,15 @@ TEST(RobotLink, PassiveFrameAfterStartGivesEncodingThenSafe) {
     link.onBytes(kT0 + 5ms, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
     EXPECT_TRUE(link.pendingOutput().empty());
     link.onBytes(kT0 + 20ms, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
+    // The mode byte must settle before it tells the encoding.
+    EXPECT_FALSE(link.oiModeEncoding());
+    EXPECT_TRUE(link.pendingOutput().empty());
+    const Time settled = kT0 + 20ms + kEncodingSettle;
+    link.onBytes(settled, frame(oi::encodeOiMode(oi::OiMode::kPassive, encoding)));
     EXPECT_EQ(link.oiModeEncoding(), encoding);
     EXPECT_EQ(drainBytes(link), std::vector<std::uint8_t>{131});  // Safe
     EXPECT_EQ(link.phase(), Phase::kAwaitingSafe);
-    link.onBytes(kT0 + 35ms, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));
+    link.onBytes(settled + 15ms, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));
     EXPECT_EQ(link.phase(), Phase::kActive);
     const auto telemetry = link.takeTelemetry();
     ASSERT_FALSE(telemetry.empty());
@@ -186,10 +241,12 @@ TEST(RobotLink, RefusedSafeEndsInPassiveHold) {
   link.onOpened(kT0);
   drainBytes(link);
   link.onBytes(kT0 + 20ms, frame(1));
-  drainBytes(link);
-  link.onBytes(kT0 + 100ms, frame(1));
+  const Time safe_sent = kT0 + 20ms + kEncodingSettle;
+  link.onBytes(safe_sent, frame(1));
+  EXPECT_EQ(drainBytes(link), std::vector<std::uint8_t>{131});
+  link.onBytes(safe_sent + 80ms, frame(1));
   EXPECT_EQ(link.phase(), Phase::kAwaitingSafe);  // the robot may take a frame to switch
-  link.onBytes(kT0 + 200ms, frame(1));
+  link.onBytes(safe_sent + 180ms, frame(1));
   EXPECT_EQ(link.phase(), Phase::kPassiveHold);
 }
 
@@ -274,7 +331,7 @@ TEST(RobotLink, CorruptAndTruncatedFramesAreCountedAndResynchronised) {
   ASSERT_EQ(telemetry.size(), 2U);  // the two intact frames
   EXPECT_EQ(telemetry.back().bumps_wheel_drops, 3);
   EXPECT_EQ(telemetry.back().packets_corrupt, 2U);
-  EXPECT_EQ(telemetry.back().packets_total, 4U + 2U);  // bringUp: 2, here: 2 good and 2 bad
+  EXPECT_EQ(telemetry.back().packets_total, 4U + 3U);  // bringUp: 3, here: 2 good and 2 bad
   EXPECT_EQ(link.phase(), Phase::kActive);
 }
 

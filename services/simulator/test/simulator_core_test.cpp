@@ -100,8 +100,37 @@ TEST(SimulatorCore, FinishesAtMaxTimeWithMetricsAndTrace) {
   EXPECT_EQ(metrics.robots, 4);
   const std::string trace = core.trace();
   EXPECT_EQ(trace.rfind("t,id,x,y,theta,vx,vy\n", 0), 0U);
-  // Rows at t = 0 and every time step (0.0666667 s) up to 2 s: 1 + 29 times, 5 rows each.
-  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 1 + 30 * 5);
+  // Rows at t = 0, every time step (0.0666667 s) before 2 s (29) and the final state at 2 s:
+  // 31 times, 5 rows each, plus the header.
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 1 + 31 * 5);
+  EXPECT_NE(trace.rfind("\n2.0000,"), std::string::npos);
+}
+
+TEST(SimulatorCore, TheWorldWaitsForTheMissionWhileTheCameraAndLinksRun) {
+  SimulatorCore core(fourCorners(), SimulatorConfig{}, SimulatorCore::Start::kOnRequest);
+  const auto obstacle_x = [&] { return core.world().robots().back().pose.x; };
+  const double x0 = obstacle_x();
+  int frames = 0;
+  cv::Mat frame;
+  while (core.time() < 1.0) {
+    core.step();
+    if (core.frameDue()) {
+      core.renderFrame(frame);
+      ++frames;
+    }
+  }
+  EXPECT_EQ(frames, 16);                  // the camera runs on the clock: t = 0, 1/15, ..., 1
+  EXPECT_FALSE(core.missionStarted());
+  EXPECT_DOUBLE_EQ(core.missionTime(), 0.0);
+  EXPECT_DOUBLE_EQ(obstacle_x(), x0);     // the moving obstacle waits too
+  EXPECT_FALSE(core.finished());
+  core.startMission();
+  while (core.time() < 1.5) core.step();
+  EXPECT_NEAR(core.missionTime(), 0.5, 0.0051);  // within one physics step
+  EXPECT_GT(std::abs(obstacle_x() - x0), 0.01);
+  // The trace starts at mission time 0.
+  const std::string trace = core.trace();
+  EXPECT_EQ(trace.find("\n0.0000,"), std::string("t,id,x,y,theta,vx,vy").size());
 }
 
 TEST(SimulatorCore, RejectsHolonomicScenariosAndUnknownFaultRobots) {

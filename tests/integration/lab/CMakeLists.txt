@@ -1,0 +1,33 @@
+# Integration tests of hrvo-lab: the whole simulated lab (simulator, localization, bridge, one
+# agent per robot, all real processes over DDS and ptys) on the shipped lab scenarios and faults.
+# One DDS domain per test (HRVO_LAB_TEST_DOMAIN_BASE, default 150, + offset).
+
+add_executable(lab_integration_test lab_integration_test.cpp)
+target_link_libraries(lab_integration_test PRIVATE
+  hrvo::lab_core hrvo::lab_figure hrvo::config yaml-cpp GTest::gtest GTest::gtest_main)
+target_compile_definitions(lab_integration_test PRIVATE
+  HRVO_LAB_PATH="$<TARGET_FILE:hrvo-lab>"
+  HRVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios"
+  HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml"
+  HRVO_LAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
+hrvo_target_warnings(lab_integration_test)
+add_dependencies(lab_integration_test hrvo-lab)
+gtest_discover_tests(lab_integration_test
+  TEST_PREFIX "lab_integration."
+  PROPERTIES LABELS lab
+             TIMEOUT 240
+             FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
+  DISCOVERY_TIMEOUT 60)
+
+# The same lab with each agent in its own network namespace (root only; skipped otherwise).
+set(_netns_scenarios four_corners moving_obstacle four_corners_5hz)
+set(_netns_index 0)
+foreach(scenario IN LISTS _netns_scenarios)
+  math(EXPR _domain "${_netns_index} + 160")
+  add_test(NAME lab_netns.${scenario}
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/netns_lab_test.sh $<TARGET_FILE:hrvo-lab>
+                   ${PROJECT_SOURCE_DIR}/config/scenarios/${scenario}.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/out/netns_${scenario} tn${_netns_index} ${_domain})
+  set_tests_properties(lab_netns.${scenario} PROPERTIES LABELS lab TIMEOUT 240 SKIP_RETURN_CODE 77)
+  math(EXPR _netns_index "${_netns_index} + 1")
+endforeach()

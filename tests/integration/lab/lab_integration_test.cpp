@@ -1,0 +1,292 @@
+// hrvo-lab end to end: every lab scenario through the real processes, the fault cases, Ctrl-C
+// and bad input. Checks the launcher's outputs against the simulator's ground truth.
+
+#include <gtest/gtest.h>
+#include <sys/inotify.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <csignal>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "child_process.h"
+#include "fastdds_shm.h"
+#include "hrvo/config/scenario.h"
+#include "hrvo/lab/trace_csv.h"
+
+namespace hrvo::lab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Concatenation without `"literal" + std::string` (GCC 12 warns falsely, -Wrestrict, on that).
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
+
+int domainFor(int offset) {
+  const char* base = std::getenv("HRVO_LAB_TEST_DOMAIN_BASE");
+  return (base != nullptr ? std::atoi(base) : 150) + offset;
+}
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Every process whose command line mentions `needle` (the run's directory).
+std::vector<std::string> processesMentioning(const std::string& needle) {
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string pid = entry.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = readText(entry.path() / "cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find(needle) != std::string::npos) found.push_back(cat(pid, ": ", cmdline));
+  }
+  return found;
+}
+
+class LabRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    sigset_t set;
+    sigemptyset(&set);
+    sigaddset(&set, SIGCHLD);
+    pthread_sigmask(SIG_BLOCK, &set, &old_mask_);
+    out_ = fs::path(HRVO_LAB_TEST_OUT) /
+           ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::remove_all(out_);
+    fs::create_directories(out_);
+  }
+  void TearDown() override { pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr); }
+
+  // Runs hrvo-lab to the end; returns its exit status.
+  int runLab(const fs::path& scenario, int domain, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> argv = {HRVO_LAB_PATH, "run", scenario.string(), "--out",
+                                     out_.string(), "--domain", std::to_string(domain)};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    ProcessGroup group;
+    ChildProcess& lab = group.start({"hrvo-lab", argv, out_ / "hrvo-lab.log", {}});
+    EXPECT_TRUE(group.waitAll(220.0)) << "hrvo-lab did not finish";
+    group.stopAll({}, 5.0);
+    log_ = readText(out_ / "hrvo-lab.log");
+    const int status = *lab.waitStatus();
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  }
+
+  YAML::Node metrics() const { return YAML::LoadFile((out_ / "metrics.json").string()); }
+
+  // Final ground-truth row of every robot.
+  std::map<int, TraceRow> finalRows() const {
+    std::ifstream trace(out_ / "trace.csv");
+    std::map<int, TraceRow> last;
+    for (const TraceRow& row : parseTraceCsv(trace, (out_ / "trace.csv").string())) {
+      last[row.id] = row;
+    }
+    return last;
+  }
+
+  std::vector<TraceRow> rows() const {
+    std::ifstream trace(out_ / "trace.csv");
+    return parseTraceCsv(trace, (out_ / "trace.csv").string());
+  }
+
+  // The run left nothing behind: no process of it, no unused Fast DDS files.
+  void expectNothingLeft() const {
+    EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
+    EXPECT_EQ(metrics()["shm_zombie_files_left"].as<int>(), 0);
+    EXPECT_EQ(zombieShmFiles(), std::set<std::string>{});
+  }
+
+  fs::path out_;
+  std::string log_;
+  sigset_t old_mask_{};
+};
+
+struct LabCase {
+  const char* scenario;
+  int domain_offset;
+};
+
+void PrintTo(const LabCase& lab_case, std::ostream* out) { *out << lab_case.scenario; }
+
+class LabScenarioTest : public LabRunTest, public ::testing::WithParamInterface<LabCase> {};
+
+TEST_P(LabScenarioTest, AllArriveWithoutCollisionThroughTheWholePipeline) {
+  const fs::path scenario = fs::path(HRVO_SCENARIO_DIR) / (std::string(GetParam().scenario) + ".yaml");
+  ASSERT_EQ(runLab(scenario, domainFor(GetParam().domain_offset)), 0) << log_;
+  const YAML::Node m = metrics();
+  EXPECT_TRUE(m["all_reached"].as<bool>());
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
+  // Smooth, direct paths (the paper's result): few heading reversals, little detour.
+  EXPECT_LT(m["oscillations_per_robot"].as<double>(), 15.0);
+  EXPECT_LT(m["mean_path_ratio"].as<double>(), 1.15);
+  // Localization against ground truth at the same frames.
+  EXPECT_GT(m["localization_samples"].as<int>(), 100);
+  EXPECT_LT(m["localization_error_p95_m"].as<double>(), 0.005);
+  // Every state led to a command at the bridge, well within a camera period.
+  EXPECT_GT(m["latency_samples"].as<int>(), 100);
+  EXPECT_GT(m["e2e_latency_p50_ms"].as<double>(), 0.0);
+  EXPECT_LT(m["e2e_latency_p50_ms"].as<double>(), 67.0);
+  for (const auto& process : m["processes"]) {
+    EXPECT_EQ(process.second.as<std::string>(), "exit status 0") << process.first.as<std::string>();
+  }
+  // Ground truth: every robot ends at its goal.
+  const config::Scenario spec = config::loadScenario(scenario);
+  const std::map<int, TraceRow> last = finalRows();
+  for (const config::RobotSpec& robot : spec.robots) {
+    if (!robot.goal_W) continue;
+    ASSERT_EQ(last.count(robot.id), 1u);
+    EXPECT_LE(std::hypot(last.at(robot.id).x - robot.goal_W->x(), last.at(robot.id).y - robot.goal_W->y()),
+              robot.goal_radius + 1e-6)
+        << "robot " << robot.id;
+  }
+  // The figure: a PNG.
+  const std::string png = readText(out_ / "trace.png");
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  expectNothingLeft();
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenarios, LabScenarioTest,
+                         ::testing::Values(LabCase{"four_corners", 0}, LabCase{"moving_obstacle", 1},
+                                           LabCase{"four_corners_5hz", 2}, LabCase{"circle_8", 3}),
+                         [](const auto& test) { return std::string(test.param.scenario); });
+
+// four_corners with a shorter max_time, for the runs in which a robot cannot arrive.
+fs::path shortFourCorners(const fs::path& dir) {
+  std::string text = readText(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml");
+  const std::string key = "max_time: 60.0";
+  text.replace(text.find(key), key.size(), "max_time: 25.0");
+  const fs::path path = dir / "four_corners_25s.yaml";
+  std::ofstream(path) << text;
+  return path;
+}
+
+double speedOf(const TraceRow& row) { return std::hypot(row.vx, row.vy); }
+
+TEST_F(LabRunTest, AKilledAgentsRobotIsStoppedAndTheOthersStillArrive) {
+  constexpr double kKillAt = 4.0;
+  const int status = runLab(shortFourCorners(out_), domainFor(4),
+                            {"--kill-agent", cat("2:", kKillAt)});
+  EXPECT_EQ(status, 1) << log_;  // robot 2 cannot arrive
+  const YAML::Node m = metrics();
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_EQ(m["processes"]["agent_2"].as<std::string>(), "killed by SIGKILL");
+  EXPECT_EQ(m["processes"]["bridge"].as<std::string>(), "exit status 0");
+  // Robot 2 drives until the kill, then the bridge stops it: its 3-period staleness (0.2 s) plus
+  // the radio's 50 ms, plus the gap between the launcher's and the simulator's mission clocks.
+  bool moved = false;
+  for (const TraceRow& row : rows()) {
+    if (row.id != 2) continue;
+    if (row.t > 1.0 && row.t < kKillAt) moved = moved || speedOf(row) > 0.1;
+    if (row.t > kKillAt + 0.6) {
+      EXPECT_LT(speedOf(row), 1e-9) << "t = " << row.t;
+    }
+  }
+  EXPECT_TRUE(moved);
+  const config::Scenario spec = config::loadScenario(shortFourCorners(out_));
+  const std::map<int, TraceRow> last = finalRows();
+  for (const config::RobotSpec& robot : spec.robots) {
+    if (robot.id == 2) continue;
+    EXPECT_LE(std::hypot(last.at(robot.id).x - robot.goal_W->x(), last.at(robot.id).y - robot.goal_W->y()),
+              robot.goal_radius + 1e-6)
+        << "robot " << robot.id;
+  }
+  expectNothingLeft();
+}
+
+TEST_F(LabRunTest, ACameraStallStopsTheRobotsAndTheyResume) {
+  ASSERT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(5),
+                   {"--fault", "camera_stall:5:1"}),
+            0)
+      << log_;
+  EXPECT_EQ(metrics()["collisions"].as<int>(), 0);
+  // Agents stop a robot whose state is older than stale_after (0.5 s): by 5.6 s + the radio's
+  // 50 ms all stand still until the camera is back at 6 s.
+  double moving_in_stall = 0.0, moving_after = 0.0;
+  for (const TraceRow& row : rows()) {
+    if (row.t > 5.75 && row.t < 6.0) moving_in_stall = std::max(moving_in_stall, speedOf(row));
+    if (row.t > 6.5 && row.t < 7.0) moving_after = std::max(moving_after, speedOf(row));
+  }
+  EXPECT_LT(moving_in_stall, 1e-9);
+  EXPECT_GT(moving_after, 0.1);
+  expectNothingLeft();
+}
+
+TEST_F(LabRunTest, ADroppedSerialLinkIsReconnectedAndTheRunContinues) {
+  ASSERT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(6),
+                   {"--fault", "link_drop:3:5:1"}),
+            0)
+      << log_;
+  EXPECT_EQ(metrics()["collisions"].as<int>(), 0);
+  EXPECT_NE(readText(out_ / "logs" / "bridge.log").find("robot 3: link lost"), std::string::npos);
+  expectNothingLeft();
+}
+
+TEST_F(LabRunTest, CtrlCStopsEveryProcessAndLeavesNothingBehind) {
+  const fs::path run_dir = out_ / "run";
+  fs::create_directories(run_dir);
+  const int inotify = ::inotify_init1(IN_CLOEXEC);
+  ASSERT_GE(inotify, 0);
+  ::inotify_add_watch(inotify, run_dir.c_str(), IN_MOVED_TO);
+  ProcessGroup group;
+  ChildProcess& lab = group.start(
+      {"hrvo-lab",
+       {HRVO_LAB_PATH, "run", (fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml").string(),
+        "--out", out_.string(), "--domain", std::to_string(domainFor(7))},
+       out_ / "hrvo-lab.log",
+       {}});
+  // The simulator's ports file appears once it runs; then the user presses Ctrl-C.
+  while (!fs::exists(run_dir / "ports.yaml")) {
+    char buffer[4096];
+    ASSERT_GT(::read(inotify, buffer, sizeof buffer), 0);
+  }
+  ::close(inotify);
+  lab.signal(SIGINT);
+  ASSERT_TRUE(group.waitAll(30.0));
+  EXPECT_EQ(lab.describe(), "exit status 130") << readText(out_ / "hrvo-lab.log");
+  EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
+  EXPECT_EQ(zombieShmFiles(), std::set<std::string>{});
+}
+
+TEST_F(LabRunTest, BadInputExitsTwoWithOneClearLine) {
+  EXPECT_EQ(runLab(out_ / "missing.yaml", domainFor(8)), 2);
+  EXPECT_EQ(log_, cat("hrvo-lab: ", (out_ / "missing.yaml").string(), ": cannot open file\n"));
+
+  const fs::path holonomic = fs::path(HRVO_SCENARIO_DIR) / "crowd_1024.yaml";
+  EXPECT_EQ(runLab(holonomic, domainFor(8)), 2);
+  EXPECT_EQ(log_, cat("hrvo-lab: ", holonomic.string(),
+                      ": kinematics: the lab drives Create robots and needs differential_drive "
+                      "(got 'holonomic')\n"));
+
+  // The shipped lab file with one bad value, its relative paths made absolute.
+  std::string lab = readText(HRVO_LAB_CONFIG);
+  lab.replace(lab.find("startup_timeout: 60.0"), 21, "startup_timeout: -1");
+  const std::string config_dir = cat(" ", fs::path(HRVO_LAB_CONFIG).parent_path().parent_path().string(), "/");
+  for (std::size_t at; (at = lab.find(" ../")) != std::string::npos;) lab.replace(at, 4, config_dir);
+  std::ofstream(out_ / "lab.yaml") << lab;
+  EXPECT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(8),
+                   {"--config", (out_ / "lab.yaml").string()}),
+            2);
+  EXPECT_EQ(log_, cat("hrvo-lab: ", (out_ / "lab.yaml").string(),
+                      ": startup_timeout: must be > 0 (got '-1')\n"));
+  EXPECT_FALSE(fs::exists(out_ / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace hrvo::lab
