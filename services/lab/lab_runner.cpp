@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -430,8 +431,11 @@ int LabRun::report() {
   const std::string commands = fs::exists(run_dir_ / "commands.csv")
                                    ? readFile(run_dir_ / "commands.csv")
                                    : "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n";
-  const Distribution latency = commandLatency(commands, (run_dir_ / "commands.csv").string(),
-                                              firstCaptureNs(truth, truth_origin));
+  // No mission frame (the run never started): no command is the mission's.
+  const std::int64_t first_frame = firstCaptureNs(truth, truth_origin);
+  const Distribution latency =
+      commandLatency(commands, (run_dir_ / "commands.csv").string(),
+                     first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max());
   fields.emplace_back("localization_error_p50_m", jsonNumber(localization.p50));
   fields.emplace_back("localization_error_p95_m", jsonNumber(localization.p95));
   fields.emplace_back("localization_error_max_m", jsonNumber(localization.max));

@@ -58,9 +58,12 @@ TEST_F(BridgeIntegration, HandshakeAndDriveDirectBytesAreExact) {
   agents_[1]->start(0.05, 0.05);
   ASSERT_TRUE(robots_[1]->waitFor(driveAfter(50, 50), 5s));
   EXPECT_FALSE(driveAfter(300, -300)(robots_[1]->commands()));
-  auto t = telemetry_.waitFor(2, [](const msg::RobotTelemetry& s) { return s.packets_total() > 5; }, 5s);
+  // Telemetry reports Safe once the handshake is through (the mode is unknown while the first
+  // handshake learns the firmware's encoding).
+  auto t = telemetry_.waitFor(2, [](const msg::RobotTelemetry& s) {
+    return s.packets_total() > 5 && s.oi_mode() == K::OI_MODE_SAFE;
+  }, 5s);
   ASSERT_TRUE(t);
-  EXPECT_EQ(t->sample.oi_mode(), K::OI_MODE_SAFE);
   EXPECT_FLOAT_EQ(t->sample.battery_charge(), 2100 * 3.6F);
   EXPECT_FLOAT_EQ(t->sample.battery_capacity(), 3000 * 3.6F);
   EXPECT_EQ(t->sample.packets_corrupt(), 0U);

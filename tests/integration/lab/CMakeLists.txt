@@ -9,6 +9,7 @@ target_compile_definitions(lab_integration_test PRIVATE
   HRVO_LAB_PATH="$<TARGET_FILE:hrvo-lab>"
   HRVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios"
   HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml"
+  HRVO_LAB_HD_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab_hd.yaml"
   HRVO_LAB_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 hrvo_target_warnings(lab_integration_test)
 add_dependencies(lab_integration_test hrvo-lab)

@@ -119,6 +119,10 @@ class LabRunTest : public ::testing::Test {
 struct LabCase {
   const char* scenario;
   int domain_offset;
+  const char* lab_config = HRVO_LAB_CONFIG;
+  // Heading reversals per robot (metrics' oscillations_per_robot). Estimates carry noise, so a
+  // lab run reverses more than an exact batch run (1 on four_corners); dense circles queue.
+  double max_oscillations = 15.0;
 };
 
 void PrintTo(const LabCase& lab_case, std::ostream* out) { *out << lab_case.scenario; }
@@ -127,13 +131,15 @@ class LabScenarioTest : public LabRunTest, public ::testing::WithParamInterface<
 
 TEST_P(LabScenarioTest, AllArriveWithoutCollisionThroughTheWholePipeline) {
   const fs::path scenario = fs::path(HRVO_SCENARIO_DIR) / (std::string(GetParam().scenario) + ".yaml");
-  ASSERT_EQ(runLab(scenario, domainFor(GetParam().domain_offset)), 0) << log_;
+  ASSERT_EQ(runLab(scenario, domainFor(GetParam().domain_offset), {"--config", GetParam().lab_config}),
+            0)
+      << log_;
   const YAML::Node m = metrics();
   EXPECT_TRUE(m["all_reached"].as<bool>());
   EXPECT_EQ(m["collisions"].as<int>(), 0);
   EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
   // Smooth, direct paths (the paper's result): few heading reversals, little detour.
-  EXPECT_LT(m["oscillations_per_robot"].as<double>(), 15.0);
+  EXPECT_LT(m["oscillations_per_robot"].as<double>(), GetParam().max_oscillations);
   EXPECT_LT(m["mean_path_ratio"].as<double>(), 1.15);
   // Localization against ground truth at the same frames.
   EXPECT_GT(m["localization_samples"].as<int>(), 100);
@@ -164,7 +170,9 @@ TEST_P(LabScenarioTest, AllArriveWithoutCollisionThroughTheWholePipeline) {
 
 INSTANTIATE_TEST_SUITE_P(Scenarios, LabScenarioTest,
                          ::testing::Values(LabCase{"four_corners", 0}, LabCase{"moving_obstacle", 1},
-                                           LabCase{"four_corners_5hz", 2}, LabCase{"circle_8", 3}),
+                                           LabCase{"four_corners_5hz", 2}, LabCase{"circle_8", 3},
+                                           // More than Fast DDS's default 10 instances per topic.
+                                           LabCase{"circle_16", 9, HRVO_LAB_HD_CONFIG, 45.0}),
                          [](const auto& test) { return std::string(test.param.scenario); });
 
 // four_corners with a shorter max_time, for the runs in which a robot cannot arrive.
