@@ -43,10 +43,6 @@ int pollTimeoutMs(Time now, Time until) {
   return static_cast<int>(std::min<long long>(ms, 1000));
 }
 
-std::int64_t nanosSinceEpoch(WallTime t) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(t.time_since_epoch()).count();
-}
-
 }  // namespace
 
 BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
@@ -111,14 +107,14 @@ void BridgeNode::onWheelCommand(const msg::WheelCommand& sample) {
     return;
   }
   ReceivedCommand received;
-  received.received_ns = nanosSinceEpoch(std::chrono::system_clock::now());
+  received.received_ns = dds::nanosSinceEpoch(std::chrono::system_clock::now());
   CommandSample& command = received.command;
   command.robot_id = sample.robot_id();
   if (dds::isValidStamp(sample.stamp())) {
     command.stamp = dds::fromStamp(sample.stamp());
   }
   if (dds::isValidStamp(sample.state_capture_stamp())) {
-    received.state_capture_ns = nanosSinceEpoch(dds::fromStamp(sample.state_capture_stamp()));
+    received.state_capture_ns = dds::nanosSinceEpoch(dds::fromStamp(sample.state_capture_stamp()));
   }
   command.sequence_number = sample.sequence_number();
   command.left_speed = sample.left_speed();
@@ -164,7 +160,7 @@ void BridgeNode::drainEvents(Time now) {
       if (verdict == CommandVerdict::kAccepted && !command_log_path_.empty()) {
         command_log_ << command->robot_id << ',' << command->sequence_number << ','
                      << received->state_capture_ns << ','
-                     << (command->stamp ? nanosSinceEpoch(*command->stamp) : 0) << ','
+                     << (command->stamp ? dds::nanosSinceEpoch(*command->stamp) : 0) << ','
                      << received->received_ns << '\n';
       }
       if (verdict != CommandVerdict::kAccepted) {

@@ -74,10 +74,6 @@ class CsvReader {
   int line_ = 0;
 };
 
-constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
-constexpr const char* kCommandLogHeader =
-    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
-
 double quantile(const std::vector<double>& sorted, double q) {
   const double rank = q * static_cast<double>(sorted.size() - 1);
   const auto low = static_cast<std::size_t>(std::floor(rank));

@@ -8,6 +8,12 @@
 
 namespace hrvo::lab {
 
+/// Headers of the CSV files the simulator (`--frame-truth`) and the bridge (`--command-log`)
+/// write for the lab.
+inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
+inline constexpr const char* kCommandLogHeader =
+    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
+
 /// One RobotState as the launcher received it.
 struct StateSample {
   int robot_id = 0;

@@ -37,12 +37,9 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           ++robot->second.states;
           robot->second.x = state.x();
           robot->second.y = state.y();
-          states_.push_back(StateSample{
-              state.robot_id(),
-              std::chrono::duration_cast<std::chrono::nanoseconds>(
-                  dds::fromStamp(state.capture_stamp()).time_since_epoch())
-                  .count(),
-              state.x(), state.y()});
+          states_.push_back(StateSample{state.robot_id(),
+                                        dds::nanosSinceEpoch(dds::fromStamp(state.capture_stamp())),
+                                        state.x(), state.y()});
         }
         ring();
       });
@@ -119,7 +116,7 @@ std::string LabNode::missing(int goal_readers) const {
 }
 
 bool LabNode::publishGoals() {
-  const builtin_interfaces::msg::Time stamp = dds::toStamp(std::chrono::system_clock::now());
+  const builtin_interfaces::msg::Time stamp = dds::nowStamp();
   bool all = true;
   for (const config::RobotSpec& spec : scenario_.robots) {
     if (!spec.goal_W) continue;

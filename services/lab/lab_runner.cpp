@@ -21,6 +21,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "child_process.h"
+#include "hrvo/serial/unique_fd.h"
 #include "fastdds_shm.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/config/yaml_map.h"
@@ -92,25 +93,22 @@ class SignalFd {
     sigaddset(&set, SIGCHLD);
     sigaddset(&set, SIGINT);
     sigaddset(&set, SIGTERM);
-    fd_ = ::signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC);
-    if (fd_ < 0) throw std::runtime_error("signalfd failed");
+    fd_.reset(::signalfd(-1, &set, SFD_NONBLOCK | SFD_CLOEXEC));
+    if (!fd_) throw std::runtime_error("signalfd failed");
   }
-  ~SignalFd() { ::close(fd_); }
-  SignalFd(const SignalFd&) = delete;
-  SignalFd& operator=(const SignalFd&) = delete;
-  [[nodiscard]] int fd() const { return fd_; }
+  [[nodiscard]] int fd() const { return fd_.get(); }
   /// Drains the queue; true if SIGINT or SIGTERM was among the signals.
   bool interrupted() const {
     bool stop = false;
     signalfd_siginfo info{};
-    while (::read(fd_, &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
+    while (::read(fd_.get(), &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
       stop = stop || info.ssi_signo == SIGINT || info.ssi_signo == SIGTERM;
     }
     return stop;
   }
 
  private:
-  int fd_ = -1;
+  serial::UniqueFd fd_;
 };
 
 class Interrupted : public std::runtime_error {
@@ -143,12 +141,14 @@ class LabRun {
   void waitForEvents(double seconds, int extra_fd = -1);
   void checkChildren();
   void progress(const std::string& line) const;
+  [[nodiscard]] RunPlan plan() const { return {scenario_, scenario_file_, run_dir_, lab_.dds}; }
 
   LabOptions options_;
   LabConfig lab_;
   config::Scenario scenario_;
   fs::path out_, run_dir_, config_dir_, log_dir_;
   fs::path scenario_file_;
+  YAML::Node simulator_template_;  // read once: its settings and its camera id and link model
   std::unique_ptr<SignalFd> signals_;
   ProcessGroup processes_;
   std::set<std::string> expected_exits_;  // planned kills
@@ -195,9 +195,8 @@ void LabRun::prepare() {
                               run_dir_ / "simulator_metrics.json"}) {
     fs::remove(old);
   }
-  const RunPlan plan{scenario_, scenario_file_, run_dir_, lab_.dds};
-  writeFile(config_dir_ / "simulator.yaml",
-            simulatorSettings(plan, loadYaml(lab_.simulator_template)));
+  simulator_template_ = loadYaml(lab_.simulator_template);
+  writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
 }
 
 void LabRun::startSimulator() {
@@ -214,33 +213,26 @@ void LabRun::startSimulator() {
     argv.push_back(fault);
   }
   // inotify before the start, so the ports file cannot appear unseen.
-  const int inotify = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
-  if (inotify < 0) throw std::runtime_error("inotify_init1 failed");
-  ::inotify_add_watch(inotify, run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
+  const serial::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
+  if (!inotify) throw std::runtime_error("inotify_init1 failed");
+  ::inotify_add_watch(inotify.get(), run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
   processes_.start({"simulator", argv, log_dir_ / "simulator.log", {}});
   progress("started the simulator (log " + (log_dir_ / "simulator.log").string() + ")");
   const Clock::time_point start = Clock::now();
-  try {
-    while (!fs::exists(run_dir_ / "ports.yaml")) {
-      if (secondsSince(start) > lab_.startup_timeout) {
-        throw RunFailed("the simulator did not open its ports within " +
-                        std::to_string(lab_.startup_timeout) + " s");
-      }
-      waitForEvents(lab_.startup_timeout, inotify);
-      char buffer[4096];
-      while (::read(inotify, buffer, sizeof buffer) > 0) {
-      }
+  while (!fs::exists(run_dir_ / "ports.yaml")) {
+    if (secondsSince(start) > lab_.startup_timeout) {
+      throw RunFailed("the simulator did not open its ports within " +
+                      std::to_string(lab_.startup_timeout) + " s");
     }
-  } catch (...) {
-    ::close(inotify);
-    throw;
+    waitForEvents(lab_.startup_timeout, inotify.get());
+    char buffer[4096];
+    while (::read(inotify.get(), buffer, sizeof buffer) > 0) {
+    }
   }
-  ::close(inotify);
 }
 
 void LabRun::startServices() {
-  const RunPlan plan{scenario_, scenario_file_, run_dir_, lab_.dds};
-  const YAML::Node simulator_template = loadYaml(lab_.simulator_template);
+  const YAML::Node& simulator_template = simulator_template_;
   const YAML::Node camera_view = loadYaml(run_dir_ / "camera.yaml");
   const int camera_id = simulator_template["camera"] && simulator_template["camera"]["id"]
                             ? simulator_template["camera"]["id"].as<int>()
@@ -249,9 +241,9 @@ void LabRun::startServices() {
                                      ? simulator_template["link"]["model"].as<std::string>()
                                      : "create1";
   writeFile(config_dir_ / "localization.yaml",
-            localizationSettings(plan, loadYaml(lab_.localization_template), camera_view, camera_id));
+            localizationSettings(plan(), loadYaml(lab_.localization_template), camera_view, camera_id));
   writeFile(config_dir_ / "bridge.yaml",
-            bridgeSettings(plan, loadYaml(lab_.bridge_template), link_model));
+            bridgeSettings(plan(), loadYaml(lab_.bridge_template), link_model));
   const YAML::Node agent_template = loadYaml(lab_.agent_template);
 
   processes_.start({"localization",
@@ -270,7 +262,7 @@ void LabRun::startServices() {
     if (!robot.goal_W) continue;
     const std::string id = std::to_string(robot.id);
     const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
-    writeFile(settings, agentSettings(plan, agent_template, robot));
+    writeFile(settings, agentSettings(plan(), agent_template, robot));
     std::vector<std::string> argv;
     for (std::string word : options_.agent_prefix) {
       for (std::size_t at; (at = word.find("{id}")) != std::string::npos;) word.replace(at, 4, id);
@@ -425,12 +417,12 @@ int LabRun::report() {
   std::vector<std::pair<std::string, std::string>> fields;
   const std::string truth = fs::exists(run_dir_ / "frame_truth.csv")
                                 ? readFile(run_dir_ / "frame_truth.csv")
-                                : "sequence,capture_stamp_ns,t,id,x,y,theta\n";
+                                : std::string(kFrameTruthHeader) + "\n";
   const std::string truth_origin = (run_dir_ / "frame_truth.csv").string();
   const Distribution localization = localizationError(truth, truth_origin, node_states_);
   const std::string commands = fs::exists(run_dir_ / "commands.csv")
                                    ? readFile(run_dir_ / "commands.csv")
-                                   : "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n";
+                                   : std::string(kCommandLogHeader) + "\n";
   // No mission frame (the run never started): no command is the mission's.
   const std::int64_t first_frame = firstCaptureNs(truth, truth_origin);
   const Distribution latency =

@@ -138,8 +138,9 @@ void SimulatorNode::publishFrame() {
   hrvo_msgs::msg::CameraFrame& msg = dds_->frame_msg;
   const std::chrono::duration<double> since_start(core_.lastFrameTime() /
                                                   config_.real_time_factor);
-  msg.capture_stamp(dds::toStamp(
-      dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start)));
+  const dds::WallTime captured =
+      dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start);
+  msg.capture_stamp(dds::toStamp(captured));
   msg.sequence_number(sequence);
   const cv::Mat& frame = dds_->frame;
   for (int r = 0; r < frame.rows; ++r) {
@@ -147,11 +148,7 @@ void SimulatorNode::publishFrame() {
                 frame.ptr<std::uint8_t>(r), static_cast<std::size_t>(frame.cols));
   }
   if (!options_.frame_truth.empty() && core_.missionStarted()) {
-    const std::int64_t stamp_ns =
-        std::chrono::duration_cast<std::chrono::nanoseconds>(
-            (dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start))
-                .time_since_epoch())
-            .count();
+    const std::int64_t stamp_ns = dds::nanosSinceEpoch(captured);
     char row[160];
     for (const world::RobotTruth& robot : core_.world().robots()) {
       std::snprintf(row, sizeof row, "%u,%lld,%.4f,%d,%.6f,%.6f,%.6f\n", sequence,

@@ -8,9 +8,12 @@ namespace {
 constexpr std::int64_t kNanosecondsPerSecond = 1'000'000'000;
 }  // namespace
 
+std::int64_t nanosSinceEpoch(WallTime time) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
+}
+
 builtin_interfaces::msg::Time toStamp(WallTime time) {
-  const std::int64_t ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
+  const std::int64_t ns = nanosSinceEpoch(time);
   // Floor division keeps nanosec in [0, 1e9) for times before the epoch as well.
   std::int64_t sec = ns / kNanosecondsPerSecond;
   std::int64_t rem = ns % kNanosecondsPerSecond;
