@@ -12,6 +12,7 @@ endif()
 option(HRVO_BUILD_TESTS "Build the unit and integration tests" ON)
 option(HRVO_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(HRVO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(HRVO_BUILD_FUZZERS "Build the libFuzzer targets (clang only; tests/fuzz/run_fuzzers.sh)" OFF)
 set(HRVO_SANITIZER "" CACHE STRING "Sanitizers: empty, address, undefined, thread, or address,undefined")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/common/cmake)
@@ -32,6 +33,7 @@ endif()
 
 # Core libraries (no DDS).
 add_subdirectory(common/base)
+add_subdirectory(common/fuzz)
 add_subdirectory(common/hrvo)
 add_subdirectory(common/kinematics)
 add_subdirectory(common/estimation)

@@ -9,6 +9,35 @@ if(HRVO_SANITIZER)
   add_link_options(-fsanitize=${HRVO_SANITIZER})
 endif()
 
+# Fuzz builds: every target gets libFuzzer's coverage instrumentation, so that a fuzzer sees the
+# code it tests, and ASan + UBSan unless another sanitizer was asked for.
+if(HRVO_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HRVO_BUILD_FUZZERS=ON needs clang (CMAKE_CXX_COMPILER_ID is ${CMAKE_CXX_COMPILER_ID})")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT HRVO_SANITIZER)
+    add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    add_link_options(-fsanitize=address,undefined)
+  endif()
+  # One line per fuzzer for tests/fuzz/run_fuzzers.sh: name, executable, dictionary, seed dirs.
+  set(HRVO_FUZZER_MANIFEST ${CMAKE_BINARY_DIR}/fuzzers.txt)
+  file(WRITE ${HRVO_FUZZER_MANIFEST} "")
+endif()
+
+# hrvo_add_fuzzer(<name> SOURCES ... LIBS ... [DICT file] [SEEDS dir...]): a libFuzzer target,
+# listed in the fuzzer manifest with its dictionary and seed corpus directories.
+function(hrvo_add_fuzzer name)
+  cmake_parse_arguments(ARG "" "DICT" "SOURCES;LIBS;SEEDS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS})
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer)
+  hrvo_target_warnings(${name})
+  list(JOIN ARG_SEEDS "," seeds)
+  file(APPEND ${HRVO_FUZZER_MANIFEST}
+       "${name}\t${CMAKE_CURRENT_BINARY_DIR}/${name}\t${ARG_DICT}\t${seeds}\n")
+endfunction()
+
 # hrvo_target_warnings(<target>): the warning set of every project target.
 function(hrvo_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor

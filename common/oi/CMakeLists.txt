@@ -29,20 +29,7 @@ if(HRVO_BUILD_TESTS)
     LIBS hrvo::oi)
 endif()
 
-# libFuzzer targets: clang only, off by default.
-option(HRVO_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+# libFuzzer target (HRVO_BUILD_FUZZERS, clang only).
 if(HRVO_BUILD_FUZZERS)
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
-    message(FATAL_ERROR "HRVO_BUILD_FUZZERS=ON needs clang (CMAKE_CXX_COMPILER_ID is ${CMAKE_CXX_COMPILER_ID})")
-  endif()
-  # The codec sources are compiled into the fuzzer so that libFuzzer sees their coverage.
-  set(_fuzz_flags -fsanitize=fuzzer)
-  if(NOT HRVO_SANITIZER)
-    set(_fuzz_flags -fsanitize=fuzzer,address,undefined)
-  endif()
-  add_executable(oi_stream_parser_fuzz fuzz/stream_parser_fuzz.cpp ${_hrvo_oi_sources})
-  target_include_directories(oi_stream_parser_fuzz PRIVATE include)
-  target_compile_options(oi_stream_parser_fuzz PRIVATE ${_fuzz_flags})
-  target_link_options(oi_stream_parser_fuzz PRIVATE ${_fuzz_flags})
-  hrvo_target_warnings(oi_stream_parser_fuzz)
+  hrvo_add_fuzzer(oi_stream_parser_fuzz SOURCES fuzz/stream_parser_fuzz.cpp LIBS hrvo::oi)
 endif()

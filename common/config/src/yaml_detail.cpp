@@ -1,5 +1,7 @@
 #include "yaml_detail.h"
 
+#include <yaml-cpp/eventhandler.h>
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -39,7 +41,7 @@ void appendEscaped(std::string& out, std::string_view text) {
         out += "\\t";
         break;
       default:
-        if (static_cast<unsigned char>(c) < 0x20) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
           std::array<char, 8> hex{};
           std::snprintf(hex.data(), hex.size(), "\\x%02x", static_cast<unsigned>(c));
           out += hex.data();
@@ -109,6 +111,38 @@ void renderNode(std::string& out, const YAML::Node& node, int depth) {
   }
 }
 
+/// `text` with control characters escaped, so that a message stays one line.
+std::string escaped(std::string_view text) {
+  std::string out;
+  appendEscaped(out, text);
+  return out;
+}
+
+/// Counts the documents of a stream; `stuck` when one starts where the previous one did.
+class DocumentCounter : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& start) override {
+    stuck = documents > 0 && start.pos == mark.pos;
+    mark = start;
+    ++documents;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnAlias(const YAML::Mark& /*mark*/, YAML::anchor_t /*anchor*/) override {}
+  void OnScalar(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                const std::string& /*value*/) override {}
+  void OnSequenceStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/,
+                       YAML::anchor_t /*anchor*/, YAML::EmitterStyle::value /*style*/) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& /*mark*/, const std::string& /*tag*/, YAML::anchor_t /*anchor*/,
+                  YAML::EmitterStyle::value /*style*/) override {}
+  void OnMapEnd() override {}
+
+  std::size_t documents = 0;
+  YAML::Mark mark = YAML::Mark::null_mark();
+  bool stuck = false;
+};
+
 }  // namespace
 
 std::string render(const YAML::Node& node) {
@@ -170,22 +204,44 @@ std::string readFile(const std::filesystem::path& file) {
 }
 
 YAML::Node parseDocument(const std::string& text, const std::string& origin) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& e) {
+  const auto syntax_error = [&](const YAML::Mark& mark, std::string_view message) {
     std::string where(kDocumentPath);
-    if (!e.mark.is_null()) {
-      where = concat({"line ", std::to_string(e.mark.line + 1), ", column ",
-                      std::to_string(e.mark.column + 1)});
+    if (!mark.is_null()) {
+      where = concat({"line ", std::to_string(mark.line + 1), ", column ",
+                      std::to_string(mark.column + 1)});
     }
-    throw ConfigError(concat({origin, ": ", where, ": YAML syntax error: ", e.msg}));
+    return ConfigError(concat({origin, ": ", where, ": YAML syntax error: ", escaped(message)}));
+  };
+  std::size_t documents = 0;
+  try {
+    // yaml-cpp 0.7 loops for ever in LoadAll() on a ',' where a document should begin (",",
+    // "- a\n,"): its parser starts a document at the same mark again and again, without end.
+    // Counting the documents first, a start that does not move on is that error.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentCounter counter;
+    while (parser.HandleNextDocument(counter)) {
+      if (counter.stuck) {
+        const auto at = static_cast<std::size_t>(counter.mark.pos);
+        throw syntax_error(counter.mark,
+                           concat({"unexpected '", at < text.size() ? text.substr(at, 1) : "",
+                                   "'"}));
+      }
+    }
+    documents = counter.documents;
+  } catch (const YAML::Exception& e) {
+    throw syntax_error(e.mark, e.msg);
   }
-  if (documents.size() > 1) {
+  if (documents > 1) {
     throw ConfigError(concat({origin, ": ", kDocumentPath, ": expected one YAML document, found ",
-                              std::to_string(documents.size())}));
+                              std::to_string(documents)}));
   }
-  return documents.empty() ? YAML::Node{} : documents.front();
+  if (documents == 0) return YAML::Node{};
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw syntax_error(e.mark, e.msg);
+  }
 }
 
 const YAML::Node* find(const std::vector<Entry>& entries, std::string_view key) {
@@ -194,12 +250,14 @@ const YAML::Node* find(const std::vector<Entry>& entries, std::string_view key) 
 }
 
 void NodeReader::fail(std::string_view path, std::string_view problem) const {
-  throw ConfigError(concat({origin_, ": ", path, ": ", problem}));
+  // A key from the file may hold control characters: escaped, the message stays one line.
+  throw ConfigError(concat({origin_, ": ", escaped(path), ": ", problem}));
 }
 
 void NodeReader::fail(std::string_view path, std::string_view problem,
                       std::string_view value_text) const {
-  throw ConfigError(concat({origin_, ": ", path, ": ", problem, " (got '", value_text, "')"}));
+  throw ConfigError(
+      concat({origin_, ": ", escaped(path), ": ", problem, " (got '", value_text, "')"}));
 }
 
 void NodeReader::fail(std::string_view path, std::string_view problem,
