@@ -16,6 +16,9 @@ packages=(
   libopencv-dev libapriltag-dev
   # Serial links, lab deployment and its tests
   iproute2 procps systemd openssl
+  # The containerized lab (deploy/container): rootful podman with runc; catatonit for the pod
+  # that holds a lab's network
+  podman runc catatonit
 )
 
 if [ "$(id -u)" -ne 0 ]; then

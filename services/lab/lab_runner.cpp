@@ -57,6 +57,18 @@ void writeFile(const fs::path& path, const std::string& text) {
   }
 }
 
+/// Copies `file` to dir/name (unless it is that file) and returns the copy's path.
+fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
+  const fs::path copy = dir / name;
+  std::error_code error;
+  if (fs::exists(copy) && fs::equivalent(file, copy, error)) return copy;
+  if (!fs::copy_file(file, copy, fs::copy_options::overwrite_existing, error)) {
+    throw std::runtime_error(copy.string() + ": cannot copy " + file.string() + " there: " +
+                             error.message());
+  }
+  return copy;
+}
+
 YAML::Node loadYaml(const fs::path& path) {
   try {
     return YAML::LoadFile(path.string());
@@ -141,6 +153,10 @@ class LabRun {
   void waitForEvents(double seconds, int extra_fd = -1);
   void checkChildren();
   void progress(const std::string& line) const;
+  /// `argv` behind the service's prefix (LabOptions::prefixes), placeholders filled in.
+  [[nodiscard]] std::vector<std::string> wrapped(const std::string& service,
+                                                 const std::string& name, const std::string& id,
+                                                 std::vector<std::string> argv) const;
   [[nodiscard]] RunPlan plan() const { return {scenario_, scenario_file_, run_dir_, lab_.dds}; }
 
   LabOptions options_;
@@ -168,6 +184,27 @@ void LabRun::progress(const std::string& line) const {
   std::fflush(stdout);
 }
 
+std::vector<std::string> LabRun::wrapped(const std::string& service, const std::string& name,
+                                         const std::string& id,
+                                         std::vector<std::string> argv) const {
+  const auto prefix = options_.prefixes.find(service);
+  if (prefix == options_.prefixes.end()) return argv;
+  const std::pair<std::string, std::string> placeholders[] = {
+      {"{id}", id}, {"{name}", name}, {"{out}", out_.string()}};
+  std::vector<std::string> command;
+  for (std::string word : prefix->second) {
+    for (const auto& [placeholder, value] : placeholders) {
+      for (std::size_t at = 0; (at = word.find(placeholder, at)) != std::string::npos;
+           at += value.size()) {
+        word.replace(at, placeholder.size(), value);
+      }
+    }
+    command.push_back(word);
+  }
+  command.insert(command.end(), argv.begin(), argv.end());
+  return command;
+}
+
 void LabRun::prepare() {
   lab_ = loadLabConfig(options_.config);
   if (options_.domain_id) lab_.dds.domain_id = *options_.domain_id;
@@ -188,6 +225,11 @@ void LabRun::prepare() {
   config_dir_ = out_ / "config";
   log_dir_ = out_ / "logs";
   for (const fs::path& dir : {out_, run_dir_, config_dir_, log_dir_}) fs::create_directories(dir);
+  // The run's inputs go beside its outputs, so that a service needs only the output directory
+  // (in a container, in a namespace) and the run can be repeated from it.
+  scenario_file_ = copyInto(config_dir_, scenario_file_, "scenario.yaml");
+  lab_.dds.profiles_file =
+      copyInto(config_dir_, lab_.dds.profiles_file, lab_.dds.profiles_file.filename());
   // Outputs of an earlier run in the same place must not pass for this run's.
   for (const fs::path& old : {out_ / "trace.csv", out_ / "metrics.json", out_ / "trace.png",
                               run_dir_ / "ports.yaml", run_dir_ / "camera.yaml",
@@ -216,7 +258,8 @@ void LabRun::startSimulator() {
   const serial::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
   if (!inotify) throw std::runtime_error("inotify_init1 failed");
   ::inotify_add_watch(inotify.get(), run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
-  processes_.start({"simulator", argv, log_dir_ / "simulator.log", {}});
+  processes_.start(
+      {"simulator", wrapped("simulator", "simulator", "", argv), log_dir_ / "simulator.log", {}});
   progress("started the simulator (log " + (log_dir_ / "simulator.log").string() + ")");
   const Clock::time_point start = Clock::now();
   while (!fs::exists(run_dir_ / "ports.yaml")) {
@@ -247,14 +290,16 @@ void LabRun::startServices() {
   const YAML::Node agent_template = loadYaml(lab_.agent_template);
 
   processes_.start({"localization",
-                    {findBinary("hrvo-localization", options_.bin_dir).string(), "--config",
-                     (config_dir_ / "localization.yaml").string()},
+                    wrapped("localization", "localization", "",
+                            {findBinary("hrvo-localization", options_.bin_dir).string(),
+                             "--config", (config_dir_ / "localization.yaml").string()}),
                     log_dir_ / "localization.log",
                     {}});
   processes_.start({"bridge",
-                    {findBinary("hrvo-bridge", options_.bin_dir).string(), "--config",
-                     (config_dir_ / "bridge.yaml").string(), "--command-log",
-                     (run_dir_ / "commands.csv").string()},
+                    wrapped("bridge", "bridge", "",
+                            {findBinary("hrvo-bridge", options_.bin_dir).string(), "--config",
+                             (config_dir_ / "bridge.yaml").string(), "--command-log",
+                             (run_dir_ / "commands.csv").string()}),
                     log_dir_ / "bridge.log",
                     {}});
   const fs::path agent_binary = findBinary("hrvo-agent", options_.bin_dir);
@@ -263,17 +308,13 @@ void LabRun::startServices() {
     const std::string id = std::to_string(robot.id);
     const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
     writeFile(settings, agentSettings(plan(), agent_template, robot));
-    std::vector<std::string> argv;
-    for (std::string word : options_.agent_prefix) {
-      for (std::size_t at; (at = word.find("{id}")) != std::string::npos;) word.replace(at, 4, id);
-      argv.push_back(word);
-    }
-    for (const std::string& word :
-         {agent_binary.string(), std::string("--robot-id"), id, std::string("--config"),
-          settings.string()}) {
-      argv.push_back(word);
-    }
-    processes_.start({"agent_" + id, argv, log_dir_ / ("agent_" + id + ".log"), {}});
+    const std::string name = "agent_" + id;
+    processes_.start({name,
+                      wrapped("agent", name, id,
+                              {agent_binary.string(), "--robot-id", id, "--config",
+                               settings.string()}),
+                      log_dir_ / (name + ".log"),
+                      {}});
     services_order_.push_back("agent_" + id);
   }
   services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
@@ -488,7 +529,7 @@ int LabRun::report() {
 int LabRun::run() {
   try {
     prepare();
-  } catch (const config::ConfigError& error) {
+  } catch (const std::exception& error) {  // bad input, or an output directory it cannot use
     std::fprintf(stderr, "hrvo-lab: %s\n", error.what());
     return kExitBadInput;
   }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -17,12 +18,20 @@ struct LabOptions {
   std::vector<std::string> simulator_faults;  ///< hrvo-simulator --fault specs
   /// (robot id, mission time [s]): SIGKILL that robot's agent then (a fault test).
   std::vector<std::pair<int, double>> kill_agents;
-  /// Run every agent through this command, "{id}" replaced by the robot id (e.g. a network
-  /// namespace wrapper: `deploy/netns/hrvo-netns exec --lab L --host {id} --`).
-  std::vector<std::string> agent_prefix;
+  /// Per service ("simulator", "localization", "bridge", "agent"): run its processes through
+  /// this command, e.g. a network namespace (`deploy/netns/hrvo-netns exec --lab L --host {id}
+  /// --`) or a container (`deploy/container/hrvo-container run --lab L --name {name} --mount
+  /// {out} --`). In each word "{id}" becomes the robot id (empty for the other services),
+  /// "{name}" the process name (simulator, localization, bridge, agent_<id>), "{out}" the
+  /// absolute output directory, which holds every file a service reads or writes.
+  std::map<std::string, std::vector<std::string>> prefixes;
   std::optional<int> domain_id;   ///< overrides the lab file's (and HRVO_DDS_DOMAIN)
   bool quiet = false;             ///< no progress lines
 };
+
+/// The services a prefix may name ("all" in `--prefix all=...` stands for each of them).
+inline constexpr const char* kPrefixableServices[] = {"simulator", "localization", "bridge",
+                                                      "agent"};
 
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitRunFailed = 1;  ///< a robot did not arrive, a collision, a service died

@@ -13,14 +13,17 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: hrvo-lab run SCENARIO.yaml --out DIR [--config LAB.yaml] [--bin-dir DIR]\n"
-    "                [--fault SPEC]... [--kill-agent ROBOT:T]... [--agent-prefix 'CMD ...']\n"
-    "                [--domain N] [--quiet]\n"
+    "                [--fault SPEC]... [--kill-agent ROBOT:T]... [--prefix SERVICE='CMD ...']...\n"
+    "                [--agent-prefix 'CMD ...'] [--domain N] [--quiet]\n"
     "  Starts the simulator, localization, the bridge and one agent per robot, publishes the\n"
     "  goals once all are up, and writes DIR/trace.csv, DIR/metrics.json and DIR/trace.png.\n"
     "  --fault SPEC        passed to hrvo-simulator (link_drop:ROBOT:START:DURATION,\n"
     "                      camera_stall:START:DURATION, ...; times in mission seconds)\n"
     "  --kill-agent ROBOT:T  SIGKILL robot ROBOT's agent T s into the mission\n"
-    "  --agent-prefix CMD  run each agent as CMD... hrvo-agent ...; {id} = the robot id\n"
+    "  --prefix SERVICE=CMD  run SERVICE's processes as CMD... hrvo-SERVICE ...; SERVICE is\n"
+    "                      simulator, localization, bridge, agent or all; in CMD {id} = the\n"
+    "                      robot id, {name} = the process name, {out} = the output directory\n"
+    "  --agent-prefix CMD  the same as --prefix agent=CMD\n"
     "Exit status: 0 all robots arrived without collision and every process stopped cleanly,\n"
     "1 the run failed, 2 bad input, 130 interrupted.\n";
 
@@ -68,9 +71,29 @@ int main(int argc, char** argv) {
         fail("--kill-agent: expected ROBOT:SECONDS (got '" + value + "')");
       }
       options.kill_agents.emplace_back(robot, at);
-    } else if (flag == "--agent-prefix") {
-      std::istringstream words(value);
-      for (std::string word; words >> word;) options.agent_prefix.push_back(word);
+    } else if (flag == "--agent-prefix" || flag == "--prefix") {
+      const std::size_t equals = value.find('=');
+      const bool agent_only = flag == "--agent-prefix";
+      const std::string service = agent_only ? "agent" : value.substr(0, equals);
+      const std::string command = agent_only ? value : value.substr(equals + 1);
+      if (!agent_only && equals == std::string::npos) {
+        fail("--prefix: expected SERVICE=CMD (got '" + value + "')");
+      }
+      std::vector<std::string> words;
+      std::istringstream split(command);
+      for (std::string word; split >> word;) words.push_back(word);
+      if (words.empty()) fail(std::string(flag) + ": empty command (got '" + value + "')");
+      bool known = false;
+      for (const char* name : hrvo::lab::kPrefixableServices) {
+        if (service == name || service == "all") {
+          options.prefixes[name] = words;
+          known = true;
+        }
+      }
+      if (!known) {
+        fail("--prefix: unknown service '" + service +
+             "' (simulator, localization, bridge, agent or all)");
+      }
     } else if (flag == "--domain") {
       char* end = nullptr;
       const long domain = std::strtol(value.c_str(), &end, 10);

@@ -32,3 +32,12 @@ foreach(scenario IN LISTS _netns_scenarios)
   set_tests_properties(lab_netns.${scenario} PROPERTIES LABELS lab TIMEOUT 240 SKIP_RETURN_CODE 77)
   math(EXPR _netns_index "${_netns_index} + 1")
 endforeach()
+
+# The four-corners lab with every service in its own podman container (root with podman and
+# runc only; skipped otherwise). Builds the images from this build tree first.
+add_test(NAME lab_container.four_corners
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/container_lab_test.sh $<TARGET_FILE:hrvo-lab>
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}/config/scenarios/four_corners.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/out/container_four_corners ctest 170)
+set_tests_properties(lab_container.four_corners PROPERTIES
+  LABELS lab TIMEOUT 400 SKIP_RETURN_CODE 77)

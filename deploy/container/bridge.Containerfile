@@ -1,0 +1,10 @@
+# hrvo-bridge: the robots' serial links and the iRobot Open Interface (services/bridge).
+# Built by 'hrvo-container build' from a context it assembles out of a build tree: rootfs/ holds
+# the binary and every shared library it links, at their Debian paths. No registry is used.
+FROM localhost/hrvo-base:latest
+COPY rootfs/ /
+USER 7100:7100
+WORKDIR /tmp
+ENTRYPOINT ["/usr/local/bin/hrvo-bridge"]
+LABEL org.opencontainers.image.title="hrvo-bridge" \
+      org.opencontainers.image.source="deploy/container/bridge.Containerfile"
