@@ -1,0 +1,10 @@
+// libFuzzer target: agent YAML text through loadAgentSettings (tests/fuzz/run_fuzzers.sh).
+#include <cstddef>
+#include <cstdint>
+
+#include "agent_fuzz_checks.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  hrvo::fuzz::enforce(hrvo::agent::fuzz::checkAgentConfigText({data, size}));
+  return 0;
+}
