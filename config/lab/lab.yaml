@@ -13,3 +13,7 @@ startup_timeout: 60.0         # [s] processes up, discovered, locked on
 shutdown_timeout: 5.0         # [s] SIGTERM, then SIGKILL
 progress_period: 1.0          # [s] between progress lines
 figure_disc_period: 1.25      # [s] between the discs of trace.png (the paper's Fig. 6)
+security:                     # DDS Security: each process gets its own identity (deploy/security)
+  enabled: false              # true: authenticated, access-controlled and encrypted
+  # dir: ../../out/security   # an existing lab directory; absent: <out>/security, made per run
+  tool: ../../deploy/security/hrvo-security

@@ -48,6 +48,8 @@ AgentNode::AgentNode(const AgentSettings& settings)
   participant_ = std::make_unique<dds::Participant>(settings_.dds, "agent_" + std::to_string(id));
   dds::WriterOptions command_options;
   command_options.ownership_strength = settings_.ownership_strength;
+  // With DDS Security, an agent's permissions grant only its own robot's partition.
+  if (participant_->secure()) command_options.partitions = {dds::robotPartition(id)};
   command_writer_ = std::make_unique<dds::Writer<hrvo_msgs::msg::WheelCommand>>(
       *participant_, dds::WriterEvents{}, command_options);
   health_writer_ = std::make_unique<dds::Writer<hrvo_msgs::msg::Health>>(*participant_);

@@ -79,10 +79,31 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
   command_events.on_deadline_missed = [this](const dds::DeadlineMissedStatus& s) {
     deadline_misses_ += static_cast<std::uint64_t>(std::max(0, s.total_count_change));
   };
-  command_reader_ = std::make_unique<dds::Reader<msg::WheelCommand>>(
-      *participant_,
-      [this](const msg::WheelCommand& sample, const dds::SampleInfo&) { onWheelCommand(sample); },
-      command_events);
+  if (participant_->secure()) {
+    // DDS Security grants each agent the partition of its own robot only; one reader per
+    // partition, and a sample whose robot_id is not the partition's robot is dropped, so that an
+    // agent cannot drive another robot by writing its id.
+    for (const RobotConfig& robot : config_.robots) {
+      dds::ReaderOptions options;
+      options.partitions = {dds::robotPartition(robot.id)};
+      command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
+          *participant_,
+          [this, id = robot.id](const msg::WheelCommand& sample, const dds::SampleInfo&) {
+            if (sample.robot_id() != id) {
+              ++samples_received_;
+              ++dropped_unknown_id_;
+              return;
+            }
+            onWheelCommand(sample);
+          },
+          command_events, options));
+    }
+  } else {
+    command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
+        *participant_,
+        [this](const msg::WheelCommand& sample, const dds::SampleInfo&) { onWheelCommand(sample); },
+        command_events));
+  }
   dds::ReaderEvents estop_events;
   estop_events.on_sample_lost = command_events.on_sample_lost;
   estop_reader_ = std::make_unique<dds::Reader<msg::EmergencyStop>>(
@@ -94,7 +115,7 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
 BridgeNode::~BridgeNode() {
   // Endpoints first: no callback may run once the members they touch are gone.
   estop_reader_.reset();
-  command_reader_.reset();
+  command_readers_.clear();
   health_writer_.reset();
   telemetry_writer_.reset();
   participant_.reset();

@@ -95,7 +95,8 @@ class BridgeNode {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::RobotTelemetry>> telemetry_writer_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::Health>> health_writer_;
-  std::unique_ptr<dds::Reader<hrvo_msgs::msg::WheelCommand>> command_reader_;
+  /// One reader for all robots; with DDS Security one per robot, in partition robot_<id>.
+  std::vector<std::unique_ptr<dds::Reader<hrvo_msgs::msg::WheelCommand>>> command_readers_;
   std::unique_ptr<dds::Reader<hrvo_msgs::msg::EmergencyStop>> estop_reader_;
 };
 

@@ -1,5 +1,7 @@
 #include "lab_config.h"
 
+#include <optional>
+
 #include "hrvo/config/yaml_map.h"
 
 namespace hrvo::lab {
@@ -18,6 +20,23 @@ LabConfig loadLabConfig(const std::filesystem::path& file) {
   LabConfig lab;
   lab.dds = dds::readParticipantConfig(root.map("dds"));
   lab.dds.profiles_file = std::filesystem::absolute(lab.dds.profiles_file);
+  if (lab.dds.security.enabled) {
+    root.map("dds").fail("security",
+                         "the lab sets security at the top level (each service has its own "
+                         "identity): use security: {enabled, dir, tool}");
+  }
+  if (const std::optional<config::YamlMap> security = root.optionalMap("security")) {
+    lab.security.enabled = security->boolean("enabled", false);
+    if (security->has("dir")) {
+      lab.security.dir = std::filesystem::absolute(security->baseDirectory() / security->string("dir"));
+    }
+    // Off, the tool need not exist (installed configs, no source tree).
+    if (lab.security.enabled) {
+      lab.security.tool = existingFile(*security, "tool");
+    } else if (security->has("tool")) {
+      lab.security.tool = std::filesystem::absolute(security->baseDirectory() / security->string("tool"));
+    }
+  }
   const config::YamlMap templates = root.map("templates");
   lab.simulator_template = existingFile(templates, "simulator");
   lab.localization_template = existingFile(templates, "localization");

@@ -7,9 +7,20 @@
 
 namespace hrvo::lab {
 
+/// DDS Security of a lab run (`security` of lab.yaml): every process gets its own identity of
+/// one lab directory made by deploy/security/hrvo-security.
+struct LabSecurity {
+  bool enabled = false;
+  /// The lab's security directory; empty: <out>/security, made by `tool` for the run.
+  std::filesystem::path dir;
+  /// deploy/security/hrvo-security; its `init` (idempotent) makes any identity the run lacks.
+  std::filesystem::path tool;
+};
+
 /// How the simulated lab runs a scenario (config/lab/lab.yaml; keys in services/lab/README.md).
 struct LabConfig {
   dds::ParticipantConfig dds;  ///< every process of the run uses this participant profile
+  LabSecurity security;        ///< off by default
   /// Each service's settings file; the launcher replaces the scenario-specific parts.
   std::filesystem::path simulator_template;
   std::filesystem::path localization_template;

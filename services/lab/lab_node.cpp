@@ -54,6 +54,9 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
         }
         ring();
       });
+  dds::ReaderOptions command_options;
+  // With DDS Security every robot's commands are in its own partition.
+  if (dds_->participant.secure()) command_options.partitions = {std::string(dds::kAllRobotsPartition)};
   dds_->command_reader = std::make_unique<dds::Reader<msg::WheelCommand>>(
       dds_->participant, [this](const msg::WheelCommand& command, const dds::SampleInfo&) {
         {
@@ -63,7 +66,8 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           ++robot->second.commands;
         }
         ring();
-      });
+      },
+      dds::ReaderEvents{}, command_options);
 }
 
 LabNode::~LabNode() {

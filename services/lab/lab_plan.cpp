@@ -16,11 +16,18 @@ std::string emit(const YAML::Node& node, const std::string& header) {
   return "# " + header + "\n" + out.c_str() + "\n";
 }
 
-YAML::Node ddsSection(const dds::ParticipantConfig& dds) {
+YAML::Node ddsSection(const dds::ParticipantConfig& dds, const std::string& identity) {
   YAML::Node node;
   node["profiles_file"] = std::filesystem::absolute(dds.profiles_file).string();
   node["profile"] = dds.profile;
   node["domain_id"] = dds.domain_id;
+  if (dds.security.enabled) {
+    YAML::Node security;
+    security["enabled"] = true;
+    security["dir"] = std::filesystem::absolute(dds.security.dir).string();
+    security["identity"] = identity;
+    node["security"] = security;
+  }
   return node;
 }
 
@@ -43,7 +50,7 @@ std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_t
   YAML::Node node = YAML::Clone(simulator_template);
   node["scenario"] = std::filesystem::absolute(plan.scenario_file).string();
   node["run_dir"] = std::filesystem::absolute(plan.run_dir).string();
-  node["dds"] = ddsSection(plan.dds);
+  node["dds"] = ddsSection(plan.dds, "simulator");
   YAML::Node camera = section(node, "camera");
   camera["frame_rate"] = 1.0 / commandPeriod(plan.scenario);
   return emit(node, "hrvo-simulator settings written by hrvo-lab for " + plan.scenario.name);
@@ -52,7 +59,7 @@ std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_t
 std::string localizationSettings(const RunPlan& plan, const YAML::Node& localization_template,
                                  const YAML::Node& camera_view, int camera_id) {
   YAML::Node node = YAML::Clone(localization_template);
-  node["dds"] = ddsSection(plan.dds);
+  node["dds"] = ddsSection(plan.dds, "localization");
   YAML::Node source(YAML::NodeType::Map);
   source["kind"] = "dds";
   source["camera_id"] = camera_id;
@@ -65,7 +72,7 @@ std::string localizationSettings(const RunPlan& plan, const YAML::Node& localiza
 std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_template,
                            const std::string& link_model) {
   YAML::Node node = YAML::Clone(bridge_template);
-  node["dds"] = ddsSection(plan.dds);
+  node["dds"] = ddsSection(plan.dds, "bridge");
   const double period = commandPeriod(plan.scenario);
   node["command_period"] = period;
   // Three missed commands stop a robot (the bridge's default rule).
@@ -90,7 +97,7 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
 std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot) {
   YAML::Node node = YAML::Clone(agent_template);
-  node["dds"] = ddsSection(plan.dds);
+  node["dds"] = ddsSection(plan.dds, agentIdentity(robot.id));
   YAML::Node robot_node = section(node, "robot");
   robot_node["wheel_base"] = robot.wheel_base;
   robot_node["max_wheel_speed"] = std::min(robot.max_speed, kCreateMaxWheelSpeed);
@@ -106,6 +113,35 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
   timing["stale_after"] = std::max(stale_after, 3.0 * period);
   return emit(node, "hrvo-agent settings written by hrvo-lab for robot " +
                         std::to_string(robot.id) + " of " + plan.scenario.name);
+}
+
+std::string agentIdentity(int robot_id) {
+  std::string identity = "agent-";
+  identity += std::to_string(robot_id);
+  return identity;
+}
+
+std::filesystem::path securityDir(const LabSecurity& security,
+                                  const std::filesystem::path& out_dir) {
+  return security.dir.empty() ? std::filesystem::absolute(out_dir) / "security" : security.dir;
+}
+
+std::vector<std::string> securityInitCommand(const LabSecurity& security,
+                                             const std::filesystem::path& dir,
+                                             const config::Scenario& scenario) {
+  std::string robots;
+  for (const config::RobotSpec& robot : scenario.robots) {
+    if (!robot.goal_W) continue;
+    if (!robots.empty()) robots += ',';
+    robots += std::to_string(robot.id);
+  }
+  return {security.tool.string(), "init", dir.string(), "--robots", robots};
+}
+
+dds::ParticipantConfig securedParticipant(dds::ParticipantConfig dds,
+                                          const std::filesystem::path& dir, std::string identity) {
+  dds.security = dds::SecurityConfig{true, dir, std::move(identity)};
+  return dds;
 }
 
 }  // namespace hrvo::lab

@@ -2,9 +2,11 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
+#include "lab_config.h"
 
 namespace YAML {
 class Node;
@@ -14,7 +16,9 @@ namespace hrvo::lab {
 
 /// The settings files of one run, made from the services' templates (their own schemas, see each
 /// service's README) and the scenario. Pure: YAML in, YAML text out; every path written is
-/// absolute, so the files can live anywhere. The `dds` section of every file is `dds`.
+/// absolute, so the files can live anywhere. The `dds` section of every file is `dds`; when
+/// `dds.security.enabled`, with `dds.security.dir` and the service's own identity (simulator,
+/// localization, bridge, agent-<id>; securedLauncher() gives the launcher's, lab).
 struct RunPlan {
   const config::Scenario& scenario;
   std::filesystem::path scenario_file;
@@ -40,6 +44,26 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
 /// scenario; timing from the scenario's period.
 std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot);
+
+/// The security directory of a run: `security.dir`, or <out_dir>/security when none is given.
+std::filesystem::path securityDir(const LabSecurity& security, const std::filesystem::path& out_dir);
+
+/// argv of `hrvo-security init <dir> --robots <ids>`: the identities of every service of the run
+/// (the robots with a goal get an agent). Idempotent: an existing directory keeps its CA and
+/// identities and gains only what is missing.
+std::vector<std::string> securityInitCommand(const LabSecurity& security,
+                                             const std::filesystem::path& dir,
+                                             const config::Scenario& scenario);
+
+/// `dds` with security on in `dir` under `identity`; the launcher's own participant is
+/// securedParticipant(lab.dds, dir, "lab"), and RunPlan::dds takes any identity (each
+/// service's file gets its own).
+dds::ParticipantConfig securedParticipant(dds::ParticipantConfig dds,
+                                          const std::filesystem::path& dir, std::string identity);
+
+/// Identity names of the lab's services in the security directory.
+inline constexpr const char* kLauncherIdentity = "lab";
+std::string agentIdentity(int robot_id);
 
 /// [m/s] a Create wheel cannot go faster (Open Interface Drive Direct limit).
 inline constexpr double kCreateMaxWheelSpeed = 0.5;

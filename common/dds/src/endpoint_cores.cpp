@@ -64,9 +64,12 @@ bool MatchCounter::waitFor(int count, std::chrono::milliseconds timeout) const {
 
 WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
                        std::string_view profile, WriterEvents events, const WriterOptions& options)
-    : participant_(participant), topic_name_(topic), events_(std::move(events)) {
+    : participant_(participant),
+      topic_name_(topic),
+      events_(std::move(events)),
+      publisher_(participant.publisher(options.partitions)) {
   fdds::DataWriterQos qos;
-  if (participant_.publisher()->get_datawriter_qos_from_profile(std::string(profile), qos) !=
+  if (publisher_->get_datawriter_qos_from_profile(std::string(profile), qos) !=
       ReturnCode_t::RETCODE_OK) {
     throw DdsError(participant_.config().profiles_file.string() + ": no data writer profile '" +
                    std::string(profile) + "' (topic " + topic_name_ + ")");
@@ -75,7 +78,7 @@ WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std
     qos.ownership_strength().value = *options.ownership_strength;
   }
   topic_ = participant_.acquireTopic(topic_name_, std::move(type));
-  writer_ = participant_.publisher()->create_datawriter(topic_, qos, this, fdds::StatusMask::all());
+  writer_ = publisher_->create_datawriter(topic_, qos, this, fdds::StatusMask::all());
   if (writer_ == nullptr) {
     participant_.releaseTopic(topic_);
     throw DdsError("cannot create a data writer on " + topic_name_ + " with profile '" +
@@ -88,7 +91,7 @@ WriterCore::~WriterCore() {
     const std::lock_guard lock(status_mutex_);
     closed_ = true;
   }
-  participant_.publisher()->delete_datawriter(writer_);
+  publisher_->delete_datawriter(writer_);
   participant_.releaseTopic(topic_);
 }
 
@@ -150,9 +153,10 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
       topic_name_(topic),
       on_data_(std::move(on_data)),
       events_(std::move(events)),
-      options_(options) {
+      options_(options),
+      subscriber_(participant.subscriber(options.partitions)) {
   fdds::DataReaderQos qos;
-  if (participant_.subscriber()->get_datareader_qos_from_profile(std::string(profile), qos) !=
+  if (subscriber_->get_datareader_qos_from_profile(std::string(profile), qos) !=
       ReturnCode_t::RETCODE_OK) {
     throw DdsError(participant_.config().profiles_file.string() + ": no data reader profile '" +
                    std::string(profile) + "' (topic " + topic_name_ + ")");
@@ -160,7 +164,7 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
   sample_ = type_.create_data();
   topic_ = participant_.acquireTopic(topic_name_, std::move(type));
   reader_ =
-      participant_.subscriber()->create_datareader(topic_, qos, this, fdds::StatusMask::all());
+      subscriber_->create_datareader(topic_, qos, this, fdds::StatusMask::all());
   if (reader_ == nullptr) {
     participant_.releaseTopic(topic_);
     type_.delete_data(sample_);
@@ -178,7 +182,7 @@ ReaderCore::~ReaderCore() {
     const std::lock_guard lock(status_mutex_);
     status_closed_ = true;
   }
-  participant_.subscriber()->delete_datareader(reader_);
+  subscriber_->delete_datareader(reader_);
   participant_.releaseTopic(topic_);
   type_.delete_data(sample_);
 }

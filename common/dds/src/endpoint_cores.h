@@ -68,6 +68,7 @@ class WriterCore final : public eprosima::fastdds::dds::DataWriterListener {
   MatchCounter matched_;
   std::mutex status_mutex_;  // serialises status callbacks with closing
   bool closed_ = false;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
 };
@@ -121,6 +122,7 @@ class ReaderCore final : public eprosima::fastdds::dds::DataReaderListener {
   std::mutex status_mutex_;  // serialises status callbacks with closing
   bool status_closed_ = false;
   void* sample_ = nullptr;  // reused buffer: a big sequence keeps its capacity between samples
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };

@@ -37,6 +37,43 @@ void loadProfilesOnce(const std::filesystem::path& file) {
   loaded.insert(canonical.string());
 }
 
+std::string fileUri(const std::filesystem::path& file) {
+  std::string uri = "file://";
+  uri += std::filesystem::absolute(file).lexically_normal().string();
+  return uri;
+}
+
+/// The dds.sec.* properties of Fast DDS's built-in plugins, after checking that every file
+/// exists (Fast DDS itself reports a missing or mismatched file only as "initialization error").
+void addSecurityProperties(const SecurityConfig& security, fdds::DomainParticipantQos& qos) {
+  const SecurityFiles files = securityFiles(security);
+  for (const std::filesystem::path* file :
+       {&files.identity_ca, &files.identity_certificate, &files.private_key, &files.governance,
+        &files.permissions}) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(*file, error)) {
+      std::string message = "security: identity '";
+      message += security.identity;
+      message += "': missing ";
+      message += file->string();
+      message += " (create it with deploy/security/hrvo-security)";
+      throw DdsError(message);
+    }
+  }
+  auto& properties = qos.properties().properties();
+  const std::string auth = "dds.sec.auth.builtin.PKI-DH.";
+  const std::string access = "dds.sec.access.builtin.Access-Permissions.";
+  properties.emplace_back("dds.sec.auth.plugin", "builtin.PKI-DH");
+  properties.emplace_back(auth + "identity_ca", fileUri(files.identity_ca));
+  properties.emplace_back(auth + "identity_certificate", fileUri(files.identity_certificate));
+  properties.emplace_back(auth + "private_key", fileUri(files.private_key));
+  properties.emplace_back("dds.sec.access.plugin", "builtin.Access-Permissions");
+  properties.emplace_back(access + "permissions_ca", fileUri(files.permissions_ca));
+  properties.emplace_back(access + "governance", fileUri(files.governance));
+  properties.emplace_back(access + "permissions", fileUri(files.permissions));
+  properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
+}
+
 }  // namespace
 
 ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_view name)
@@ -57,10 +94,21 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
   if (!name.empty()) {
     qos.name(std::string(name));
   }
+  if (config_.security.enabled) {
+    addSecurityProperties(config_.security, qos);
+  }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config_.domain_id), qos,
                                              nullptr, fdds::StatusMask::none());
   if (participant_ == nullptr) {
-    throw DdsError("cannot create the DDS participant (" + describe() + ")");
+    std::string message = "cannot create the DDS participant (";
+    message += describe();
+    message += ")";
+    if (config_.security.enabled) {
+      message +=
+          ": are the certificate, the permissions and the governance signed by the CA of the same "
+          "directory, and still valid?";
+    }
+    throw DdsError(message);
   }
   publisher_ = participant_->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);
   subscriber_ = participant_->create_subscriber(fdds::SUBSCRIBER_QOS_DEFAULT);
@@ -69,6 +117,40 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
     factory->delete_participant(participant_);
     throw DdsError("cannot create the publisher or subscriber (" + describe() + ")");
   }
+}
+
+fdds::Publisher* ParticipantImpl::publisher(const std::vector<std::string>& partitions) {
+  if (partitions.empty()) return publisher_;
+  const std::lock_guard lock(mutex_);
+  fdds::Publisher*& publisher = partitioned_publishers_[partitions];
+  if (publisher == nullptr) {
+    fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
+    for (const std::string& partition : partitions) qos.partition().push_back(partition.c_str());
+    publisher = participant_->create_publisher(qos);
+    if (publisher == nullptr) {
+      partitioned_publishers_.erase(partitions);
+      throw DdsError("cannot create a publisher for partition " + partitions.front() + " (" +
+                     describe() + ")");
+    }
+  }
+  return publisher;
+}
+
+fdds::Subscriber* ParticipantImpl::subscriber(const std::vector<std::string>& partitions) {
+  if (partitions.empty()) return subscriber_;
+  const std::lock_guard lock(mutex_);
+  fdds::Subscriber*& subscriber = partitioned_subscribers_[partitions];
+  if (subscriber == nullptr) {
+    fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
+    for (const std::string& partition : partitions) qos.partition().push_back(partition.c_str());
+    subscriber = participant_->create_subscriber(qos);
+    if (subscriber == nullptr) {
+      partitioned_subscribers_.erase(partitions);
+      throw DdsError("cannot create a subscriber for partition " + partitions.front() + " (" +
+                     describe() + ")");
+    }
+  }
+  return subscriber;
 }
 
 ParticipantImpl::~ParticipantImpl() {
@@ -118,8 +200,15 @@ void ParticipantImpl::releaseTopic(fdds::Topic* topic) {
 }
 
 std::string ParticipantImpl::describe() const {
-  return "domain " + std::to_string(config_.domain_id) + ", profile '" + config_.profile + "' of " +
-         config_.profiles_file.string();
+  std::string text = "domain " + std::to_string(config_.domain_id) + ", profile '" +
+                     config_.profile + "' of " + config_.profiles_file.string();
+  if (config_.security.enabled) {
+    text += ", identity '";
+    text += config_.security.identity;
+    text += "' of ";
+    text += config_.security.dir.string();
+  }
+  return text;
 }
 
 std::string qosPolicyName(fdds::QosPolicyId_t id) {
@@ -167,5 +256,7 @@ const std::string& Participant::profile() const { return impl_->config().profile
 const std::filesystem::path& Participant::profilesFile() const {
   return impl_->config().profiles_file;
 }
+
+bool Participant::secure() const { return impl_->config().security.enabled; }
 
 }  // namespace hrvo::dds

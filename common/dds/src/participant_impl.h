@@ -10,6 +10,7 @@
 #include <set>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hrvo/dds/participant_config.h"
 
@@ -34,6 +35,11 @@ class ParticipantImpl {
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  /// The publisher (subscriber) of exactly these partitions, created on first use; the default
+  /// one for none. Fast DDS takes the partition of an endpoint from its publisher (subscriber).
+  /// @throws DdsError
+  eprosima::fastdds::dds::Publisher* publisher(const std::vector<std::string>& partitions);
+  eprosima::fastdds::dds::Subscriber* subscriber(const std::vector<std::string>& partitions);
   const ParticipantConfig& config() const { return config_; }
 
   /// "domain 3, profile 'hrvo_default' of <file>": context for error messages.
@@ -51,6 +57,8 @@ class ParticipantImpl {
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   std::mutex mutex_;
   std::map<std::string, TopicEntry> topics_;
+  std::map<std::vector<std::string>, eprosima::fastdds::dds::Publisher*> partitioned_publishers_;
+  std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber*> partitioned_subscribers_;
   std::set<std::string> registered_types_;
 };
 

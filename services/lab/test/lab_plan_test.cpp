@@ -103,11 +103,48 @@ TEST_F(LabPlanTest, LocalizationSeesWhatTheSimulatorCameraSees) {
   EXPECT_DOUBLE_EQ(settings["filter"]["lost_after"].as<double>(), 0.5);
 }
 
+TEST_F(LabPlanTest, SecurityGivesEachServiceItsOwnIdentity) {
+  plan_.dds = securedParticipant(plan_.dds, "/lab/out/security", kLauncherIdentity);
+  const auto security = [](const std::string& text) {
+    return YAML::Load(text)["dds"]["security"];
+  };
+  const YAML::Node agent =
+      security(agentSettings(plan_, YAML::Load("{}"), scenario_.robots[1]));
+  EXPECT_TRUE(agent["enabled"].as<bool>());
+  EXPECT_EQ(agent["dir"].as<std::string>(), "/lab/out/security");
+  EXPECT_EQ(agent["identity"].as<std::string>(), "agent-7");
+  EXPECT_EQ(security(bridgeSettings(plan_, YAML::Load("{}"), "create2"))["identity"].as<std::string>(),
+            "bridge");
+  EXPECT_EQ(security(simulatorSettings(plan_, YAML::Load("{}")))["identity"].as<std::string>(),
+            "simulator");
+  const YAML::Node view = YAML::Load("camera: {width: 640}\ntags: []\n");
+  EXPECT_EQ(security(localizationSettings(plan_, YAML::Load("{}"), view, 0))["identity"]
+                .as<std::string>(),
+            "localization");
+}
+
+TEST_F(LabPlanTest, SecurityOffWritesNoSecuritySection) {
+  EXPECT_FALSE(YAML::Load(bridgeSettings(plan_, YAML::Load("{}"), "create2"))["dds"]["security"]);
+}
+
+TEST_F(LabPlanTest, SecurityInitMakesAnIdentityPerRobotWithAGoal) {
+  const LabSecurity security{true, {}, "/src/deploy/security/hrvo-security"};
+  const std::filesystem::path dir = securityDir(security, "/lab/out");
+  EXPECT_EQ(dir, "/lab/out/security");
+  EXPECT_EQ(securityInitCommand(security, dir, scenario_),
+            (std::vector<std::string>{"/src/deploy/security/hrvo-security", "init",
+                                      "/lab/out/security", "--robots", "1,7"}));
+  EXPECT_EQ(securityDir(LabSecurity{true, "/etc/hrvo/security", {}}, "/lab/out"),
+            "/etc/hrvo/security");
+}
+
 TEST(LabConfig, ShippedFileLoadsAndErrorsNameTheKey) {
   const LabConfig lab = loadLabConfig(HRVO_LAB_CONFIG);
   EXPECT_TRUE(std::filesystem::is_regular_file(lab.agent_template));
   EXPECT_TRUE(std::filesystem::is_regular_file(lab.dds.profiles_file));
   EXPECT_DOUBLE_EQ(lab.figure_disc_period, 1.25);
+  EXPECT_FALSE(lab.security.enabled);
+  EXPECT_TRUE(std::filesystem::is_regular_file(lab.security.tool));
 }
 
 }  // namespace

@@ -13,7 +13,8 @@ class ParticipantImpl;
 }  // namespace detail
 
 /// One DDS domain participant, created from a participant profile of the QoS profiles XML.
-/// Owns one publisher and one subscriber for all Writers and Readers made from it, which must be
+/// Owns one publisher and one subscriber for all Writers and Readers made from it (and one more
+/// per set of partitions that WriterOptions/ReaderOptions ask for); the endpoints must be
 /// destroyed before it (checked: destroying it with live endpoints aborts).
 class Participant {
  public:
@@ -31,6 +32,9 @@ class Participant {
   [[nodiscard]] int domainId() const;
   [[nodiscard]] const std::string& profile() const;
   [[nodiscard]] const std::filesystem::path& profilesFile() const;
+  /// Whether DDS Security is on (config.security.enabled): then only participants of the same
+  /// lab CA match, and each may write and read what its permissions grant.
+  [[nodiscard]] bool secure() const;
 
   /// For Writer and Reader only.
   detail::ParticipantImpl& impl() { return *impl_; }

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace hrvo::dds {
 
@@ -90,11 +91,16 @@ struct WriterOptions {
   /// Overrides the profile's ownership strength (exclusive-ownership topics: the strongest live
   /// writer of an instance wins).
   std::optional<std::uint32_t> ownership_strength;
+  /// DDS partitions of the writer (its publisher's); empty: the default partition. A reader
+  /// matches only if one of its partitions matches one of these (fnmatch wildcards allowed).
+  std::vector<std::string> partitions;
 };
 
 struct ReaderOptions {
   /// Also call the data callback for samples without data (instance disposed / no writers).
   bool include_invalid_samples = false;
+  /// DDS partitions of the reader (its subscriber's), e.g. {"robot_*"}; empty: the default one.
+  std::vector<std::string> partitions;
 };
 
 }  // namespace hrvo::dds

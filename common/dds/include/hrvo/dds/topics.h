@@ -6,6 +6,7 @@
 // mismatch in either name is a silent non-match. The table of publishers and subscribers is in
 // idl/README.md.
 
+#include <string>
 #include <string_view>
 
 namespace builtin_interfaces::msg {
@@ -30,6 +31,17 @@ inline constexpr std::string_view kDiscoveryClientParticipantProfile = "hrvo_dis
 inline constexpr std::string_view kUnicastPeersParticipantProfile = "hrvo_unicast_peers";
 inline constexpr std::string_view kShmOnlyParticipantProfile = "hrvo_shm_only";
 inline constexpr std::string_view kUdpOnlyParticipantProfile = "hrvo_udp_only";
+
+/// DDS partition of one robot's WheelCommand when DDS Security is on ("robot_<id>"): the agent of
+/// robot 3 writes in robot_3, which its permissions alone grant it; the bridge reads one
+/// partition per robot and monitoring tools `kAllRobotsPartition`. Off, everything is in the
+/// default partition.
+inline std::string robotPartition(int robot_id) {
+  std::string partition = "robot_";
+  partition += std::to_string(robot_id);
+  return partition;
+}
+inline constexpr std::string_view kAllRobotsPartition = "robot_*";
 
 /// Compile-time description of one topic: name, DDS type name, writer and reader QoS profiles.
 /// Specialised for every type of idl/; Writer<T> and Reader<T> exist for exactly these.

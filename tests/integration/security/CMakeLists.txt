@@ -1,0 +1,34 @@
+# DDS Security integration tests: the real hrvo-bridge (secured) against emulated robots, with
+# legitimate and intruding participants (security_probe). Lab material made by
+# deploy/security/hrvo-security at the start of each test. One DDS domain per test
+# (HRVO_SECURITY_TEST_DOMAIN_BASE, default 180, offsets 0..9).
+
+find_program(HRVO_OPENSSL openssl REQUIRED)
+
+add_executable(security_probe security_probe.cpp)
+target_link_libraries(security_probe PRIVATE hrvo::dds)
+target_compile_definitions(security_probe PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
+hrvo_target_warnings(security_probe)
+
+add_executable(security_integration_test
+  security_integration_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/integration/bridge/emulated_robot.cpp
+  ${PROJECT_SOURCE_DIR}/tests/integration/dds/child_process.cpp
+)
+target_include_directories(security_integration_test PRIVATE
+  ${PROJECT_SOURCE_DIR}/tests/integration/dds ${PROJECT_SOURCE_DIR}/tests/integration/bridge)
+target_link_libraries(security_integration_test PRIVATE
+  hrvo::dds hrvo::oi hrvo::serial Threads::Threads GTest::gtest GTest::gtest_main)
+target_compile_definitions(security_integration_test PRIVATE
+  HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
+  HRVO_BRIDGE_PATH="$<TARGET_FILE:hrvo-bridge>"
+  SECURITY_PROBE_PATH="$<TARGET_FILE:security_probe>"
+  HRVO_SECURITY_TOOL="${PROJECT_SOURCE_DIR}/deploy/security/hrvo-security")
+hrvo_target_warnings(security_integration_test)
+add_dependencies(security_integration_test hrvo-bridge security_probe)
+gtest_discover_tests(security_integration_test
+  TEST_PREFIX "security_integration."
+  PROPERTIES LABELS integration
+             TIMEOUT 90
+             FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
+  DISCOVERY_TIMEOUT 60)
