@@ -7,6 +7,7 @@ if(HRVO_WITH_DDS)
   add_subdirectory(integration/simulator)
   add_subdirectory(integration/localization)
   add_subdirectory(integration/lab)
+  add_subdirectory(integration/security)
   add_subdirectory(deploy)
 endif()
 
