@@ -27,9 +27,11 @@ constexpr const char* kUsage =
     "usage: hrvo-simulator --config SIM.yaml [--scenario FILE.yaml] [--run-dir DIR]\n"
     "                      [--trace OUT.csv] [--metrics OUT.json] [--latency S]\n"
     "                      [--frame-rate HZ] [--real-time-factor X] [--fault SPEC]... [--quiet]\n"
-    "                      [--start-on-goals] [--frame-truth OUT.csv]\n"
+    "                      [--start-on-goals [--endless]] [--frame-truth OUT.csv]\n"
     "  --start-on-goals: hold the world still until a Goal arrived over DDS for every robot;\n"
     "                    mission time, trace, metrics, faults and max_time count from then.\n"
+    "  --endless: after the start, a Goal moves its robot's goal in the world too, and the\n"
+    "             run ends only on SIGINT/SIGTERM (max_time and arrivals do not end it).\n"
     "  SPEC: link_drop:ROBOT:START:DURATION | camera_stall:START:DURATION |\n"
     "        latency:ROBOT:START:DURATION:LATENCY | wheel_drop:ROBOT:START:DURATION\n"
     "Exit status: 0 all robots arrived without collision, 1 max_time passed or collisions,\n"
@@ -66,6 +68,7 @@ int main(int argc, char** argv) {
   std::optional<std::filesystem::path> scenario_path, run_dir, trace, metrics;
   std::filesystem::path frame_truth;
   bool start_on_goals = false;
+  bool endless = false;
   std::optional<double> latency, frame_rate, real_time_factor;
   std::vector<sim::FaultSpec> faults;
   bool quiet = false;
@@ -81,6 +84,10 @@ int main(int argc, char** argv) {
     }
     if (flag == "--start-on-goals") {
       start_on_goals = true;
+      continue;
+    }
+    if (flag == "--endless") {
+      endless = true;
       continue;
     }
     if (i + 1 >= argc) fail(std::string(flag) + ": missing value\n" + kUsage);
@@ -112,6 +119,7 @@ int main(int argc, char** argv) {
     }
   }
   if (config_path.empty()) fail(std::string("--config is required\n") + kUsage);
+  if (endless && !start_on_goals) fail("--endless needs --start-on-goals");
 
   sim::SimulatorConfig config;
   hrvo::config::Scenario scenario;
@@ -145,7 +153,7 @@ int main(int argc, char** argv) {
 
   std::optional<sim::SimulatorNode> node;
   try {
-    node.emplace(*core, config, participant, sim::NodeOptions{quiet, start_on_goals, frame_truth});
+    node.emplace(*core, config, participant, sim::NodeOptions{quiet, start_on_goals, endless, frame_truth});
   } catch (const std::exception& error) {
     fail(error.what());
   }
@@ -165,8 +173,11 @@ int main(int argc, char** argv) {
     fail(config.metrics.string() + ": cannot write metrics");
   }
   if (!quiet) std::cout << json.str();
-  const bool success = result.all_reached && result.collisions == 0;
-  std::printf("hrvo-simulator: finished: %s\n", success ? "all arrived" : "not all arrived or collisions");
+  // Endless (a soak run): every goal is reached only for a moment; what must hold is safety.
+  const bool success = result.collisions == 0 && (endless || result.all_reached);
+  std::printf("hrvo-simulator: finished: %s\n",
+              success ? (endless ? "no collision" : "all arrived")
+                      : "not all arrived or collisions");
   std::fflush(stdout);
   return success ? 0 : kExitFailedRun;
 }

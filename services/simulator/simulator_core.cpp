@@ -184,8 +184,19 @@ void SimulatorCore::step() {
   for (RobotLink& link : links_) link.advance(clock_);
 }
 
+bool SimulatorCore::setGoal(int robot_id, const Eigen::Vector2d& goal_W) {
+  const auto& robots = world_.robots();
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].spec.id != robot_id) continue;
+    if (!robots[i].spec.goal_W || !goal_W.allFinite()) return false;
+    world_.setGoal(static_cast<int>(i), goal_W);
+    return true;
+  }
+  return false;
+}
+
 bool SimulatorCore::finished() const {
-  return mission_started_ &&
+  return mission_started_ && !endless_ &&
          (world_.allArrived() || world_.time() + kTimeEpsilon >= scenario_.max_time);
 }
 

@@ -52,6 +52,12 @@ class SimulatorCore {
   [[nodiscard]] bool missionStarted() const { return mission_started_; }
   /// Starts the mission at the current clock (no-op once started).
   void startMission() { mission_started_ = true; }
+  /// From now on finished() stays false whatever happens: the run ends when its driver stops
+  /// it (a soak run, whose goals keep changing).
+  void runEndlessly() { endless_ = true; }
+  /// Gives robot `robot_id` a new goal (World::setGoal). False if no robot with a goal has
+  /// that id or the goal is not finite.
+  bool setGoal(int robot_id, const Eigen::Vector2d& goal_W);
 
   /// One physics step: faults at the current time, host bytes due delivered to the robots, the
   /// world integrated over physics_step from the robots' wheel speeds, robots advanced, metrics
@@ -116,6 +122,7 @@ class SimulatorCore {
   double last_frame_time_ = 0.0;
   double clock_ = 0.0;
   bool mission_started_;
+  bool endless_ = false;
   double trace_period_;
   double next_trace_time_ = 0.0;
   double last_trace_time_ = 0.0;

@@ -89,6 +89,11 @@ SimulatorNode::~SimulatorNode() {
 void SimulatorNode::onGoal(int robot_id, double x, double y) {
   const std::lock_guard lock(goals_mutex_);
   if (goals_expected_.count(robot_id) == 0) return;
+  if (options_.endless && all_goals_received_.load()) {
+    // The world is run()'s: the change waits there. Invalid goals are dropped by the core.
+    goal_changes_[robot_id] = Eigen::Vector2d(x, y);
+    return;
+  }
   // The world judges arrival at the scenario's goal; a different one would never count.
   const auto& robots = core_.world().robots();
   const auto robot = std::find_if(robots.begin(), robots.end(),
@@ -103,6 +108,20 @@ void SimulatorNode::onGoal(int robot_id, double x, double y) {
   }
   goals_received_.insert(robot_id);
   if (goals_received_.size() == goals_expected_.size()) all_goals_received_.store(true);
+}
+
+void SimulatorNode::applyGoalChanges() {
+  std::map<int, Eigen::Vector2d> changes;
+  {
+    const std::lock_guard lock(goals_mutex_);
+    changes.swap(goal_changes_);
+  }
+  for (const auto& [robot_id, goal_W] : changes) {
+    if (!core_.setGoal(robot_id, goal_W)) {
+      std::fprintf(stderr, "hrvo-simulator: goal of robot %d dropped (got '%g, %g')\n", robot_id,
+                   goal_W.x(), goal_W.y());
+    }
+  }
 }
 
 std::vector<std::filesystem::path> SimulatorNode::portPaths() const {
@@ -176,8 +195,10 @@ void SimulatorNode::run() {
   std::vector<std::size_t> fd_links;
   if (core_.frameDue()) publishFrame();
   while (!core_.finished() && !stop_requested_.load()) {
+    if (options_.endless && core_.missionStarted()) applyGoalChanges();
     if (!core_.missionStarted() && all_goals_received_.load()) {
       core_.startMission();
+      if (options_.endless) core_.runEndlessly();
       if (!options_.quiet) {
         std::printf("hrvo-simulator: every goal received: mission starts (clock %.3f s)\n",
                     core_.time());

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <memory>
+#include <map>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -19,6 +20,9 @@ struct NodeOptions {
   /// Start the mission (SimulatorCore::Start::kOnRequest) once a Goal has arrived over DDS for
   /// every robot of the scenario that has one.
   bool start_on_goals = false;
+  /// With start_on_goals: after the start, every Goal received moves its robot's goal in the
+  /// world too, and the run ends only when stopped (SIGINT/SIGTERM): the launcher's soak run.
+  bool endless = false;
   /// If set: the ground truth at every frame captured during the mission, CSV
   /// "sequence,capture_stamp_ns,t,id,x,y,theta" (t = mission time), to compare estimates with.
   std::filesystem::path frame_truth;
@@ -59,6 +63,7 @@ class SimulatorNode {
   void serviceLinks();
   void publishFrame();
   void onGoal(int robot_id, double x, double y);
+  void applyGoalChanges();
 
   SimulatorCore& core_;
   SimulatorConfig config_;
@@ -70,6 +75,7 @@ class SimulatorNode {
   std::mutex goals_mutex_;
   std::set<int> goals_received_;  // guarded by goals_mutex_
   std::set<int> goals_expected_;
+  std::map<int, Eigen::Vector2d> goal_changes_;  // guarded by goals_mutex_; applied by run()
   std::ostringstream frame_truth_;
   std::uint64_t frames_published_ = 0;
   std::uint64_t frames_refused_ = 0;

@@ -37,6 +37,14 @@ void World::setVelocity(int index, const Eigen::Vector2d& v_W) {
                                            : v_W;
 }
 
+void World::setGoal(int index, const Eigen::Vector2d& goal_W) {
+  RobotTruth& robot = robots_.at(index);
+  if (robot.spec.velocity_W || !robot.spec.goal_W || !goal_W.allFinite()) return;
+  robot.spec.goal_W = goal_W;
+  robot.arrived = false;
+  markArrivals();
+}
+
 void World::step(double dt) {
   for (RobotTruth& robot : robots_) {
     if (robot.arrived) continue;

@@ -1,5 +1,6 @@
 #include "hrvo/world/world.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 namespace hrvo::world {
@@ -31,6 +32,25 @@ TEST(World, HolonomicRobotMovesAndStopsOnArrival) {
   world.step(0.1);
   EXPECT_NEAR(world.robots()[0].pose.x, 1.0, 1e-9);
   EXPECT_EQ(world.robots()[0].v_W, Eigen::Vector2d::Zero());
+}
+
+TEST(World, ANewGoalMovesAnArrivedRobotAgain) {
+  config::Scenario scenario;
+  scenario.kinematics = config::Kinematics::kHolonomic;
+  scenario.robots = {robot(1, 0.0, 0.0, Eigen::Vector2d(1.0, 0.0))};
+  scenario.robots[0].goal_radius = 0.01;
+  World world(scenario);
+  world.setVelocity(0, {0.25, 0.0});
+  for (int k = 0; k < 40; ++k) world.step(0.1);
+  ASSERT_TRUE(world.allArrived());
+  world.setGoal(0, {0.0, 0.0});  // back to the start: 1 m away
+  EXPECT_FALSE(world.allArrived());
+  world.setVelocity(0, {-0.25, 0.0});
+  for (int k = 0; k < 40; ++k) world.step(0.1);
+  EXPECT_TRUE(world.allArrived());
+  EXPECT_NEAR(world.robots()[0].pose.x, 0.0, 1e-9);
+  world.setGoal(0, {NAN, 0.0});  // ignored
+  EXPECT_EQ(*world.robots()[0].spec.goal_W, Eigen::Vector2d(0.0, 0.0));
 }
 
 TEST(World, HolonomicVelocityIsClampedToMaxSpeed) {

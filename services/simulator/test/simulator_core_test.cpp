@@ -1,5 +1,6 @@
 #include "simulator_core.h"
 
+#include <cmath>
 #include <gtest/gtest.h>
 
 #include "hrvo/oi/commands.h"
@@ -131,6 +132,21 @@ TEST(SimulatorCore, TheWorldWaitsForTheMissionWhileTheCameraAndLinksRun) {
   // The trace starts at mission time 0.
   const std::string trace = core.trace();
   EXPECT_EQ(trace.find("\n0.0000,"), std::string("t,id,x,y,theta,vx,vy").size());
+}
+
+TEST(SimulatorCore, AnEndlessRunOutlivesMaxTimeAndTakesNewGoals) {
+  const config::Scenario scenario = fourCorners();
+  SimulatorCore core(scenario, SimulatorConfig{}, SimulatorCore::Start::kOnRequest);
+  core.startMission();
+  core.runEndlessly();
+  while (core.missionTime() < scenario.max_time + 1.0) core.step();
+  EXPECT_FALSE(core.finished());
+  const int robot_id = scenario.robots.front().id;
+  EXPECT_TRUE(core.setGoal(robot_id, {0.5, -0.5}));
+  EXPECT_EQ(*core.world().robots().front().spec.goal_W, Eigen::Vector2d(0.5, -0.5));
+  EXPECT_FALSE(core.setGoal(robot_id, {INFINITY, 0.0}));
+  EXPECT_FALSE(core.setGoal(9999, {0.0, 0.0}));                   // no such robot
+  EXPECT_FALSE(core.setGoal(scenario.robots.back().id, {0.0, 0.0}));  // the moving obstacle
 }
 
 TEST(SimulatorCore, RejectsHolonomicScenariosAndUnknownFaultRobots) {

@@ -36,6 +36,10 @@ class World {
   /// Commands a holonomic robot's velocity [m/s], clamped to its max speed.
   void setVelocity(int index, const Eigen::Vector2d& v_W);
 
+  /// Gives robot `index` a new goal: an arrived robot moves again (a soak run cycles goals).
+  /// Ignored for obstacles, robots without a goal and non-finite goals.
+  void setGoal(int index, const Eigen::Vector2d& goal_W);
+
   /// Advances the world by dt [s].
   void step(double dt);
 
