@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   # Tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
+  # Fuzzing (tests/fuzz/run_fuzzers.sh): clang and its libFuzzer runtime
+  clang libclang-rt-14-dev
   # DDS: Fast DDS 2.9, its code generator and tools (fastdds CLI, fast-discovery-server)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   # Vision: camera frames, rendering, AprilTag detection

@@ -36,3 +36,19 @@ add_test(NAME cli.hrvo_sim_bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_sim_bad_input_test.sh
                  $<TARGET_FILE:hrvo-sim> ${HRVO_TEST_OUT}/cli)
 set_tests_properties(cli.hrvo_sim_bad_input PROPERTIES LABELS cli TIMEOUT 60)
+
+# Every service on a bad settings file: exit code 2 and one line naming file, key and value.
+set(_cli_services sim:hrvo-sim)
+if(HRVO_WITH_DDS)
+  list(APPEND _cli_services agent:hrvo-agent bridge:hrvo-bridge localization:hrvo-localization
+                            simulator:hrvo-simulator lab:hrvo-lab)
+endif()
+foreach(entry IN LISTS _cli_services)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 service)
+  list(GET entry 1 target)
+  add_test(NAME cli.${service}_bad_config
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/service_bad_config_test.sh ${service}
+                   $<TARGET_FILE:${target}> ${HRVO_TEST_OUT}/cli_${service} ${PROJECT_SOURCE_DIR}/config)
+  set_tests_properties(cli.${service}_bad_config PROPERTIES LABELS cli TIMEOUT 120)
+endforeach()

@@ -20,7 +20,7 @@ if(HRVO_BUILD_FUZZERS)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
     add_link_options(-fsanitize=address,undefined)
   endif()
-  # One line per fuzzer for tests/fuzz/run_fuzzers.sh: name, executable, dictionary, seed dirs.
+  # One line per fuzzer for tests/fuzz/run_fuzzers.sh: name|executable|dictionary|seed dirs (comma-separated).
   set(HRVO_FUZZER_MANIFEST ${CMAKE_BINARY_DIR}/fuzzers.txt)
   file(WRITE ${HRVO_FUZZER_MANIFEST} "")
 endif()
@@ -35,7 +35,7 @@ function(hrvo_add_fuzzer name)
   hrvo_target_warnings(${name})
   list(JOIN ARG_SEEDS "," seeds)
   file(APPEND ${HRVO_FUZZER_MANIFEST}
-       "${name}\t${CMAKE_CURRENT_BINARY_DIR}/${name}\t${ARG_DICT}\t${seeds}\n")
+       "${name}|${CMAKE_CURRENT_BINARY_DIR}/${name}|${ARG_DICT}|${seeds}\n")
 endfunction()
 
 # hrvo_target_warnings(<target>): the warning set of every project target.
