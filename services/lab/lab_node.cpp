@@ -3,6 +3,7 @@
 #include <sys/eventfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cstring>
@@ -21,6 +22,7 @@ struct LabNode::Dds {
   std::unique_ptr<dds::Reader<msg::RobotState>> state_reader;
   std::unique_ptr<dds::Reader<msg::RobotTelemetry>> telemetry_reader;
   std::unique_ptr<dds::Reader<msg::WheelCommand>> command_reader;
+  std::unique_ptr<dds::Reader<msg::Health>> health_reader;
 };
 
 LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenario& scenario)
@@ -68,11 +70,24 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
         ring();
       },
       dds::ReaderEvents{}, command_options);
+  dds_->health_reader = std::make_unique<dds::Reader<msg::Health>>(
+      dds_->participant, [this](const msg::Health& health, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        HealthView& view = health_[health.instance()];
+        view.service = health.service();
+        view.samples_received = health.samples_received();
+        view.dropped = health.dropped_not_finite() + health.dropped_out_of_range() +
+                       health.dropped_unknown_id() + health.dropped_stale();
+        view.samples_lost = health.samples_lost();
+        view.deadline_misses = health.deadline_misses();
+        view.last_error = health.last_error();
+      });
 }
 
 LabNode::~LabNode() {
   if (!dds_) return;
   // Readers first: no callback may run once the members they touch are gone.
+  dds_->health_reader.reset();
   dds_->command_reader.reset();
   dds_->telemetry_reader.reset();
   dds_->state_reader.reset();
@@ -133,6 +148,24 @@ bool LabNode::publishGoals() {
     all = dds_->goal_writer.write(goal) && all;
   }
   return all;
+}
+
+bool LabNode::publishGoal(int robot_id, double x, double y) {
+  const auto spec = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
+                                 [&](const config::RobotSpec& r) { return r.id == robot_id; });
+  if (spec == scenario_.robots.end() || !spec->goal_W) return false;
+  msg::Goal goal;
+  goal.robot_id(robot_id);
+  goal.stamp(dds::nowStamp());
+  goal.x(x);
+  goal.y(y);
+  goal.preferred_speed(spec->pref_speed);
+  return dds_->goal_writer.write(goal);
+}
+
+std::map<std::string, HealthView> LabNode::health() const {
+  const std::lock_guard lock(mutex_);
+  return health_;
 }
 
 std::map<int, RobotView> LabNode::robots() const {

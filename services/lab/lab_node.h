@@ -24,6 +24,16 @@ struct RobotView {
   std::uint8_t oi_mode = 255;   ///< RobotTelemetry.oi_mode (255: unknown)
 };
 
+/// The last Health sample of one service instance.
+struct HealthView {
+  std::string service;
+  std::uint64_t samples_received = 0;
+  std::uint64_t dropped = 0;  ///< not finite + out of range + unknown id + stale
+  std::uint64_t samples_lost = 0;
+  std::uint64_t deadline_misses = 0;
+  std::string last_error;
+};
+
 /// The launcher's DDS side: publishes the scenario's goals, watches states, telemetry and
 /// commands (to know when the lab is ready and to show progress) and records every state for the
 /// localization error. Every update rings an eventfd, so the launcher's loop waits on events.
@@ -46,8 +56,13 @@ class LabNode {
   /// Publishes the Goal of every robot that has one (transient local: late joiners get it too).
   /// @return false if DDS refused one
   bool publishGoals();
+  /// Publishes a new goal of one robot (its scenario's preferred speed); false if DDS refused
+  /// it or the robot has no goal in the scenario.
+  bool publishGoal(int robot_id, double x, double y);
 
   [[nodiscard]] std::map<int, RobotView> robots() const;
+  /// The last Health of every instance that published one, by instance name.
+  [[nodiscard]] std::map<std::string, HealthView> health() const;
   /// Every state received so far.
   [[nodiscard]] std::vector<StateSample> states() const;
 
@@ -60,6 +75,7 @@ class LabNode {
   mutable std::mutex mutex_;
   std::map<int, RobotView> robots_;   // guarded by mutex_
   std::vector<StateSample> states_;   // guarded by mutex_
+  std::map<std::string, HealthView> health_;  // guarded by mutex_
   std::unique_ptr<Dds> dds_;          // last: its callbacks use the members above
 };
 

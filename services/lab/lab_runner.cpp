@@ -145,6 +145,10 @@ class LabRun {
   void startServices();
   void waitUntilReady();
   void runMission();
+  void runSoak();
+  void printProgress(double t) const;
+  void sampleMemory(double t);
+  void writeSoakReport(const YAML::Node& metrics) const;
   void shutdown();
   int report();
 
@@ -176,7 +180,21 @@ class LabRun {
   int shm_files_left_ = 0;
   int shm_files_removed_ = 0;
   std::vector<StateSample> node_states_;
+  // Soak run: goals reached per robot, memory samples per process, health at the end.
+  std::map<int, int> legs_;
+  std::map<std::string, std::vector<std::pair<double, long>>> rss_kb_;  // (mission t, VmRSS)
+  std::map<std::string, HealthView> final_health_;
+  double soak_time_ = 0.0;
 };
+
+/// VmRSS [kB] of a process, or -1 if it cannot be read (the process is gone).
+long residentKb(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::strtol(line.c_str() + 6, nullptr, 10);
+  }
+  return -1;
+}
 
 void LabRun::progress(const std::string& line) const {
   if (options_.quiet) return;
@@ -250,6 +268,7 @@ void LabRun::startSimulator() {
                                    "--trace", (out_ / "trace.csv").string(),
                                    "--metrics", (run_dir_ / "simulator_metrics.json").string(),
                                    "--frame-truth", (run_dir_ / "frame_truth.csv").string()};
+  if (options_.soak_duration) argv.push_back("--endless");
   for (const std::string& fault : options_.simulator_faults) {
     argv.push_back("--fault");
     argv.push_back(fault);
@@ -318,6 +337,12 @@ void LabRun::startServices() {
     services_order_.push_back("agent_" + id);
   }
   services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
+  if (options_.soak_duration) {
+    // The robots are moving when a soak run ends: the world stops first, so that nothing
+    // happens in it after the measured time.
+    services_order_.pop_back();
+    services_order_.insert(services_order_.begin(), "simulator");
+  }
   progress("started localization, bridge and " +
            std::to_string(services_order_.size() - 3) + " agents (logs in " + log_dir_.string() +
            ")");
@@ -350,7 +375,51 @@ void LabRun::waitUntilReady() {
   progress(line);
 }
 
+void LabRun::printProgress(double t) const {
+  const std::map<int, RobotView> robots = node_->robots();
+  int arrived = 0, with_goal = 0, links_up = 0, legs = 0;
+  std::uint64_t states = 0, commands = 0;
+  double closest = INFINITY;
+  for (const config::RobotSpec& a : scenario_.robots) {
+    const RobotView& view = robots.at(a.id);
+    states += view.states;
+    for (const config::RobotSpec& b : scenario_.robots) {
+      if (b.id <= a.id) continue;
+      const RobotView& other = robots.at(b.id);
+      closest =
+          std::min(closest, std::hypot(view.x - other.x, view.y - other.y) - a.radius - b.radius);
+    }
+    if (!a.goal_W) continue;
+    ++with_goal;
+    commands += view.commands;
+    links_up += view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP;
+    arrived += std::hypot(view.x - a.goal_W->x(), view.y - a.goal_W->y()) <= a.goal_radius + 0.02;
+    if (legs_.count(a.id) != 0) legs += legs_.at(a.id);
+  }
+  char line[240];
+  if (options_.soak_duration) {
+    std::snprintf(line, sizeof line,
+                  "[%7.1f s of %.0f] goals reached %d  closest gap %.2f m  links up %d/%d  "
+                  "states %llu  commands %llu",
+                  t, *options_.soak_duration, legs, closest, links_up, with_goal,
+                  static_cast<unsigned long long>(states),
+                  static_cast<unsigned long long>(commands));
+  } else {
+    std::snprintf(line, sizeof line,
+                  "[%6.1f s] arrived %d/%d  closest gap %.2f m  links up %d/%d  states %llu  "
+                  "commands %llu",
+                  t, arrived, with_goal, closest, links_up, with_goal,
+                  static_cast<unsigned long long>(states),
+                  static_cast<unsigned long long>(commands));
+  }
+  progress(line);
+}
+
 void LabRun::runMission() {
+  if (options_.soak_duration) {
+    runSoak();
+    return;
+  }
   Clock::time_point last_progress = Clock::now();
   std::map<int, bool> killed;
   while (processes_.find("simulator")->running()) {
@@ -370,34 +439,7 @@ void LabRun::runMission() {
     }
     if (secondsSince(last_progress) >= lab_.progress_period) {
       last_progress = Clock::now();
-      const std::map<int, RobotView> robots = node_->robots();
-      int arrived = 0, with_goal = 0, links_up = 0;
-      std::uint64_t states = 0, commands = 0;
-      double closest = INFINITY;
-      for (const config::RobotSpec& a : scenario_.robots) {
-        const RobotView& view = robots.at(a.id);
-        states += view.states;
-        for (const config::RobotSpec& b : scenario_.robots) {
-          if (b.id <= a.id) continue;
-          const RobotView& other = robots.at(b.id);
-          closest = std::min(closest, std::hypot(view.x - other.x, view.y - other.y) -
-                                          a.radius - b.radius);
-        }
-        if (!a.goal_W) continue;
-        ++with_goal;
-        commands += view.commands;
-        links_up += view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP;
-        arrived += std::hypot(view.x - a.goal_W->x(), view.y - a.goal_W->y()) <=
-                   a.goal_radius + 0.02;
-      }
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "[%6.1f s] arrived %d/%d  closest gap %.2f m  links up %d/%d  states %llu  "
-                    "commands %llu",
-                    t, arrived, with_goal, closest, links_up, with_goal,
-                    static_cast<unsigned long long>(states),
-                    static_cast<unsigned long long>(commands));
-      progress(line);
+      printProgress(t);
     }
     double next = lab_.progress_period - secondsSince(last_progress);
     for (const auto& [robot_id, at] : options_.kill_agents) {
@@ -406,6 +448,122 @@ void LabRun::runMission() {
     waitForEvents(std::max(0.001, next));
     node_->clearEvents();
   }
+}
+
+void LabRun::sampleMemory(double t) {
+  for (const ChildProcess& child : processes_.children()) {
+    if (!child.running()) continue;
+    const long kb = residentKb(child.pid());
+    if (kb >= 0) rss_kb_[child.name()].emplace_back(t, kb);
+  }
+}
+
+// Every robot shuttles between its start and its goal: on reaching one (its estimate within
+// goal_radius + 2 cm), it gets the other as its new goal. The simulator (--endless) moves the
+// goal in the world too and never ends the run itself: the launcher stops it after the duration.
+void LabRun::runSoak() {
+  const double duration = *options_.soak_duration;
+  const double progress_period = std::max(lab_.progress_period, 10.0);
+  std::map<int, bool> to_goal;
+  for (const config::RobotSpec& spec : scenario_.robots) {
+    if (!spec.goal_W) continue;
+    to_goal[spec.id] = true;
+    legs_[spec.id] = 0;
+  }
+  sampleMemory(0.0);
+  Clock::time_point last_progress = Clock::now();
+  double next_sample = options_.soak_sample_period;
+  while (processes_.find("simulator")->running()) {
+    const double t = secondsSince(*mission_start_);
+    soak_time_ = t;
+    if (t >= duration) break;
+    const std::map<int, RobotView> robots = node_->robots();
+    for (const config::RobotSpec& spec : scenario_.robots) {
+      if (!spec.goal_W) continue;
+      const Eigen::Vector2d target = to_goal[spec.id] ? *spec.goal_W : spec.start_W;
+      const RobotView& view = robots.at(spec.id);
+      if (std::hypot(view.x - target.x(), view.y - target.y()) > spec.goal_radius + 0.02) continue;
+      const Eigen::Vector2d next = to_goal[spec.id] ? spec.start_W : *spec.goal_W;
+      if (!node_->publishGoal(spec.id, next.x(), next.y())) throw RunFailed("DDS refused a Goal");
+      to_goal[spec.id] = !to_goal[spec.id];
+      ++legs_[spec.id];
+    }
+    if (t >= next_sample) {
+      sampleMemory(t);
+      next_sample += options_.soak_sample_period;
+    }
+    if (secondsSince(last_progress) >= progress_period) {
+      last_progress = Clock::now();
+      printProgress(t);
+    }
+    const double wait = std::min({progress_period - secondsSince(last_progress), next_sample - t,
+                                  duration - t});
+    waitForEvents(std::max(0.001, wait));
+    node_->clearEvents();
+  }
+  sampleMemory(soak_time_);
+  final_health_ = node_->health();
+}
+
+void LabRun::writeSoakReport(const YAML::Node& metrics) const {
+  std::ostringstream json;
+  json.precision(6);
+  json << "{\n  \"scenario\": \"" << scenario_.name << "\",\n  \"duration_s\": " << soak_time_
+       << ",\n  \"collisions\": " << metrics["collisions"].as<int>()
+       << ",\n  \"min_clearance_m\": " << metrics["min_clearance_m"].as<double>()
+       << ",\n  \"goals_reached\": {";
+  int total_legs = 0;
+  for (auto it = legs_.begin(); it != legs_.end(); ++it) {
+    json << (it == legs_.begin() ? "" : ", ") << "\"" << it->first << "\": " << it->second;
+    total_legs += it->second;
+  }
+  json << "},\n  \"goals_reached_total\": " << total_legs << ",\n  \"memory_kb\": {";
+  // Growth is measured from the first sample after a warm-up of a tenth of the run (at least
+  // one sample period): start-up allocations (DDS discovery, first frames) are not a leak.
+  const double warm_up = std::max(options_.soak_sample_period, 0.1 * soak_time_);
+  bool first = true;
+  std::printf("hrvo-lab: soak %.0f s: %d goals reached, %d collisions, min clearance %.3f m\n",
+              soak_time_, total_legs, metrics["collisions"].as<int>(),
+              metrics["min_clearance_m"].as<double>());
+  std::printf("hrvo-lab: %-14s %10s %10s %10s %10s %12s\n", "process", "start kB", "warm kB",
+              "end kB", "max kB", "growth kB/h");
+  for (const auto& [name, samples] : rss_kb_) {
+    if (samples.empty()) continue;
+    const auto warm = std::find_if(samples.begin(), samples.end(),
+                                   [&](const auto& sample) { return sample.first >= warm_up; });
+    const auto& [warm_t, warm_kb] = warm != samples.end() ? *warm : samples.back();
+    const auto& [end_t, end_kb] = samples.back();
+    long max_kb = 0;
+    for (const auto& sample : samples) max_kb = std::max(max_kb, sample.second);
+    const double growth_per_hour =
+        end_t > warm_t ? 3600.0 * static_cast<double>(end_kb - warm_kb) / (end_t - warm_t) : 0.0;
+    json << (first ? "\n" : ",\n") << "    \"" << name << "\": {\"start\": " << samples.front().second
+         << ", \"warm\": " << warm_kb << ", \"end\": " << end_kb << ", \"max\": " << max_kb
+         << ", \"growth_kb_per_hour\": " << jsonNumber(growth_per_hour)
+         << ", \"samples\": " << samples.size() << "}";
+    first = false;
+    std::printf("hrvo-lab: %-14s %10ld %10ld %10ld %10ld %12.0f\n", name.c_str(),
+                samples.front().second, warm_kb, end_kb, max_kb, growth_per_hour);
+  }
+  json << "\n  },\n  \"health\": {";
+  first = true;
+  std::printf("hrvo-lab: %-14s %12s %10s %10s %10s\n", "instance", "received", "dropped", "lost",
+              "deadline");
+  for (const auto& [instance, health] : final_health_) {
+    json << (first ? "\n" : ",\n") << "    \"" << instance << "\": {\"service\": \""
+         << health.service << "\", \"samples_received\": " << health.samples_received
+         << ", \"dropped\": " << health.dropped << ", \"samples_lost\": " << health.samples_lost
+         << ", \"deadline_misses\": " << health.deadline_misses << "}";
+    first = false;
+    std::printf("hrvo-lab: %-14s %12llu %10llu %10llu %10llu\n", instance.c_str(),
+                static_cast<unsigned long long>(health.samples_received),
+                static_cast<unsigned long long>(health.dropped),
+                static_cast<unsigned long long>(health.samples_lost),
+                static_cast<unsigned long long>(health.deadline_misses));
+  }
+  json << "\n  }\n}\n";
+  writeFile(out_ / "soak.json", json.str());
+  std::printf("hrvo-lab: wrote %s\n", (out_ / "soak.json").c_str());
 }
 
 void LabRun::waitForEvents(double seconds, int extra_fd) {
@@ -420,7 +578,8 @@ void LabRun::waitForEvents(double seconds, int extra_fd) {
 
 void LabRun::checkChildren() {
   for (ChildProcess* child : processes_.reap()) {
-    if (child->name() == "simulator" && mission_start_) continue;  // the run's end
+    // The simulator ends a run; it ends a soak run only by failing.
+    if (child->name() == "simulator" && mission_start_ && !options_.soak_duration) continue;
     if (expected_exits_.count(child->name()) != 0) continue;
     throw RunFailed(child->name() + " exited unexpectedly (" + child->describe() + "); see " +
                     (log_dir_ / (child->name() + ".log")).string());
@@ -505,7 +664,9 @@ int LabRun::report() {
       "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end latency "
       "capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n"
       "hrvo-lab: wrote %s, %s, %s\n",
-      scenario_.name.c_str(), arrived ? "all arrived" : "NOT all arrived", collisions,
+      scenario_.name.c_str(),
+      options_.soak_duration ? "soak run" : (arrived ? "all arrived" : "NOT all arrived"),
+      collisions,
       m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
       m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
       m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50, 1e3 * localization.p95,
@@ -521,8 +682,10 @@ int LabRun::report() {
     std::fprintf(stderr, "hrvo-lab: %s\n", failure_.c_str());
     return kExitRunFailed;
   }
-  const bool success = arrived && collisions == 0 && simulator != nullptr &&
-                       simulator->succeeded() && shm_files_left_ == 0;
+  if (options_.soak_duration) writeSoakReport(m);
+  // A soak run's robots are between goals when it stops: what must hold is safety.
+  const bool success = (arrived || options_.soak_duration) && collisions == 0 &&
+                       simulator != nullptr && simulator->succeeded() && shm_files_left_ == 0;
   return success ? kExitSuccess : kExitRunFailed;
 }
 

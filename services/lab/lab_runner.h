@@ -26,6 +26,10 @@ struct LabOptions {
   /// absolute output directory, which holds every file a service reads or writes.
   std::map<std::string, std::vector<std::string>> prefixes;
   std::optional<int> domain_id;   ///< overrides the lab file's (and HRVO_DDS_DOMAIN)
+  /// A soak run (`hrvo-lab soak`): robots cycle between start and goal for this long [s] of
+  /// mission time, then everything stops; DIR/soak.json reports memory, health and safety.
+  std::optional<double> soak_duration;
+  double soak_sample_period = 10.0;  ///< [s] between memory samples of every process
   bool quiet = false;             ///< no progress lines
 };
 

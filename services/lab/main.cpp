@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "usage: hrvo-lab run SCENARIO.yaml --out DIR [--config LAB.yaml] [--bin-dir DIR]\n"
     "                [--fault SPEC]... [--kill-agent ROBOT:T]... [--prefix SERVICE='CMD ...']...\n"
     "                [--agent-prefix 'CMD ...'] [--domain N] [--quiet]\n"
+    "       hrvo-lab soak SCENARIO.yaml --out DIR [--duration S] [--sample-period S] [...]\n"
     "  Starts the simulator, localization, the bridge and one agent per robot, publishes the\n"
     "  goals once all are up, and writes DIR/trace.csv, DIR/metrics.json and DIR/trace.png.\n"
     "  --fault SPEC        passed to hrvo-simulator (link_drop:ROBOT:START:DURATION,\n"
@@ -24,6 +25,10 @@ constexpr const char* kUsage =
     "                      simulator, localization, bridge, agent or all; in CMD {id} = the\n"
     "                      robot id, {name} = the process name, {out} = the output directory\n"
     "  --agent-prefix CMD  the same as --prefix agent=CMD\n"
+    "  soak: the robots shuttle between start and goal for S s of mission time (default\n"
+    "  1800); DIR/soak.json: memory of every process (every --sample-period s, default 10),\n"
+    "  every service's Health counters, goals reached, collisions. Exit 0: no collision and\n"
+    "  every process stopped cleanly.\n"
     "Exit status: 0 all robots arrived without collision and every process stopped cleanly,\n"
     "1 the run failed, 2 bad input, 130 interrupted.\n";
 
@@ -41,7 +46,11 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, argc < 2 ? stderr : stdout);
     return argc < 2 ? hrvo::lab::kExitBadInput : 0;
   }
-  if (std::string_view(argv[1]) != "run") fail("unknown command '" + std::string(argv[1]) + "'");
+  const std::string_view command = argv[1];
+  if (command != "run" && command != "soak") {
+    fail("unknown command '" + std::string(command) + "'");
+  }
+  if (command == "soak") options.soak_duration = 1800.0;
   for (int i = 2; i < argc; ++i) {
     const std::string_view flag = argv[i];
     if (flag == "--quiet") {
@@ -75,12 +84,12 @@ int main(int argc, char** argv) {
       const std::size_t equals = value.find('=');
       const bool agent_only = flag == "--agent-prefix";
       const std::string service = agent_only ? "agent" : value.substr(0, equals);
-      const std::string command = agent_only ? value : value.substr(equals + 1);
+      const std::string wrapper = agent_only ? value : value.substr(equals + 1);
       if (!agent_only && equals == std::string::npos) {
         fail("--prefix: expected SERVICE=CMD (got '" + value + "')");
       }
       std::vector<std::string> words;
-      std::istringstream split(command);
+      std::istringstream split(wrapper);
       for (std::string word; split >> word;) words.push_back(word);
       if (words.empty()) fail(std::string(flag) + ": empty command (got '" + value + "')");
       bool known = false;
@@ -94,6 +103,13 @@ int main(int argc, char** argv) {
         fail("--prefix: unknown service '" + service +
              "' (simulator, localization, bridge, agent or all)");
       }
+    } else if ((flag == "--duration" || flag == "--sample-period") && command == "soak") {
+      char* end = nullptr;
+      const double seconds = std::strtod(value.c_str(), &end);
+      if (end == value.c_str() || *end != '\0' || !(seconds > 0.0) || seconds > 1e6) {
+        fail(std::string(flag) + ": expected seconds in (0, 1e6] (got '" + value + "')");
+      }
+      (flag == "--duration" ? *options.soak_duration : options.soak_sample_period) = seconds;
     } else if (flag == "--domain") {
       char* end = nullptr;
       const long domain = std::strtol(value.c_str(), &end, 10);
