@@ -23,6 +23,20 @@ target_link_libraries(hrvo-simulator PRIVATE simulator_node)
 target_compile_definitions(hrvo-simulator PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 hrvo_target_warnings(hrvo-simulator)
 
+if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
+  add_library(simulator_fuzz_checks fuzz/simulator_fuzz_checks.cpp)
+  target_include_directories(simulator_fuzz_checks PUBLIC fuzz)
+  target_link_libraries(simulator_fuzz_checks PUBLIC simulator_core hrvo::fuzz)
+  target_compile_definitions(simulator_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  hrvo_target_warnings(simulator_fuzz_checks)
+endif()
+if(HRVO_BUILD_FUZZERS)
+  hrvo_add_fuzzer(simulator_config_fuzz SOURCES fuzz/simulator_config_fuzz.cpp LIBS simulator_fuzz_checks
+                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/simulator)
+endif()
+if(HRVO_BUILD_TESTS)
+  hrvo_add_test(simulator_fuzz_test SOURCES test/simulator_fuzz_test.cpp LIBS simulator_fuzz_checks)
+endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(simulator_test
     SOURCES test/emulated_robot_test.cpp test/pty_robot_test.cpp test/simulator_config_test.cpp

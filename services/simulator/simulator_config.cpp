@@ -25,6 +25,10 @@ class Loader {
                          const std::optional<std::string>& value = std::nullopt) const {
     std::string message = origin_ + ": " + key + ": " + rule;
     if (value) message += " (got '" + *value + "')";
+    // Keys and values from the file may hold control characters: the message stays one line.
+    for (char& c : message) {
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+    }
     throw SimulatorConfigError(message);
   }
 
@@ -43,6 +47,8 @@ class Loader {
                   const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail(key, "must be a mapping", text(node));
     for (const auto& entry : node) {
+      // A key that is a sequence or mapping (`? [1, 2]: x`) has no string (as<> would throw).
+      if (!entry.first.IsScalar()) fail(key, "expected a string key", text(entry.first));
       const std::string name = entry.first.as<std::string>();
       if (!allowed.contains(name)) {
         std::string known;

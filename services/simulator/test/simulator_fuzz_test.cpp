@@ -1,0 +1,30 @@
+// Seeded mutations of the shipped simulator files through its loader: the same check as the
+// libFuzzer target (fuzz/), fixed seed.
+#include <gtest/gtest.h>
+
+#include "simulator_config.h"
+#include "simulator_fuzz_checks.h"
+
+namespace hrvo::simulator::fuzz {
+namespace {
+
+TEST(SimulatorFuzz, MutatedConfigLoadsOrThrowsAConfigError) {
+  const hrvo::fuzz::Problem problem =
+      hrvo::fuzz::runMutatedYaml(checkSimulatorConfigText, simulatorConfigSeeds(), 31, 2000);
+  EXPECT_FALSE(problem) << *problem;
+}
+
+// Found by the fuzzer: a key that is not a scalar escaped the loader as YAML::BadConversion (and
+// hrvo-simulator, which catches config errors only, terminated).
+TEST(SimulatorFuzzFindings, ANonScalarKeyIsAConfigError) {
+  const std::string text = "? [1, 2]: 3\n";
+  try {
+    (void)parseSimulatorConfig(text, "x.yaml");
+    FAIL() << "no error";
+  } catch (const SimulatorConfigError& error) {
+    EXPECT_STREQ(error.what(), "x.yaml: (document): expected a string key (got '[1, 2]: 3')");
+  }
+}
+
+}  // namespace
+}  // namespace hrvo::simulator::fuzz
