@@ -12,7 +12,10 @@
 //
 // Environment: HRVO_DDS_BENCH_DOMAIN (default 200), HRVO_DDS_BENCH_SECONDS scales the run
 // (default 10 s of RobotState, 20 s of frames per transport), HRVO_DDS_PROFILES_FILE replaces
-// the profiles file (to compare QoS variants; profile names must stay).
+// the profiles file (to compare QoS variants; profile names must stay), HRVO_DDS_BENCH_SECURITY_DIR
+// turns DDS Security on with the identities of a deploy/security/hrvo-security directory (the
+// publisher is localization for RobotState and simulator for CameraFrame, the subscriber monitor;
+// make it with `hrvo-security init DIR --robots 1 --monitor`).
 
 #include <benchmark/benchmark.h>
 #include <signal.h>
@@ -32,6 +35,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <type_traits>
 #include <vector>
 
 #include "hrvo/dds/dds.h"
@@ -59,6 +63,20 @@ int benchDomain() {
 std::filesystem::path profilesFile() {
   const char* text = std::getenv("HRVO_DDS_PROFILES_FILE");
   return text != nullptr ? std::filesystem::path(text) : std::filesystem::path(HRVO_DDS_QOS_FILE);
+}
+
+/// The participant of one side; secured when HRVO_DDS_BENCH_SECURITY_DIR names a lab directory.
+ParticipantConfig benchConfig(const std::string& profile, int domain, const char* identity) {
+  ParticipantConfig config{profilesFile(), profile, domain};
+  if (const char* dir = std::getenv("HRVO_DDS_BENCH_SECURITY_DIR")) {
+    config.security = hrvo::dds::SecurityConfig{true, dir, identity};
+  }
+  return config;
+}
+
+template <typename T>
+const char* publisherIdentity() {
+  return std::is_same_v<T, msg::CameraFrame> ? "simulator" : "localization";
 }
 
 double benchSeconds(double fallback) {
@@ -108,7 +126,7 @@ msg::CameraFrame makeSample() {
 template <typename T>
 int publish(const std::string& profile, int domain, double rate_hz, long count) {
   signal(SIGTERM, onTerminate);
-  Participant participant(ParticipantConfig{profilesFile(), profile, domain},
+  Participant participant(benchConfig(profile, domain, publisherIdentity<T>()),
                           "dds_latency_bench_pub");
   hrvo::dds::Writer<T> writer(participant);
   if (!writer.waitForMatch(1, 30s)) {
@@ -175,8 +193,7 @@ void latency(benchmark::State& state, const char* label, const std::string& prof
   std::optional<std::uint32_t> last_sequence;
   long lost = 0;  // gaps in sequence_number after the warm-up
   {
-    Participant participant(ParticipantConfig{profilesFile(), profile, domain},
-                            "dds_latency_bench_sub");
+    Participant participant(benchConfig(profile, domain, "monitor"), "dds_latency_bench_sub");
     hrvo::dds::Reader<T> reader(participant, [&](const T& sample, const hrvo::dds::SampleInfo&) {
       const auto now = std::chrono::system_clock::now();
       const double one_way =

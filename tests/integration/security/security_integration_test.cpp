@@ -11,9 +11,12 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
+#include <set>
+#include <utility>
 
 #include "child_process.h"
 #include "emulated_robot.h"
@@ -81,6 +84,7 @@ class SecurityIntegration : public ::testing::Test {
     probes_.clear();
     bridge_.reset();
     telemetry_reader_.reset();
+    command_reader_.reset();
     health_reader_.reset();
     monitor_.reset();
     robots_.clear();
@@ -121,6 +125,16 @@ class SecurityIntegration : public ::testing::Test {
           if (t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE) safe_.insert(t.robot_id());
           changed_.notify_all();
         });
+    dds::ReaderOptions all_robots;
+    all_robots.partitions = {std::string(dds::kAllRobotsPartition)};
+    command_reader_ = std::make_unique<dds::Reader<msg::WheelCommand>>(
+        *monitor_,
+        [this](const msg::WheelCommand& c, const dds::SampleInfo&) {
+          const std::lock_guard lock(mutex_);
+          commands_seen_.insert({c.robot_id(), static_cast<int>(std::lround(c.left_speed() * 1000))});
+          changed_.notify_all();
+        },
+        dds::ReaderEvents{}, all_robots);
     health_reader_ = std::make_unique<dds::Reader<msg::Health>>(
         *monitor_, [this](const msg::Health& h, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);
@@ -193,6 +207,13 @@ class SecurityIntegration : public ::testing::Test {
     ASSERT_TRUE(robots_[0]->waitFor(drives(100, 100), 20s)) << "agent-1 never drove robot 1";
     EXPECT_FALSE(drove(*robots_[0], 300, 300)) << "an intruder drove robot 1";
     EXPECT_FALSE(drove(*robots_[1], 300, 300)) << "an intruder drove robot 2";
+    {
+      // The monitor reads every robot's partition: it sees agent-1, never an intruder.
+      std::unique_lock lock(mutex_);
+      EXPECT_TRUE(changed_.wait_for(lock, 10s, [&] { return commands_seen_.count({1, 100}) > 0; }))
+          << "the monitor never saw agent-1's commands";
+      EXPECT_EQ(commands_seen_.count({1, 300}), 0U) << "the monitor saw an intruder's command";
+    }
     EXPECT_EQ(stopListener(listener), 0) << "an intruder received samples";
   }
 
@@ -203,12 +224,14 @@ class SecurityIntegration : public ::testing::Test {
   std::vector<std::unique_ptr<EmulatedRobot>> robots_;
   std::unique_ptr<dds::Participant> monitor_;
   std::unique_ptr<dds::Reader<msg::RobotTelemetry>> telemetry_reader_;
+  std::unique_ptr<dds::Reader<msg::WheelCommand>> command_reader_;
   std::unique_ptr<dds::Reader<msg::Health>> health_reader_;
   std::unique_ptr<ChildProcess> bridge_;
   std::vector<std::unique_ptr<ChildProcess>> probes_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::set<int> safe_;
+  std::set<std::pair<int, int>> commands_seen_;  // (robot_id, left speed [mm/s])
   std::uint64_t bridge_dropped_unknown_id_ = 0;
 };
 
