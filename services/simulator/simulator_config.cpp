@@ -16,6 +16,15 @@ namespace {
 
 constexpr int kMaxTagId = 586;  // tag36h11
 
+/// `message` with control characters replaced by '?': keys, values and yaml-cpp's messages may
+/// hold them, and a config error stays one line.
+std::string oneLine(std::string message) {
+  for (char& c : message) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  }
+  return message;
+}
+
 class Loader {
  public:
   Loader(std::string origin, std::filesystem::path base_dir)
@@ -25,11 +34,7 @@ class Loader {
                          const std::optional<std::string>& value = std::nullopt) const {
     std::string message = origin_ + ": " + key + ": " + rule;
     if (value) message += " (got '" + *value + "')";
-    // Keys and values from the file may hold control characters: the message stays one line.
-    for (char& c : message) {
-      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
-    }
-    throw SimulatorConfigError(message);
+    throw SimulatorConfigError(oneLine(std::move(message)));
   }
 
   static std::string text(const YAML::Node& node) {
@@ -276,9 +281,9 @@ SimulatorConfig parseSimulatorConfig(const std::string& yaml_text, const std::st
   try {
     root = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& e) {
-    throw SimulatorConfigError(origin + ": line " + std::to_string(e.mark.line + 1) + ", column " +
-                               std::to_string(e.mark.column + 1) +
-                               ": YAML syntax error: " + e.msg);
+    throw SimulatorConfigError(oneLine(origin + ": line " + std::to_string(e.mark.line + 1) +
+                                       ", column " + std::to_string(e.mark.column + 1) +
+                                       ": YAML syntax error: " + e.msg));
   }
   SimulatorConfig config;
   if (root.IsNull()) return config;

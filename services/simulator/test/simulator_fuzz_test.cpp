@@ -26,5 +26,17 @@ TEST(SimulatorFuzzFindings, ANonScalarKeyIsAConfigError) {
   }
 }
 
+// Found by the fuzzer: yaml-cpp names the character of an unknown escape in its message, and a
+// control character there split the config error over two lines.
+TEST(SimulatorFuzzFindings, AnUnknownEscapeOfAControlCharacterStaysOneLine) {
+  const std::string text = "run_dir: \"\\\x01\"\n";
+  try {
+    (void)parseSimulatorConfig(text, "x.yaml");
+    FAIL() << "no error";
+  } catch (const SimulatorConfigError& error) {
+    EXPECT_STREQ(error.what(), "x.yaml: line 1, column 13: YAML syntax error: unknown escape character: ?");
+  }
+}
+
 }  // namespace
 }  // namespace hrvo::simulator::fuzz
