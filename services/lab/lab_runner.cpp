@@ -183,7 +183,7 @@ class LabRun {
   // Soak run: goals reached per robot, memory samples per process, health at the end.
   std::map<int, int> legs_;
   std::map<std::string, std::vector<std::pair<double, long>>> rss_kb_;  // (mission t, VmRSS)
-  std::map<std::string, HealthView> final_health_;
+  std::map<std::string, HealthView> start_health_, final_health_;
   double soak_time_ = 0.0;
 };
 
@@ -266,9 +266,14 @@ void LabRun::startSimulator() {
                                    "--config", (config_dir_ / "simulator.yaml").string(),
                                    "--start-on-goals",
                                    "--trace", (out_ / "trace.csv").string(),
-                                   "--metrics", (run_dir_ / "simulator_metrics.json").string(),
-                                   "--frame-truth", (run_dir_ / "frame_truth.csv").string()};
-  if (options_.soak_duration) argv.push_back("--endless");
+                                   "--metrics", (run_dir_ / "simulator_metrics.json").string()};
+  // A soak run measures the processes' memory: no measurement logs, which grow in memory
+  // until the process exits (the frame truth here, the command log in the bridge).
+  if (options_.soak_duration) {
+    argv.push_back("--endless");
+  } else {
+    argv.insert(argv.end(), {"--frame-truth", (run_dir_ / "frame_truth.csv").string()});
+  }
   for (const std::string& fault : options_.simulator_faults) {
     argv.push_back("--fault");
     argv.push_back(fault);
@@ -314,11 +319,13 @@ void LabRun::startServices() {
                              "--config", (config_dir_ / "localization.yaml").string()}),
                     log_dir_ / "localization.log",
                     {}});
+  std::vector<std::string> bridge = {findBinary("hrvo-bridge", options_.bin_dir).string(),
+                                     "--config", (config_dir_ / "bridge.yaml").string()};
+  if (!options_.soak_duration) {
+    bridge.insert(bridge.end(), {"--command-log", (run_dir_ / "commands.csv").string()});
+  }
   processes_.start({"bridge",
-                    wrapped("bridge", "bridge", "",
-                            {findBinary("hrvo-bridge", options_.bin_dir).string(), "--config",
-                             (config_dir_ / "bridge.yaml").string(), "--command-log",
-                             (run_dir_ / "commands.csv").string()}),
+                    wrapped("bridge", "bridge", "", bridge),
                     log_dir_ / "bridge.log",
                     {}});
   const fs::path agent_binary = findBinary("hrvo-agent", options_.bin_dir);
@@ -471,6 +478,7 @@ void LabRun::runSoak() {
     legs_[spec.id] = 0;
   }
   sampleMemory(0.0);
+  start_health_ = node_->health();
   Clock::time_point last_progress = Clock::now();
   double next_sample = options_.soak_sample_period;
   while (processes_.find("simulator")->running()) {
@@ -545,11 +553,21 @@ void LabRun::writeSoakReport(const YAML::Node& metrics) const {
     std::printf("hrvo-lab: %-14s %10ld %10ld %10ld %10ld %12.0f\n", name.c_str(),
                 samples.front().second, warm_kb, end_kb, max_kb, growth_per_hour);
   }
+  // Counters over the soak: the last Health minus the one at its start (start-up, before
+  // every service locked on, is the lab run's business).
   json << "\n  },\n  \"health\": {";
   first = true;
   std::printf("hrvo-lab: %-14s %12s %10s %10s %10s\n", "instance", "received", "dropped", "lost",
               "deadline");
-  for (const auto& [instance, health] : final_health_) {
+  for (const auto& [instance, last] : final_health_) {
+    HealthView health = last;
+    const auto start = start_health_.find(instance);
+    if (start != start_health_.end()) {
+      health.samples_received -= start->second.samples_received;
+      health.dropped -= start->second.dropped;
+      health.samples_lost -= start->second.samples_lost;
+      health.deadline_misses -= start->second.deadline_misses;
+    }
     json << (first ? "\n" : ",\n") << "    \"" << instance << "\": {\"service\": \""
          << health.service << "\", \"samples_received\": " << health.samples_received
          << ", \"dropped\": " << health.dropped << ", \"samples_lost\": " << health.samples_lost
@@ -658,20 +676,23 @@ int LabRun::report() {
   const YAML::Node m = YAML::Load(metrics);
   const bool arrived = m["all_reached"].as<bool>();
   const int collisions = m["collisions"].as<int>();
-  std::printf(
-      "hrvo-lab: %s: %s, %d collisions, min clearance %.3f m, makespan %.1f s, time ratio %.2f, "
-      "path ratio %.3f, oscillations/robot %.2f\n"
-      "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end latency "
-      "capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n"
-      "hrvo-lab: wrote %s, %s, %s\n",
-      scenario_.name.c_str(),
-      options_.soak_duration ? "soak run" : (arrived ? "all arrived" : "NOT all arrived"),
-      collisions,
-      m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
-      m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
-      m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50, 1e3 * localization.p95,
-      localization.samples, 1e3 * latency.p50, 1e3 * latency.p99, latency.samples,
-      (out_ / "trace.csv").c_str(), (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());
+  if (options_.soak_duration) {
+    writeSoakReport(m);
+  } else {
+    std::printf(
+        "hrvo-lab: %s: %s, %d collisions, min clearance %.3f m, makespan %.1f s, time ratio "
+        "%.2f, path ratio %.3f, oscillations/robot %.2f\n"
+        "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end "
+        "latency capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n",
+        scenario_.name.c_str(), arrived ? "all arrived" : "NOT all arrived", collisions,
+        m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
+        m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
+        m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50,
+        1e3 * localization.p95, localization.samples, 1e3 * latency.p50, 1e3 * latency.p99,
+        latency.samples);
+  }
+  std::printf("hrvo-lab: wrote %s, %s, %s\n", (out_ / "trace.csv").c_str(),
+              (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());
   if (shm_files_left_ > 0) {
     std::fprintf(stderr, "hrvo-lab: %d unused Fast DDS files could not be removed from /dev/shm\n",
                  shm_files_left_);
@@ -682,7 +703,6 @@ int LabRun::report() {
     std::fprintf(stderr, "hrvo-lab: %s\n", failure_.c_str());
     return kExitRunFailed;
   }
-  if (options_.soak_duration) writeSoakReport(m);
   // A soak run's robots are between goals when it stops: what must hold is safety.
   const bool success = (arrived || options_.soak_duration) && collisions == 0 &&
                        simulator != nullptr && simulator->succeeded() && shm_files_left_ == 0;
