@@ -89,18 +89,27 @@ std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double
     return last_;
   }
 
-  const auto slot = std::find(others_ids_.begin(), others_ids_.end(), state.robot_id);
-  if (slot == others_ids_.end()) {
-    others_ids_.push_back(state.robot_id);
-    others_.push_back({state, true});
+  const auto known = std::find_if(others_.begin(), others_.end(), [&](const ObservedState& other) {
+    return other.robot_id == state.robot_id;
+  });
+  if (known != others_.end()) {
+    if (state.capture_time <= known->capture_time) {
+      ++counters_.dropped_stale;
+      return std::nullopt;
+    }
+    *known = state;
     return std::nullopt;
   }
-  Known& known = others_[slot - others_ids_.begin()];
-  if (state.capture_time <= known.state.capture_time) {
-    ++counters_.dropped_stale;
+  // A plan uses an own state at most stale_after old and others within stale_after of it, so a
+  // state older than 2 * stale_after now is never used again (the robot's next sample returns it).
+  std::erase_if(others_, [&](const ObservedState& other) {
+    return now - other.capture_time > 2.0 * config_.stale_after;
+  });
+  if (others_.size() >= kMaxTrackedRobots) {
+    ++counters_.dropped_out_of_range;
     return std::nullopt;
   }
-  known.state = state;
+  others_.push_back(state);
   return std::nullopt;
 }
 
@@ -159,7 +168,7 @@ WheelOutput AgentCore::plan(double now) {
   const double t = own.capture_time;
   candidates_.clear();
   for (int slot = 0; slot < static_cast<int>(others_.size()); ++slot) {
-    const ObservedState& other = others_[slot].state;
+    const ObservedState& other = others_[slot];
     if (std::abs(t - other.capture_time) > config_.stale_after) continue;
     const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
     const double distance_sq = (p_W - own.p_W).squaredNorm();
@@ -171,7 +180,7 @@ WheelOutput AgentCore::plan(double now) {
   std::partial_sort(candidates_.begin(), candidates_.begin() + keep, candidates_.end());
   neighbors_.clear();
   for (std::size_t k = 0; k < keep; ++k) {
-    const ObservedState& other = others_[candidates_[k].second].state;
+    const ObservedState& other = others_[candidates_[k].second];
     const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
     neighbors_.push_back({discOf(other, p_W), other.cooperative});
   }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -85,13 +86,20 @@ struct AgentCounters {
 /// Section IV-B (tau = tau_cycles * dt, dt from the frame stamps). It stops the robot while its own
 /// state is missing or stale, it has no goal, it has arrived (until a different goal comes), or
 /// the emergency stop is engaged, and resumes by itself when those clear.
+///
+/// Memory is bounded whatever ids arrive: when a robot it does not track yet sends a state, the
+/// others whose latest state can no longer be used (older than 2 * stale_after at `now`) are
+/// forgotten, and beyond kMaxTrackedRobots the new robot is dropped and counted out of range.
 class AgentCore {
  public:
+  /// Other robots tracked at most (the largest avoidance.max_neighbors the loader accepts).
+  static constexpr std::size_t kMaxTrackedRobots = 1000;
+
   explicit AgentCore(const AgentConfig& config);
 
   /// Takes a state sample. Returns wheel speeds when it is this robot's own (valid, newer) state.
   /// Invalid samples (non-finite fields, radius <= 0, negative variances, stamp not moving forward)
-  /// are dropped and counted.
+  /// and a new robot beyond kMaxTrackedRobots are dropped and counted.
   std::optional<WheelOutput> onState(const ObservedState& state, double now);
   /// Takes a goal sample; other robots' goals are ignored, invalid ones dropped and counted.
   void onGoal(const GoalInput& goal);
@@ -102,23 +110,20 @@ class AgentCore {
   WheelOutput hold(double now) const;
 
   const AgentCounters& counters() const { return counters_; }
+  /// Other robots whose latest state is kept (at most kMaxTrackedRobots).
+  std::size_t trackedRobots() const { return others_.size(); }
   /// True once a state of this robot has been seen.
   bool seenOwnState() const { return own_.has_value(); }
   StopReason stopReason(double now) const;
 
  private:
-  struct Known {
-    ObservedState state;
-    bool valid = false;
-  };
   bool accept(const ObservedState& state);
   WheelOutput plan(double now);
   double cycleTime() const;
 
   AgentConfig config_;
   HrvoPlanner planner_;
-  std::vector<Known> others_;  // indexed by slot; robot ids in others_ids_
-  std::vector<int> others_ids_;
+  std::vector<ObservedState> others_;  // the latest state of each other robot, one per id
   std::optional<ObservedState> own_;
   std::optional<double> previous_own_capture_;
   std::optional<GoalInput> goal_;

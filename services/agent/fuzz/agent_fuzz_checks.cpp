@@ -128,6 +128,9 @@ Problem checkAgentSamples(std::span<const std::uint8_t> input) {
         if (core.counters().states_received != counters.states_received + 1) {
           return problem("a state sample was not counted");
         }
+        if (core.trackedRobots() > AgentCore::kMaxTrackedRobots) {
+          return problem("more robots tracked than kMaxTrackedRobots");
+        }
         if (out) {
           if (Problem p = checkWheels(*out, config)) return p;
         }

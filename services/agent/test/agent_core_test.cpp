@@ -187,5 +187,50 @@ TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
   EXPECT_EQ(core.hold(kT0 + 0.1).stop, StopReason::kNone);
 }
 
+// Hostile random ids cannot grow the agent without bound: at most kMaxTrackedRobots others are
+// kept (the rest dropped and counted), and others silent for 2 * stale_after are forgotten when
+// a new robot shows up.
+TEST(AgentCore, TrackedRobotsAreBoundedAndStaleOnesForgotten) {
+  AgentConfig config = configFor(1);
+  config.stale_after = 0.5;
+  AgentCore core(config);
+  constexpr int kFlood = 5000;
+  for (int i = 0; i < kFlood; ++i) {
+    core.onState(stateOf(1000 + i, kT0, {0, 0}, 0, {0, 0}), kT0);
+  }
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
+  EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots);
+  // A tracked robot keeps its slot while it is full.
+  core.onState(stateOf(1000, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1);
+  EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots);
+
+  // 1.05 s later every flood state but robot 1000's (0.95 s old) is useless: a new robot makes
+  // room.
+  core.onState(stateOf(2, kT0 + 1.05, {1, 0}, 0, {0, 0}), kT0 + 1.05);
+  EXPECT_EQ(core.trackedRobots(), 2u);
+  core.onState(stateOf(3, kT0 + 1.2, {2, 0}, 0, {0, 0}), kT0 + 1.2);
+  EXPECT_EQ(core.trackedRobots(), 2u);  // 1000 is 1.1 s old: forgotten; 2 and 3 kept
+  core.onState(stateOf(4, kT0 + 2.1, {2, 0}, 0, {0, 0}), kT0 + 2.1);
+  EXPECT_EQ(core.trackedRobots(), 2u);  // 2 is 1.05 s old: forgotten; 3 and 4 kept
+}
+
+// Forgetting never drops a neighbour the plan would still use: robot 2's state 0.9 s old at `now`
+// is within stale_after of an own state 0.4 s old, and it is avoided.
+TEST(AgentCore, ANeighbourStillUsableIsKept) {
+  auto turnWith = [](bool with_neighbour) {
+    AgentConfig config = configFor(1);
+    config.stale_after = 0.5;
+    AgentCore core(config);
+    core.onGoal({1, {3.0, 0.0}, 0.25});
+    if (with_neighbour) core.onState(stateOf(2, kT0, {0.6, 0.0}, 0.0, {0, 0}), kT0);
+    core.onState(stateOf(3, kT0 + 0.9, {-3.0, 3.0}, 0.0, {0, 0}), kT0 + 0.9);  // new: prunes
+    const auto output = core.onState(stateOf(1, kT0 + 0.5, {0, 0}, 0, {0.25, 0}), kT0 + 0.9);
+    EXPECT_TRUE(output);
+    EXPECT_EQ(output->stop, StopReason::kNone);
+    return std::abs(output->right - output->left);
+  };
+  EXPECT_GT(turnWith(true), turnWith(false) + 1e-3);
+}
+
 }  // namespace
 }  // namespace hrvo::agent
