@@ -35,6 +35,7 @@ endif()
 if(HRVO_BUILD_FUZZERS)
   hrvo_add_fuzzer(localization_config_fuzz SOURCES fuzz/localization_config_fuzz.cpp LIBS localization_fuzz_checks
                   DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/localization)
+  hrvo_add_fuzzer(localization_core_fuzz SOURCES fuzz/localization_core_fuzz.cpp LIBS localization_fuzz_checks)
 endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(localization_fuzz_test SOURCES test/localization_fuzz_test.cpp LIBS localization_fuzz_checks)

@@ -19,6 +19,15 @@ namespace {
 
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
+estimation::KalmanParams kalmanParams(const FilterConfig& filter) {
+  estimation::KalmanParams params;
+  params.accel_noise_density = filter.accel_noise_density;
+  params.position_sigma = filter.position_sigma;
+  params.initial_position_sigma = filter.position_sigma;
+  params.initial_velocity_sigma = filter.initial_velocity_sigma;
+  return params;
+}
+
 }  // namespace
 
 double wrapAngle(double angle) {
@@ -81,11 +90,7 @@ LocalizationCore::LocalizationCore(const LocalizationConfig& config)
   std::sort(tags.begin(), tags.end(),
             [](const TagSpec& a, const TagSpec& b) { return a.robot_id < b.robot_id; });
   std::set<int> robots;
-  estimation::KalmanParams params;
-  params.accel_noise_density = config_.filter.accel_noise_density;
-  params.position_sigma = config_.filter.position_sigma;
-  params.initial_position_sigma = config_.filter.position_sigma;
-  params.initial_velocity_sigma = config_.filter.initial_velocity_sigma;
+  const estimation::KalmanParams params = kalmanParams(config_.filter);
   for (const TagSpec& tag : tags) {
     if (tag.tag_id < 0 || tag.tag_id >= detector_->family().codeCount()) {
       programmerError("tag id out of range");
@@ -174,7 +179,7 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       ++counters_.dropped_unknown_id;
       continue;
     }
-    if (detection.hamming > config_.rules.max_hamming) {
+    if (detection.hamming < 0 || detection.hamming > config_.rules.max_hamming) {
       ++counters_.dropped_hamming;
       continue;
     }
@@ -200,6 +205,15 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
   for (std::size_t i = 0; i < tracks_.size(); ++i) {
     Track& track = tracks_[i];
     const std::optional<FloorPose>& pose = measured[i];
+    // Unseen for longer than lost_after, frames in between or not (the camera may pause, a stamp
+    // may leap ahead): lost, and never predicted across the gap, which for a leap would overflow
+    // the covariance. Seen again, it starts a new track.
+    const bool gap =
+        track.filter.initialized() && capture_time - track.last_seen > filter.lost_after;
+    if (gap && pose) {
+      ++counters_.tracks_lost;
+      track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
+    }
     if (pose) {
       if (!track.filter.initialized()) {
         track.filter.initialize(pose->p_W, capture_time);
@@ -213,6 +227,8 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       track.heading = pose->heading;
       ++counters_.detections_used;
       ++result.used;
+    } else if (gap) {
+      // Reported lost below with its last estimate.
     } else if (track.filter.initialized()) {
       // Every track is predicted to every frame, seen or not.
       track.filter.predict(capture_time);
@@ -236,9 +252,7 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       // Never extrapolated for ever: reported lost once, then forgotten until seen again.
       out.lost = true;
       ++counters_.tracks_lost;
-      track.filter = estimation::ConstantVelocityKalmanFilter(
-          estimation::KalmanParams{filter.accel_noise_density, filter.position_sigma,
-                                   filter.position_sigma, filter.initial_velocity_sigma});
+      track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
     }
     result.states.push_back(out);
   }

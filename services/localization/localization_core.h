@@ -119,7 +119,7 @@ struct LocalizationCounters {
   std::uint64_t detections = 0;            ///< tags the detector found
   std::uint64_t detections_used = 0;       ///< fused into a filter
   std::uint64_t dropped_unknown_id = 0;    ///< tag id not in the config
-  std::uint64_t dropped_hamming = 0;       ///< hamming > max_hamming
+  std::uint64_t dropped_hamming = 0;       ///< hamming < 0 or > max_hamming
   std::uint64_t dropped_margin = 0;        ///< decision margin too small (or not finite)
   std::uint64_t dropped_duplicate = 0;     ///< the same id more than once in one frame
   std::uint64_t dropped_bad_pose = 0;      ///< no floor intersection, not finite, bad fit

@@ -339,5 +339,44 @@ TEST(LocalizationBadInput, BadDetectionsAreDroppedAndCounted) {
   EXPECT_EQ(c.detections_used, 0U);
 }
 
+// Found by the fuzzer: a negative hamming (no detector gives one) passed the max_hamming check.
+TEST(LocalizationBadInput, NegativeHammingIsDropped) {
+  LocalizationCore core(configWithTags(1));
+  auto detection = projectedDetection(core.camera(), 0, 0.0, 0.0, 0.0);
+  detection.hamming = -1;
+  EXPECT_TRUE(core.processDetections({detection}, 1.0).states.empty());
+  EXPECT_EQ(core.counters().dropped_hamming, 1U);
+}
+
+// Found by the fuzzer: a stamp far ahead of the last frame (1e300 s) predicted the track across
+// the gap, and dt^3 in the process noise made the published state NaN. A gap longer than
+// lost_after now loses the track whether frames came in between or not; seen again, it starts
+// afresh and is finite.
+TEST(LocalizationBadInput, AStampLeapingAheadStartsANewFiniteTrack) {
+  LocalizationCore core(configWithTags(2));
+  const vision::CameraModel& camera = core.camera();
+  for (int k = 0; k < 3; ++k) {
+    core.processDetections({projectedDetection(camera, 0, 0.02 * k, 0.0, 0.0),
+                            projectedDetection(camera, 1, 1.0, 1.0, 0.0)},
+                           1.0 + 0.1 * k);
+  }
+  const auto result =
+      core.processDetections({projectedDetection(camera, 0, 0.5, 0.0, 0.0)}, 1e300);
+  ASSERT_EQ(result.status, FrameStatus::kProcessed);
+  ASSERT_EQ(result.states.size(), 2U);
+  const RobotStateOut& seen = result.states[0];
+  EXPECT_TRUE(seen.measured);
+  EXPECT_FALSE(seen.lost);
+  EXPECT_TRUE(seen.p_W.allFinite() && seen.v_W.allFinite() && seen.covariance.allFinite());
+  EXPECT_NEAR(seen.p_W.x(), 0.5, 1e-3);
+  EXPECT_EQ(seen.v_W, Eigen::Vector2d::Zero());  // a new track, no jump velocity
+  const RobotStateOut& unseen = result.states[1];
+  EXPECT_TRUE(unseen.lost);
+  EXPECT_TRUE(unseen.covariance.allFinite());  // its last estimate, not extrapolated to 1e300
+  EXPECT_EQ(core.counters().tracks_lost, 2U);
+  EXPECT_EQ(core.counters().tracks_started, 3U);
+  EXPECT_EQ(core.trackedCount(), 1);
+}
+
 }  // namespace
 }  // namespace hrvo::localization

@@ -34,7 +34,8 @@ TEST(SimulatorFuzzFindings, AnUnknownEscapeOfAControlCharacterStaysOneLine) {
     (void)parseSimulatorConfig(text, "x.yaml");
     FAIL() << "no error";
   } catch (const SimulatorConfigError& error) {
-    EXPECT_STREQ(error.what(), "x.yaml: line 1, column 13: YAML syntax error: unknown escape character: ?");
+    EXPECT_STREQ(error.what(),
+                 "x.yaml: line 1, column 13: YAML syntax error: unknown escape character: ?");
   }
 }
 
