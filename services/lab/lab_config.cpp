@@ -28,13 +28,15 @@ LabConfig loadLabConfig(const std::filesystem::path& file) {
   if (const std::optional<config::YamlMap> security = root.optionalMap("security")) {
     lab.security.enabled = security->boolean("enabled", false);
     if (security->has("dir")) {
-      lab.security.dir = std::filesystem::absolute(security->baseDirectory() / security->string("dir"));
+      lab.security.dir =
+          std::filesystem::absolute(security->baseDirectory() / security->string("dir"));
     }
     // Off, the tool need not exist (installed configs, no source tree).
     if (lab.security.enabled) {
       lab.security.tool = existingFile(*security, "tool");
     } else if (security->has("tool")) {
-      lab.security.tool = std::filesystem::absolute(security->baseDirectory() / security->string("tool"));
+      lab.security.tool =
+          std::filesystem::absolute(security->baseDirectory() / security->string("tool"));
     }
   }
   const config::YamlMap templates = root.map("templates");

@@ -58,9 +58,11 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
       });
   dds::ReaderOptions command_options;
   // With DDS Security every robot's commands are in its own partition.
-  if (dds_->participant.secure()) command_options.partitions = {std::string(dds::kAllRobotsPartition)};
+  if (dds_->participant.secure())
+    command_options.partitions = {std::string(dds::kAllRobotsPartition)};
   dds_->command_reader = std::make_unique<dds::Reader<msg::WheelCommand>>(
-      dds_->participant, [this](const msg::WheelCommand& command, const dds::SampleInfo&) {
+      dds_->participant,
+      [this](const msg::WheelCommand& command, const dds::SampleInfo&) {
         {
           const std::lock_guard lock(mutex_);
           const auto robot = robots_.find(command.robot_id());

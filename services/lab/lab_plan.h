@@ -46,7 +46,8 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot);
 
 /// The security directory of a run: `security.dir`, or <out_dir>/security when none is given.
-std::filesystem::path securityDir(const LabSecurity& security, const std::filesystem::path& out_dir);
+std::filesystem::path securityDir(const LabSecurity& security,
+                                  const std::filesystem::path& out_dir);
 
 /// argv of `hrvo-security init <dir> --robots <ids>`: the identities of every service of the run
 /// (the robots with a goal get an agent). Idempotent: an existing directory keeps its CA and

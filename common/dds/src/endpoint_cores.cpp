@@ -163,8 +163,7 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
   }
   sample_ = type_.create_data();
   topic_ = participant_.acquireTopic(topic_name_, std::move(type));
-  reader_ =
-      subscriber_->create_datareader(topic_, qos, this, fdds::StatusMask::all());
+  reader_ = subscriber_->create_datareader(topic_, qos, this, fdds::StatusMask::all());
   if (reader_ == nullptr) {
     participant_.releaseTopic(topic_);
     type_.delete_data(sample_);

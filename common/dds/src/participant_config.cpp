@@ -49,8 +49,7 @@ SecurityConfig readSecurity(const config::YamlMap& security) {
   config.enabled = security.boolean("enabled", false);
   // Off: dir and identity may stay in the file, so that one line switches security.
   const std::string dir = config.enabled ? security.string("dir") : security.string("dir", "");
-  config.identity =
-      config.enabled ? security.string("identity") : security.string("identity", "");
+  config.identity = config.enabled ? security.string("identity") : security.string("identity", "");
   if (!dir.empty()) config.dir = fromBase(security, dir);
   if (security.has("identity") && !isIdentityName(config.identity)) {
     security.fail("identity", kIdentityRule);
@@ -64,12 +63,8 @@ SecurityConfig readSecurity(const config::YamlMap& security) {
 SecurityFiles securityFiles(const SecurityConfig& security) {
   const std::filesystem::path identity = security.dir / "identities" / security.identity;
   const std::filesystem::path ca = security.dir / "ca" / "ca.pem";
-  return SecurityFiles{ca,
-                       identity / "cert.pem",
-                       identity / "key.pem",
-                       ca,
-                       security.dir / "governance.p7s",
-                       identity / "permissions.p7s"};
+  return SecurityFiles{ca, identity / "cert.pem",           identity / "key.pem",
+                       ca, security.dir / "governance.p7s", identity / "permissions.p7s"};
 }
 
 ParticipantConfig readParticipantConfig(const config::YamlMap& dds) {
@@ -129,7 +124,8 @@ ParticipantConfig applyEnvironment(ParticipantConfig config, const EnvLookup& en
     config.security.enabled = true;
   }
   if (const auto identity = env("HRVO_DDS_IDENTITY")) {
-    if (!isIdentityName(*identity)) fail("environment", "HRVO_DDS_IDENTITY", kIdentityRule, *identity);
+    if (!isIdentityName(*identity))
+      fail("environment", "HRVO_DDS_IDENTITY", kIdentityRule, *identity);
     config.security.identity = *identity;
   }
   if (const auto enabled = env("HRVO_DDS_SECURITY")) {

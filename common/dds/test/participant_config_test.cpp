@@ -89,8 +89,8 @@ TEST(DdsParticipantConfig, SecurityIsOffByDefault) {
 }
 
 TEST(DdsParticipantConfig, ReadsSecurityRelativeToTheFile) {
-  const ParticipantConfig config = parse(
-      "dds: {profiles_file: q.xml, security: {enabled: true, dir: sec, identity: agent-3}}");
+  const ParticipantConfig config =
+      parse("dds: {profiles_file: q.xml, security: {enabled: true, dir: sec, identity: agent-3}}");
   EXPECT_TRUE(config.security.enabled);
   EXPECT_EQ(config.security.dir, "/etc/hrvo/sec");
   EXPECT_EQ(config.security.identity, "agent-3");
@@ -104,8 +104,8 @@ TEST(DdsParticipantConfig, ReadsSecurityRelativeToTheFile) {
 }
 
 TEST(DdsParticipantConfig, SecurityOffMayKeepItsFiles) {
-  const ParticipantConfig config = parse(
-      "dds: {profiles_file: q.xml, security: {enabled: false, dir: /s, identity: bridge}}");
+  const ParticipantConfig config =
+      parse("dds: {profiles_file: q.xml, security: {enabled: false, dir: /s, identity: bridge}}");
   EXPECT_FALSE(config.security.enabled);
   EXPECT_EQ(config.security.dir, "/s");
 }
@@ -128,10 +128,9 @@ TEST(DdsParticipantConfig, RejectsBadSecurity) {
 }
 
 TEST(DdsParticipantConfigEnvironment, TurnsSecurityOn) {
-  const ParticipantConfig config =
-      applyEnvironment(ParticipantConfig{"/a.xml", "hrvo_default", 1},
-                       fakeEnv({{"HRVO_DDS_SECURITY_DIR", "/etc/hrvo/security"},
-                                {"HRVO_DDS_IDENTITY", "bridge"}}));
+  const ParticipantConfig config = applyEnvironment(
+      ParticipantConfig{"/a.xml", "hrvo_default", 1},
+      fakeEnv({{"HRVO_DDS_SECURITY_DIR", "/etc/hrvo/security"}, {"HRVO_DDS_IDENTITY", "bridge"}}));
   EXPECT_TRUE(config.security.enabled);
   EXPECT_EQ(config.security.dir, "/etc/hrvo/security");
   EXPECT_EQ(config.security.identity, "bridge");
@@ -140,8 +139,7 @@ TEST(DdsParticipantConfigEnvironment, TurnsSecurityOn) {
 TEST(DdsParticipantConfigEnvironment, TurnsSecurityOff) {
   ParticipantConfig yaml{"/a.xml", "hrvo_default", 1};
   yaml.security = SecurityConfig{true, "/s", "bridge"};
-  EXPECT_FALSE(
-      applyEnvironment(yaml, fakeEnv({{"HRVO_DDS_SECURITY", "false"}})).security.enabled);
+  EXPECT_FALSE(applyEnvironment(yaml, fakeEnv({{"HRVO_DDS_SECURITY", "false"}})).security.enabled);
 }
 
 std::string envError(const std::map<std::string, std::string>& values) {

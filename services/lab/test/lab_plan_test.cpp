@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <fstream>
+
 #include "hrvo/config/yaml_map.h"
 #include "lab_config.h"
 
@@ -145,6 +147,53 @@ TEST(LabConfig, ShippedFileLoadsAndErrorsNameTheKey) {
   EXPECT_DOUBLE_EQ(lab.figure_disc_period, 1.25);
   EXPECT_FALSE(lab.security.enabled);
   EXPECT_TRUE(std::filesystem::is_regular_file(lab.security.tool));
+}
+
+/// A lab file beside the shipped one's templates, with `extra` appended.
+std::filesystem::path labFile(const std::string& name, const std::string& extra,
+                              const std::string& dds_extra = "") {
+  const std::filesystem::path shipped = std::filesystem::absolute(HRVO_LAB_CONFIG).parent_path();
+  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::ofstream(file) << "dds: {" << dds_extra << "profiles_file: " << (shipped / "../dds/hrvo_qos.xml").string()
+                      << "}\ntemplates: {simulator: " << (shipped / "../simulator/four_corners.yaml").string()
+                      << ", localization: " << (shipped / "../localization/four_corners.yaml").string()
+                      << ", bridge: " << (shipped / "../bridge/bridge.yaml").string()
+                      << ", agent: " << (shipped / "../agent/agent.yaml").string() << "}\n"
+                      << extra;
+  return file;
+}
+
+std::string labError(const std::filesystem::path& file) {
+  try {
+    loadLabConfig(file);
+  } catch (const config::ConfigError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(LabConfig, ReadsTheSecuritySwitch) {
+  const std::filesystem::path shipped = std::filesystem::absolute(HRVO_LAB_CONFIG).parent_path();
+  const std::string tool = (shipped / "../../deploy/security/hrvo-security").string();
+  const LabConfig lab = loadLabConfig(
+      labFile("lab_security_on.yaml", "security: {enabled: true, dir: sec, tool: " + tool + "}\n"));
+  EXPECT_TRUE(lab.security.enabled);
+  EXPECT_EQ(lab.security.dir, std::filesystem::temp_directory_path() / "sec");
+  EXPECT_TRUE(std::filesystem::is_regular_file(lab.security.tool));
+  EXPECT_FALSE(lab.dds.security.enabled);  // the runner gives each process its identity
+}
+
+TEST(LabConfig, SecurityErrorsNameTheKey) {
+  const auto file = labFile("lab_security_bad.yaml", "security: {enabled: true, tool: /no/tool}\n");
+  EXPECT_EQ(labError(file), file.string() + ": security.tool: no such file (got '/no/tool')");
+  // dds.security in a lab file: each service has its own identity, so it is refused.
+  const auto in_dds = labFile("lab_security_dds.yaml", "",
+                              "security: {enabled: true, dir: s, identity: lab}, ");
+  EXPECT_EQ(labError(in_dds),
+            in_dds.string() +
+                ": dds.security: the lab sets security at the top level (each service has its own "
+                "identity): use security: {enabled, dir, tool} (got '{enabled: true, dir: s, "
+                "identity: lab}')");
 }
 
 }  // namespace

@@ -32,3 +32,10 @@ gtest_discover_tests(security_integration_test
              TIMEOUT 90
              FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
   DISCOVERY_TIMEOUT 60)
+
+# The tool alone: what it makes, idempotence, error messages.
+add_test(NAME security_integration.tool
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/security_tool_test.sh
+                 ${PROJECT_SOURCE_DIR}/deploy/security/hrvo-security
+                 ${CMAKE_CURRENT_BINARY_DIR}/tool_test)
+set_tests_properties(security_integration.tool PROPERTIES LABELS integration TIMEOUT 60)

@@ -71,8 +71,8 @@ void runTool(const std::vector<std::string>& args) {
 class SecurityIntegration : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("hrvo_security_it_" + std::to_string(getpid()));
+    dir_ =
+        std::filesystem::temp_directory_path() / ("hrvo_security_it_" + std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
     lab_ = dir_ / "lab";
     foreign_ = dir_ / "foreign";
@@ -107,8 +107,9 @@ class SecurityIntegration : public ::testing::Test {
   void startBridge(int domain_offset) {
     domain_ = securityTestDomain(domain_offset);
     std::string yaml = "dds: {profiles_file: " + std::string(HRVO_DDS_QOS_FILE) +
-                       ", domain_id: " + std::to_string(domain_) + ", security: {enabled: true, dir: " +
-                       lab_.string() + ", identity: bridge}}\nrobots:\n";
+                       ", domain_id: " + std::to_string(domain_) +
+                       ", security: {enabled: true, dir: " + lab_.string() +
+                       ", identity: bridge}}\nrobots:\n";
     for (int id : {1, 2}) {
       const auto link = dir_ / ("robot" + std::to_string(id));
       robots_.push_back(std::make_unique<EmulatedRobot>(link, oi::Model::kCreate2));
@@ -122,7 +123,8 @@ class SecurityIntegration : public ::testing::Test {
     telemetry_reader_ = std::make_unique<dds::Reader<msg::RobotTelemetry>>(
         *monitor_, [this](const msg::RobotTelemetry& t, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);
-          if (t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE) safe_.insert(t.robot_id());
+          if (t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE)
+            safe_.insert(t.robot_id());
           changed_.notify_all();
         });
     dds::ReaderOptions all_robots;
@@ -131,7 +133,8 @@ class SecurityIntegration : public ::testing::Test {
         *monitor_,
         [this](const msg::WheelCommand& c, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);
-          commands_seen_.insert({c.robot_id(), static_cast<int>(std::lround(c.left_speed() * 1000))});
+          commands_seen_.insert(
+              {c.robot_id(), static_cast<int>(std::lround(c.left_speed() * 1000))});
           changed_.notify_all();
         },
         dds::ReaderEvents{}, all_robots);
@@ -190,10 +193,10 @@ class SecurityIntegration : public ::testing::Test {
   /// then agent-1 drives robot 1 at 0.1 m/s. Robot 1 must see only 0.1 m/s; the intruders'
   /// listeners must have received nothing, while the monitor saw the bridge's telemetry.
   void expectIntrudersIgnored(const Env& writer_env, const Env& listener_env) {
-    ChildProcess& in_partition =
-        startProbe({"command", "--robot", "1", "--speed", "0.3", "--partition", "robot_1"},
-                   writer_env);
-    ChildProcess& in_default = startProbe({"command", "--robot", "1", "--speed", "0.3"}, writer_env);
+    ChildProcess& in_partition = startProbe(
+        {"command", "--robot", "1", "--speed", "0.3", "--partition", "robot_1"}, writer_env);
+    ChildProcess& in_default =
+        startProbe({"command", "--robot", "1", "--speed", "0.3"}, writer_env);
     ChildProcess& listener = startProbe({"listen"}, listener_env);
     ASSERT_NO_FATAL_FAILURE(expectLine(in_partition, "WRITING"));
     ASSERT_NO_FATAL_FAILURE(expectLine(in_default, "WRITING"));
@@ -210,8 +213,9 @@ class SecurityIntegration : public ::testing::Test {
     {
       // The monitor reads every robot's partition: it sees agent-1, never an intruder.
       std::unique_lock lock(mutex_);
-      EXPECT_TRUE(changed_.wait_for(lock, 10s, [&] { return commands_seen_.count({1, 100}) > 0; }))
-          << "the monitor never saw agent-1's commands";
+      EXPECT_TRUE(changed_.wait_for(lock, 10s, [&] {
+        return commands_seen_.count({1, 100}) > 0;
+      })) << "the monitor never saw agent-1's commands";
       EXPECT_EQ(commands_seen_.count({1, 300}), 0U) << "the monitor saw an intruder's command";
     }
     EXPECT_EQ(stopListener(listener), 0) << "an intruder received samples";
@@ -248,16 +252,16 @@ TEST_F(SecurityIntegration, ForeignCaParticipantMovesNoRobotAndReceivesNothing) 
 TEST_F(SecurityIntegration, AgentOneCannotCommandRobotTwo) {
   ASSERT_NO_FATAL_FAILURE(startBridge(2));
   // Robot 2's partition is not granted to agent-1: its writer is refused.
-  ChildProcess& denied = startProbe(
-      {"command", "--robot", "2", "--speed", "0.3", "--partition", "robot_2"},
-      securedEnv(lab_, "agent-1"));
+  ChildProcess& denied =
+      startProbe({"command", "--robot", "2", "--speed", "0.3", "--partition", "robot_2"},
+                 securedEnv(lab_, "agent-1"));
   ASSERT_NO_FATAL_FAILURE(expectLine(denied, "DENIED"));
   EXPECT_EQ(denied.waitExit(10s), 4);
   // Robot 2's id in agent-1's own partition, and in the default partition: the bridge reads only
   // robot_<id> partitions and drops an id that is not the partition's robot.
-  ChildProcess& wrong_id = startProbe(
-      {"command", "--robot", "2", "--speed", "0.3", "--partition", "robot_1"},
-      securedEnv(lab_, "agent-1"));
+  ChildProcess& wrong_id =
+      startProbe({"command", "--robot", "2", "--speed", "0.3", "--partition", "robot_1"},
+                 securedEnv(lab_, "agent-1"));
   ChildProcess& default_partition =
       startProbe({"command", "--robot", "2", "--speed", "0.3"}, securedEnv(lab_, "agent-1"));
   ASSERT_NO_FATAL_FAILURE(expectLine(wrong_id, "WRITING"));
@@ -299,8 +303,8 @@ TEST_F(SecurityIntegration, ReadOnlyMonitorCannotPublish) {
   all_robots.partitions = {std::string(dds::kAllRobotsPartition)};
   EXPECT_NO_THROW(dds::Reader<msg::WheelCommand>(
       monitor, [](const msg::WheelCommand&, const dds::SampleInfo&) {}, {}, all_robots));
-  EXPECT_NO_THROW(dds::Reader<msg::RobotState>(
-      monitor, [](const msg::RobotState&, const dds::SampleInfo&) {}));
+  EXPECT_NO_THROW(
+      dds::Reader<msg::RobotState>(monitor, [](const msg::RobotState&, const dds::SampleInfo&) {}));
 }
 
 TEST_F(SecurityIntegration, MissingIdentityFilesAreNamed) {

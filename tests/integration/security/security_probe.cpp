@@ -36,9 +36,8 @@ void onSignal(int /*signal*/) { g_stop = 1; }
 
 struct Listener {
   explicit Listener(hrvo::dds::Participant& participant)
-      : telemetry(participant, [this](const msg::RobotTelemetry&, const hrvo::dds::SampleInfo&) {
-          ++received;
-        }),
+      : telemetry(participant,
+                  [this](const msg::RobotTelemetry&, const hrvo::dds::SampleInfo&) { ++received; }),
         state(participant,
               [this](const msg::RobotState&, const hrvo::dds::SampleInfo&) { ++received; }),
         health(participant,
