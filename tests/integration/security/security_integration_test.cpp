@@ -307,6 +307,25 @@ TEST_F(SecurityIntegration, ReadOnlyMonitorCannotPublish) {
       dds::Reader<msg::RobotState>(monitor, [](const msg::RobotState&, const dds::SampleInfo&) {}));
 }
 
+TEST_F(SecurityIntegration, AgentWritesOnlyInItsOwnPartition) {
+  domain_ = securityTestDomain(5);
+  dds::Participant agent(secured(lab_, "agent-1"), "agent_1");
+  const auto in = [](const std::string& partition) {
+    dds::WriterOptions options;
+    options.partitions = {partition};
+    return options;
+  };
+  EXPECT_NO_THROW(dds::Writer<msg::WheelCommand>(agent, {}, in("robot_1")));
+  // A pattern would match every robot's partition at the bridge: refused like another robot's.
+  for (const char* partition : {"robot_2", "robot_*", "robot_?", "*", "robot_[12]"}) {
+    EXPECT_THROW(dds::Writer<msg::WheelCommand>(agent, {}, in(partition)), dds::DdsError)
+        << partition;
+  }
+  EXPECT_THROW(dds::Writer<msg::RobotState>{agent}, dds::DdsError);
+  EXPECT_THROW(dds::Writer<msg::Goal>{agent}, dds::DdsError);
+  EXPECT_NO_THROW(dds::Writer<msg::Health>{agent});
+}
+
 TEST_F(SecurityIntegration, MissingIdentityFilesAreNamed) {
   domain_ = securityTestDomain(4);
   try {
