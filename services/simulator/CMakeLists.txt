@@ -33,6 +33,7 @@ endif()
 if(HRVO_BUILD_FUZZERS)
   hrvo_add_fuzzer(simulator_config_fuzz SOURCES fuzz/simulator_config_fuzz.cpp LIBS simulator_fuzz_checks
                   DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/simulator)
+  hrvo_add_fuzzer(simulator_core_fuzz SOURCES fuzz/simulator_core_fuzz.cpp LIBS simulator_fuzz_checks)
 endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(simulator_fuzz_test SOURCES test/simulator_fuzz_test.cpp LIBS simulator_fuzz_checks)

@@ -1,5 +1,5 @@
-// Seeded mutations of the shipped simulator files through its loader: the same check as the
-// libFuzzer target (fuzz/), fixed seed.
+// Seeded mutations of the shipped simulator files through its loader and random host bytes
+// through its core: the same checks as the libFuzzer targets (fuzz/), fixed seeds.
 #include <gtest/gtest.h>
 
 #include "simulator_config.h"
@@ -11,6 +11,12 @@ namespace {
 TEST(SimulatorFuzz, MutatedConfigLoadsOrThrowsAConfigError) {
   const hrvo::fuzz::Problem problem =
       hrvo::fuzz::runMutatedYaml(checkSimulatorConfigText, simulatorConfigSeeds(), 31, 2000);
+  EXPECT_FALSE(problem) << *problem;
+}
+
+TEST(SimulatorFuzz, RandomHostBytesNeverMoveAStoppedRobotWithoutADriveCommand) {
+  const hrvo::fuzz::Problem problem =
+      hrvo::fuzz::runRandomInputs(checkSimulatorHostBytes, 32, 2000, 2000);
   EXPECT_FALSE(problem) << *problem;
 }
 
