@@ -18,6 +18,21 @@ hrvo_target_warnings(hrvo-lab)
 # The services it starts are found next to it (build/services/<service>/hrvo-<service>).
 add_dependencies(hrvo-lab hrvo-simulator hrvo-localization hrvo-bridge hrvo-agent)
 
+if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
+  add_library(lab_fuzz_checks fuzz/lab_fuzz_checks.cpp)
+  target_include_directories(lab_fuzz_checks PUBLIC fuzz)
+  target_link_libraries(lab_fuzz_checks PUBLIC hrvo::lab_core hrvo::fuzz)
+  target_compile_definitions(lab_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  hrvo_target_warnings(lab_fuzz_checks)
+endif()
+if(HRVO_BUILD_FUZZERS)
+  hrvo_add_fuzzer(lab_config_fuzz SOURCES fuzz/lab_config_fuzz.cpp LIBS lab_fuzz_checks
+                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/lab)
+endif()
+if(HRVO_BUILD_TESTS)
+  hrvo_add_test(lab_fuzz_test SOURCES test/lab_fuzz_test.cpp LIBS lab_fuzz_checks)
+  target_compile_definitions(lab_fuzz_test PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(lab_test
     SOURCES test/lab_plan_test.cpp test/lab_metrics_test.cpp test/child_process_test.cpp

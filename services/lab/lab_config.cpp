@@ -1,6 +1,7 @@
 #include "lab_config.h"
 
 #include <optional>
+#include <system_error>
 
 #include "hrvo/config/yaml_map.h"
 
@@ -9,7 +10,10 @@ namespace {
 
 std::filesystem::path existingFile(const config::YamlMap& map, std::string_view key) {
   const std::filesystem::path path = map.baseDirectory() / map.string(key);
-  if (!std::filesystem::is_regular_file(path)) map.fail(key, "no such file");
+  // The error_code overload: a name the OS refuses (too long, say) is "no such file", not a
+  // std::filesystem::filesystem_error that escapes the config error.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) map.fail(key, "no such file");
   return std::filesystem::absolute(path);
 }
 

@@ -1,0 +1,44 @@
+// Seeded mutations of the shipped lab file through the lab's loader: the same check as the
+// libFuzzer target (fuzz/), fixed seed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "hrvo/config/yaml_map.h"
+#include "lab_config.h"
+#include "lab_fuzz_checks.h"
+
+namespace hrvo::lab::fuzz {
+namespace {
+
+TEST(LabFuzz, MutatedLabConfigLoadsOrThrowsAConfigError) {
+  const hrvo::fuzz::Problem problem =
+      hrvo::fuzz::runMutatedYaml(checkLabConfigText, labConfigSeeds(), 51, 1000);
+  EXPECT_FALSE(problem) << *problem;
+}
+
+// Found by the fuzzer: a template name longer than the OS takes (ENAMETOOLONG) escaped the
+// loader as std::filesystem::filesystem_error instead of a config error.
+TEST(LabFuzzFindings, ATemplateNameTooLongIsAConfigError) {
+  hrvo::fuzz::ScratchConfig scratch(HRVO_CONFIG_DIR, "lab");
+  std::string text = hrvo::fuzz::readText(HRVO_CONFIG_DIR "/lab/lab.yaml");
+  const std::string shipped = "../simulator/four_corners.yaml";
+  const std::string name(300, 'x');
+  ASSERT_NE(text.find(shipped), std::string::npos);
+  text.replace(text.find(shipped), shipped.size(), name);
+  const std::filesystem::path& file = scratch.write(text);
+  try {
+    (void)loadLabConfig(file);
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    std::string expected = file.string();
+    expected += ": templates.simulator: no such file (got '";
+    expected += name.substr(0, 77);
+    expected += "...')";
+    EXPECT_EQ(error.what(), expected);
+  }
+}
+
+}  // namespace
+}  // namespace hrvo::lab::fuzz
