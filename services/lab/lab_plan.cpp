@@ -1,6 +1,7 @@
 #include "lab_plan.h"
 
 #include <algorithm>
+#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
@@ -41,12 +42,25 @@ double commandPeriod(const config::Scenario& scenario) { return scenario.time_st
 
 }  // namespace
 
-std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_template) {
-  if (plan.scenario.kinematics != config::Kinematics::kDifferentialDrive) {
-    throw config::ConfigError(plan.scenario_file.string() +
+void requireLabScenario(const config::Scenario& scenario, const std::filesystem::path& file) {
+  if (scenario.kinematics != config::Kinematics::kDifferentialDrive) {
+    throw config::ConfigError(file.string() +
                               ": kinematics: the lab drives Create robots and needs "
                               "differential_drive (got 'holonomic')");
   }
+  // The camera runs at 1 / time_step (the simulator renders at most 100 Hz) and the bridge
+  // takes command periods of at most 1 s.
+  if (!(scenario.time_step >= kMinLabPeriod && scenario.time_step <= kMaxLabPeriod)) {
+    std::ostringstream message;
+    message << file.string() << ": time_step: the lab runs its camera and commands at 1 / "
+            << "time_step and needs it in [" << kMinLabPeriod << ", " << kMaxLabPeriod
+            << "] s (got '" << scenario.time_step << "')";
+    throw config::ConfigError(message.str());
+  }
+}
+
+std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_template) {
+  requireLabScenario(plan.scenario, plan.scenario_file);
   YAML::Node node = YAML::Clone(simulator_template);
   node["scenario"] = std::filesystem::absolute(plan.scenario_file).string();
   node["run_dir"] = std::filesystem::absolute(plan.run_dir).string();

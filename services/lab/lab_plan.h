@@ -26,6 +26,14 @@ struct RunPlan {
   dds::ParticipantConfig dds;
 };
 
+/// [s] the scenario periods (time_step) the lab's services can run at.
+inline constexpr double kMinLabPeriod = 0.01;
+inline constexpr double kMaxLabPeriod = 1.0;
+
+/// @throws config::ConfigError naming `file` if the scenario cannot run in the lab (holonomic
+/// robots, a time_step outside [kMinLabPeriod, kMaxLabPeriod]).
+void requireLabScenario(const config::Scenario& scenario, const std::filesystem::path& file);
+
 /// The scenario's period drives every rate: camera frame rate 1 / time_step, the agents'
 /// command period time_step, the bridge's staleness 3 x time_step.
 /// @throws config::ConfigError if the scenario cannot run in the lab (holonomic robots).

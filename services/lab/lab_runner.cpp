@@ -3,6 +3,7 @@
 #include <poll.h>
 #include <sys/inotify.h>
 #include <sys/signalfd.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -225,11 +226,19 @@ std::vector<std::string> LabRun::wrapped(const std::string& service, const std::
 
 void LabRun::prepare() {
   lab_ = loadLabConfig(options_.config);
+  if (options_.secure) {
+    if (lab_.security.tool.empty()) {
+      throw config::ConfigError(options_.config.string() +
+                                ": security.tool: missing required key (--secure needs it)");
+    }
+    lab_.security.enabled = true;
+  }
   if (options_.domain_id) lab_.dds.domain_id = *options_.domain_id;
   lab_.dds = dds::applyEnvironment(lab_.dds);
   if (options_.domain_id) lab_.dds.domain_id = *options_.domain_id;
   scenario_file_ = fs::absolute(options_.scenario);
   scenario_ = config::loadScenario(scenario_file_);
+  requireLabScenario(scenario_, scenario_file_);
   for (const auto& [robot_id, at] : options_.kill_agents) {
     const auto robot = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
                                     [&](const config::RobotSpec& r) { return r.id == robot_id; });
@@ -243,6 +252,21 @@ void LabRun::prepare() {
   config_dir_ = out_ / "config";
   log_dir_ = out_ / "logs";
   for (const fs::path& dir : {out_, run_dir_, config_dir_, log_dir_}) fs::create_directories(dir);
+  if (lab_.security.enabled) {
+    // Every process its own identity (deploy/security/hrvo-security): made under the output
+    // directory unless the lab file names a lab's own; existing identities are kept.
+    const fs::path security_dir = securityDir(lab_.security, out_);
+    const fs::path tool_log = log_dir_ / "hrvo-security.log";
+    const ChildProcess tool = ChildProcess::start(
+        {"hrvo-security", securityInitCommand(lab_.security, security_dir, scenario_), tool_log,
+         {}});
+    int status = 0;
+    if (::waitpid(tool.pid(), &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+      throw std::runtime_error("hrvo-security init failed: see " + tool_log.string());
+    }
+    lab_.dds = securedParticipant(lab_.dds, security_dir, kLauncherIdentity);
+    progress("DDS Security on: identities in " + security_dir.string());
+  }
   // The run's inputs go beside its outputs, so that a service needs only the output directory
   // (in a container, in a namespace) and the run can be repeated from it.
   scenario_file_ = copyInto(config_dir_, scenario_file_, "scenario.yaml");

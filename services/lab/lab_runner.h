@@ -31,6 +31,8 @@ struct LabOptions {
   std::optional<double> soak_duration;
   double soak_sample_period = 10.0;  ///< [s] between memory samples of every process
   bool quiet = false;             ///< no progress lines
+  /// DDS Security on whatever the lab file says (its security.tool makes the identities).
+  bool secure = false;
 };
 
 /// The services a prefix may name ("all" in `--prefix all=...` stands for each of them).

@@ -14,7 +14,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: hrvo-lab run SCENARIO.yaml --out DIR [--config LAB.yaml] [--bin-dir DIR]\n"
     "                [--fault SPEC]... [--kill-agent ROBOT:T]... [--prefix SERVICE='CMD ...']...\n"
-    "                [--agent-prefix 'CMD ...'] [--domain N] [--quiet]\n"
+    "                [--agent-prefix 'CMD ...'] [--domain N] [--secure] [--quiet]\n"
     "       hrvo-lab soak SCENARIO.yaml --out DIR [--duration S] [--sample-period S] [...]\n"
     "  Starts the simulator, localization, the bridge and one agent per robot, publishes the\n"
     "  goals once all are up, and writes DIR/trace.csv, DIR/metrics.json and DIR/trace.png.\n"
@@ -25,6 +25,8 @@ constexpr const char* kUsage =
     "                      simulator, localization, bridge, agent or all; in CMD {id} = the\n"
     "                      robot id, {name} = the process name, {out} = the output directory\n"
     "  --agent-prefix CMD  the same as --prefix agent=CMD\n"
+    "  --secure            DDS Security on (identities made under DIR/security unless the lab\n"
+    "                      file's security.dir names a lab's own)\n"
     "  soak: the robots shuttle between start and goal for S s of mission time (default\n"
     "  1800); DIR/soak.json: memory of every process (every --sample-period s, default 10),\n"
     "  every service's Health counters, goals reached, collisions. Exit 0: no collision and\n"
@@ -55,6 +57,10 @@ int main(int argc, char** argv) {
     const std::string_view flag = argv[i];
     if (flag == "--quiet") {
       options.quiet = true;
+      continue;
+    }
+    if (flag == "--secure") {
+      options.secure = true;
       continue;
     }
     if (!flag.starts_with("--")) {

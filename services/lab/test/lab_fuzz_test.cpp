@@ -1,5 +1,5 @@
-// Seeded mutations of the shipped lab file through the lab's loader: the same check as the
-// libFuzzer target (fuzz/), fixed seed.
+// Seeded mutations of the shipped lab file and scenarios through the lab's loader and run plan:
+// the same checks as the libFuzzer targets (fuzz/), fixed seeds.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -15,6 +15,12 @@ namespace {
 TEST(LabFuzz, MutatedLabConfigLoadsOrThrowsAConfigError) {
   const hrvo::fuzz::Problem problem =
       hrvo::fuzz::runMutatedYaml(checkLabConfigText, labConfigSeeds(), 51, 1000);
+  EXPECT_FALSE(problem) << *problem;
+}
+
+TEST(LabFuzz, MutatedScenariosGiveSettingsTheServicesAccept) {
+  const hrvo::fuzz::Problem problem =
+      hrvo::fuzz::runMutatedYaml(checkLabScenarioText, labScenarioSeeds(), 52, 1000);
   EXPECT_FALSE(problem) << *problem;
 }
 

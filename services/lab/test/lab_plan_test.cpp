@@ -1,5 +1,6 @@
 #include "lab_plan.h"
 
+#include <sstream>
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -53,6 +54,25 @@ TEST_F(LabPlanTest, HolonomicScenariosAreRefused) {
                  "/lab/scenarios/two.yaml: kinematics: the lab drives Create robots and needs "
                  "differential_drive (got 'holonomic')");
   }
+}
+
+TEST_F(LabPlanTest, PeriodsTheServicesCannotRunAreRefused) {
+  // Found by the lab scenario fuzzer: time_step 1e308 gave a bridge.yaml the bridge refused.
+  for (const double time_step : {1e308, 2.0, 0.005}) {
+    scenario_.time_step = time_step;
+    try {
+      requireLabScenario(scenario_, "/lab/scenarios/two.yaml");
+      FAIL() << "no error for " << time_step;
+    } catch (const config::ConfigError& error) {
+      std::ostringstream expected;
+      expected << "/lab/scenarios/two.yaml: time_step: the lab runs its camera and commands at "
+                  "1 / time_step and needs it in [0.01, 1] s (got '"
+               << time_step << "')";
+      EXPECT_EQ(error.what(), expected.str());
+    }
+  }
+  scenario_.time_step = 0.01;
+  EXPECT_NO_THROW(requireLabScenario(scenario_, "/lab/scenarios/two.yaml"));
 }
 
 TEST_F(LabPlanTest, BridgeHasOneLinkPerRobotWithAGoalAndTheScenarioPeriod) {

@@ -178,6 +178,32 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, LabScenarioTest,
                                            LabCase{"circle_16", 9, HRVO_LAB_HD_CONFIG, 80.0, 1.3}),
                          [](const auto& test) { return std::string(test.param.scenario); });
 
+TEST_F(LabRunTest, WithDdsSecurityEveryProcessHasItsIdentityAndAllArrive) {
+  ASSERT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(13), {"--secure"}),
+            0)
+      << log_;
+  const YAML::Node m = metrics();
+  EXPECT_TRUE(m["all_reached"].as<bool>());
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_GT(m["latency_samples"].as<int>(), 100);
+  for (const auto& process : m["processes"]) {
+    EXPECT_EQ(process.second.as<std::string>(), "exit status 0") << process.first.as<std::string>();
+  }
+  // Each service ran with its own identity from the run's security directory.
+  const std::pair<const char*, const char*> identities[] = {
+      {"simulator.yaml", "simulator"}, {"localization.yaml", "localization"},
+      {"bridge.yaml", "bridge"},       {"agent_1.yaml", "agent-1"}, {"agent_4.yaml", "agent-4"}};
+  for (const auto& [file, identity] : identities) {
+    const YAML::Node security = YAML::LoadFile((out_ / "config" / file).string())["dds"]["security"];
+    ASSERT_TRUE(security) << file;
+    EXPECT_TRUE(security["enabled"].as<bool>()) << file;
+    EXPECT_EQ(security["identity"].as<std::string>(), identity) << file;
+    EXPECT_EQ(fs::path(security["dir"].as<std::string>()), out_ / "security") << file;
+    EXPECT_TRUE(fs::exists(out_ / "security" / identity)) << identity;
+  }
+  expectNothingLeft();
+}
+
 // four_corners with a shorter max_time, for the runs in which a robot cannot arrive.
 fs::path shortFourCorners(const fs::path& dir) {
   std::string text = readText(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml");
