@@ -199,7 +199,7 @@ TEST_F(LabRunTest, WithDdsSecurityEveryProcessHasItsIdentityAndAllArrive) {
     EXPECT_TRUE(security["enabled"].as<bool>()) << file;
     EXPECT_EQ(security["identity"].as<std::string>(), identity) << file;
     EXPECT_EQ(fs::path(security["dir"].as<std::string>()), out_ / "security") << file;
-    EXPECT_TRUE(fs::exists(out_ / "security" / identity)) << identity;
+    EXPECT_TRUE(fs::exists(out_ / "security" / "identities" / identity)) << identity;
   }
   expectNothingLeft();
 }
