@@ -15,8 +15,19 @@ hrvo_target_warnings(lab_integration_test)
 add_dependencies(lab_integration_test hrvo-lab)
 gtest_discover_tests(lab_integration_test
   TEST_PREFIX "lab_integration."
+  TEST_FILTER "-*WithDdsSecurity*"
   PROPERTIES LABELS lab
              TIMEOUT 240
+             FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
+  DISCOVERY_TIMEOUT 60)
+# The secured lab alone: once, with another lab run beside it on the 2 cores, the bridge never
+# matched one agent's commands (the authentication of that pair did not complete in 60 s).
+gtest_discover_tests(lab_integration_test
+  TEST_PREFIX "lab_integration."
+  TEST_FILTER "*WithDdsSecurity*"
+  PROPERTIES LABELS lab
+             TIMEOUT 240
+             RUN_SERIAL TRUE
              FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
   DISCOVERY_TIMEOUT 60)
 

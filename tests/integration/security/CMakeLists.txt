@@ -28,8 +28,11 @@ hrvo_target_warnings(security_integration_test)
 add_dependencies(security_integration_test hrvo-bridge security_probe)
 gtest_discover_tests(security_integration_test
   TEST_PREFIX "security_integration."
+  # One at a time: a secured participant's start and handshakes are CPU-heavy (once, beside a
+  # lab run, a probe ended before its first status line).
   PROPERTIES LABELS integration
              TIMEOUT 90
+             RUN_SERIAL TRUE
              FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
   DISCOVERY_TIMEOUT 60)
 
