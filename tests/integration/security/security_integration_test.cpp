@@ -162,16 +162,18 @@ class SecurityIntegration : public ::testing::Test {
     return *probes_.back();
   }
 
-  /// Waits for the probe's first status line (WRITING, LISTENING or DENIED; Fast DDS logs to the
-  /// same stdout) and expects it to be `expected`.
+  /// Waits for the probe's first status line (WRITING, LISTENING or DENIED) and expects it to be
+  /// `expected`. Fast DDS logs to the same stdout from its own thread, so a status may follow
+  /// the start of one of its lines (its error on the denied writer is written just before).
   static void expectLine(ChildProcess& probe, const std::string& expected) {
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (std::chrono::steady_clock::now() < deadline) {
       const auto line = probe.readLine(20s);
       ASSERT_TRUE(line.has_value()) << "no status line from the probe";
       for (const char* status : {"WRITING", "LISTENING", "DENIED"}) {
-        if (line->rfind(status, 0) == 0) {
-          ASSERT_EQ(line->substr(0, expected.size()), expected) << *line;
+        const std::size_t at = line->find(status);
+        if (at != std::string::npos) {
+          ASSERT_EQ(line->substr(at, expected.size()), expected) << *line;
           return;
         }
       }
@@ -183,7 +185,8 @@ class SecurityIntegration : public ::testing::Test {
   static long stopListener(ChildProcess& probe) {
     probe.signal(SIGTERM);
     while (const auto line = probe.readLine(10s)) {
-      if (line->rfind("RECEIVED ", 0) == 0) return std::stol(line->substr(9));
+      const std::size_t at = line->find("RECEIVED ");  // after a Fast DDS log, as above
+      if (at != std::string::npos) return std::stol(line->substr(at + 9));
     }
     ADD_FAILURE() << "the listener printed no RECEIVED line";
     return -1;
