@@ -24,6 +24,9 @@
 namespace hrvo::lab {
 namespace {
 
+// [m] trace.csv has positions to 5 decimals: a distance read from it is off by up to 7.1e-6 m.
+constexpr double kTraceResolution = 1e-5;
+
 namespace fs = std::filesystem;
 
 // Concatenation without `"literal" + std::string` (GCC 12 warns falsely, -Wrestrict, on that).
@@ -160,7 +163,7 @@ TEST_P(LabScenarioTest, AllArriveWithoutCollisionThroughTheWholePipeline) {
     if (!robot.goal_W) continue;
     ASSERT_EQ(last.count(robot.id), 1u);
     EXPECT_LE(std::hypot(last.at(robot.id).x - robot.goal_W->x(), last.at(robot.id).y - robot.goal_W->y()),
-              robot.goal_radius + 1e-6)
+              robot.goal_radius + kTraceResolution)
         << "robot " << robot.id;
   }
   // The figure: a PNG.
@@ -241,7 +244,7 @@ TEST_F(LabRunTest, AKilledAgentsRobotIsStoppedAndTheOthersStillArrive) {
   for (const config::RobotSpec& robot : spec.robots) {
     if (robot.id == 2) continue;
     EXPECT_LE(std::hypot(last.at(robot.id).x - robot.goal_W->x(), last.at(robot.id).y - robot.goal_W->y()),
-              robot.goal_radius + 1e-6)
+              robot.goal_radius + kTraceResolution)
         << "robot " << robot.id;
   }
   expectNothingLeft();
