@@ -25,6 +25,31 @@ if(HRVO_BUILD_FUZZERS)
   file(WRITE ${HRVO_FUZZER_MANIFEST} "")
 endif()
 
+# The dictionary of every fuzzer whose input is YAML.
+set(HRVO_FUZZ_YAML_DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict)
+
+# hrvo_add_fuzz_checks(<name> SOURCES ... LIBS ... [PRIVATE_LIBS ...] [PRIVATE_INCLUDES ...]):
+# the checks a component's seeded fuzz test and its libFuzzer targets share: a library with the
+# component's fuzz/ directory public, hrvo::fuzz, and HRVO_CONFIG_DIR for the shipped seeds.
+# Only when tests or fuzzers are built.
+function(hrvo_add_fuzz_checks name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PRIVATE_LIBS;PRIVATE_INCLUDES" ${ARGN})
+  if(NOT (HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS))
+    return()
+  endif()
+  add_library(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+  if(ARG_PRIVATE_INCLUDES)
+    target_include_directories(${name} PRIVATE ${ARG_PRIVATE_INCLUDES})
+  endif()
+  target_link_libraries(${name} PUBLIC ${ARG_LIBS} hrvo::fuzz)
+  if(ARG_PRIVATE_LIBS)
+    target_link_libraries(${name} PRIVATE ${ARG_PRIVATE_LIBS})
+  endif()
+  target_compile_definitions(${name} PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+  hrvo_target_warnings(${name})
+endfunction()
+
 # hrvo_add_fuzzer(<name> SOURCES ... LIBS ... [DICT file] [SEEDS dir...]): a libFuzzer target,
 # listed in the fuzzer manifest with its dictionary and seed corpus directories.
 function(hrvo_add_fuzzer name)

@@ -19,20 +19,13 @@ if(HRVO_BUILD_TESTS)
 endif()
 
 # Fuzz checks shared by the seeded random test and the libFuzzer targets.
-if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
-  add_library(config_fuzz_checks fuzz/config_fuzz_checks.cpp)
-  target_include_directories(config_fuzz_checks PUBLIC fuzz)
-  target_link_libraries(config_fuzz_checks PUBLIC hrvo::config hrvo::fuzz)
-  target_compile_definitions(config_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  hrvo_target_warnings(config_fuzz_checks)
-endif()
+hrvo_add_fuzz_checks(config_fuzz_checks SOURCES fuzz/config_fuzz_checks.cpp LIBS hrvo::config)
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(config_fuzz_test SOURCES test/config_fuzz_test.cpp LIBS config_fuzz_checks)
 endif()
 if(HRVO_BUILD_FUZZERS)
-  set(_dict ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict)
   hrvo_add_fuzzer(config_scenario_fuzz SOURCES fuzz/scenario_fuzz.cpp LIBS config_fuzz_checks
-                  DICT ${_dict} SEEDS ${PROJECT_SOURCE_DIR}/config/scenarios)
+                  DICT ${HRVO_FUZZ_YAML_DICT} SEEDS ${PROJECT_SOURCE_DIR}/config/scenarios)
   hrvo_add_fuzzer(config_yaml_map_fuzz SOURCES fuzz/yaml_map_fuzz.cpp LIBS config_fuzz_checks
-                  DICT ${_dict} SEEDS ${PROJECT_SOURCE_DIR}/config/scenarios)
+                  DICT ${HRVO_FUZZ_YAML_DICT} SEEDS ${PROJECT_SOURCE_DIR}/config/scenarios)
 endif()

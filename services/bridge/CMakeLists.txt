@@ -18,16 +18,10 @@ target_link_libraries(hrvo-bridge PRIVATE hrvo::bridge_core hrvo::bridge_config 
                                           hrvo::serial hrvo::world Threads::Threads)
 hrvo_target_warnings(hrvo-bridge)
 
-if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
-  add_library(bridge_fuzz_checks fuzz/bridge_fuzz_checks.cpp)
-  target_include_directories(bridge_fuzz_checks PUBLIC fuzz PRIVATE test)
-  target_link_libraries(bridge_fuzz_checks PUBLIC hrvo::bridge_config hrvo::fuzz)
-  target_compile_definitions(bridge_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  hrvo_target_warnings(bridge_fuzz_checks)
-endif()
+hrvo_add_fuzz_checks(bridge_fuzz_checks SOURCES fuzz/bridge_fuzz_checks.cpp LIBS hrvo::bridge_config PRIVATE_INCLUDES test)
 if(HRVO_BUILD_FUZZERS)
   hrvo_add_fuzzer(bridge_config_fuzz SOURCES fuzz/bridge_config_fuzz.cpp LIBS bridge_fuzz_checks
-                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/bridge)
+                  DICT ${HRVO_FUZZ_YAML_DICT} SEEDS ${PROJECT_SOURCE_DIR}/config/bridge)
   hrvo_add_fuzzer(bridge_core_fuzz SOURCES fuzz/bridge_core_fuzz.cpp LIBS bridge_fuzz_checks)
 endif()
 if(HRVO_BUILD_TESTS)

@@ -18,20 +18,14 @@ hrvo_target_warnings(hrvo-lab)
 # The services it starts are found next to it (build/services/<service>/hrvo-<service>).
 add_dependencies(hrvo-lab hrvo-simulator hrvo-localization hrvo-bridge hrvo-agent)
 
-if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
-  add_library(lab_fuzz_checks fuzz/lab_fuzz_checks.cpp)
-  target_include_directories(lab_fuzz_checks PUBLIC fuzz)
-  # The services' own loaders judge the settings the lab writes for them.
-  target_link_libraries(lab_fuzz_checks PUBLIC hrvo::lab_core hrvo::fuzz
-                        PRIVATE agent_node hrvo::bridge_config hrvo::simulator_core)
-  target_compile_definitions(lab_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  hrvo_target_warnings(lab_fuzz_checks)
-endif()
+# The services' own loaders judge the settings the lab writes for them.
+hrvo_add_fuzz_checks(lab_fuzz_checks SOURCES fuzz/lab_fuzz_checks.cpp LIBS hrvo::lab_core
+                     PRIVATE_LIBS agent_node hrvo::bridge_config hrvo::simulator_core)
 if(HRVO_BUILD_FUZZERS)
   hrvo_add_fuzzer(lab_config_fuzz SOURCES fuzz/lab_config_fuzz.cpp LIBS lab_fuzz_checks
-                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/lab)
+                  DICT ${HRVO_FUZZ_YAML_DICT} SEEDS ${PROJECT_SOURCE_DIR}/config/lab)
   hrvo_add_fuzzer(lab_scenario_fuzz SOURCES fuzz/lab_scenario_fuzz.cpp LIBS lab_fuzz_checks
-                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict
+                  DICT ${HRVO_FUZZ_YAML_DICT}
                   SEEDS ${PROJECT_SOURCE_DIR}/config/scenarios)
 endif()
 if(HRVO_BUILD_TESTS)

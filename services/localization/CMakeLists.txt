@@ -25,16 +25,10 @@ target_link_libraries(hrvo-localization-calibrate
   PRIVATE localization_node opencv_imgcodecs opencv_imgproc)
 hrvo_target_warnings(hrvo-localization-calibrate)
 
-if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
-  add_library(localization_fuzz_checks fuzz/localization_fuzz_checks.cpp)
-  target_include_directories(localization_fuzz_checks PUBLIC fuzz)
-  target_link_libraries(localization_fuzz_checks PUBLIC localization_node hrvo::fuzz)
-  target_compile_definitions(localization_fuzz_checks PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
-  hrvo_target_warnings(localization_fuzz_checks)
-endif()
+hrvo_add_fuzz_checks(localization_fuzz_checks SOURCES fuzz/localization_fuzz_checks.cpp LIBS localization_node)
 if(HRVO_BUILD_FUZZERS)
   hrvo_add_fuzzer(localization_config_fuzz SOURCES fuzz/localization_config_fuzz.cpp LIBS localization_fuzz_checks
-                  DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict SEEDS ${PROJECT_SOURCE_DIR}/config/localization)
+                  DICT ${HRVO_FUZZ_YAML_DICT} SEEDS ${PROJECT_SOURCE_DIR}/config/localization)
   hrvo_add_fuzzer(localization_core_fuzz SOURCES fuzz/localization_core_fuzz.cpp LIBS localization_fuzz_checks)
 endif()
 if(HRVO_BUILD_TESTS)
