@@ -188,6 +188,13 @@ class LabRun {
   double soak_time_ = 0.0;
 };
 
+/// The launcher's view of arrival: the robot's estimate within its goal radius of `target_W`,
+/// plus 2 cm for the estimate's noise (the world judges arrival on the truth).
+bool estimateReached(const RobotView& view, const config::RobotSpec& spec,
+                     const Eigen::Vector2d& target_W) {
+  return std::hypot(view.x - target_W.x(), view.y - target_W.y()) <= spec.goal_radius + 0.02;
+}
+
 /// VmRSS [kB] of a process, or -1 if it cannot be read (the process is gone).
 long residentKb(pid_t pid) {
   std::ifstream status("/proc/" + std::to_string(pid) + "/status");
@@ -424,7 +431,7 @@ void LabRun::printProgress(double t) const {
     ++with_goal;
     commands += view.commands;
     links_up += view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP;
-    arrived += std::hypot(view.x - a.goal_W->x(), view.y - a.goal_W->y()) <= a.goal_radius + 0.02;
+    arrived += estimateReached(view, a, *a.goal_W);
     if (legs_.count(a.id) != 0) legs += legs_.at(a.id);
   }
   char line[240];
@@ -489,9 +496,9 @@ void LabRun::sampleMemory(double t) {
   }
 }
 
-// Every robot shuttles between its start and its goal: on reaching one (its estimate within
-// goal_radius + 2 cm), it gets the other as its new goal. The simulator (--endless) moves the
-// goal in the world too and never ends the run itself: the launcher stops it after the duration.
+// Every robot shuttles between its start and its goal: on reaching one (estimateReached), it
+// gets the other as its new goal. The simulator (--endless) moves the goal in the world too and
+// never ends the run itself: the launcher stops it after the duration.
 void LabRun::runSoak() {
   const double duration = *options_.soak_duration;
   const double progress_period = std::max(lab_.progress_period, 10.0);
@@ -514,7 +521,7 @@ void LabRun::runSoak() {
       if (!spec.goal_W) continue;
       const Eigen::Vector2d target = to_goal[spec.id] ? *spec.goal_W : spec.start_W;
       const RobotView& view = robots.at(spec.id);
-      if (std::hypot(view.x - target.x(), view.y - target.y()) > spec.goal_radius + 0.02) continue;
+      if (!estimateReached(view, spec, target)) continue;
       const Eigen::Vector2d next = to_goal[spec.id] ? spec.start_W : *spec.goal_W;
       if (!node_->publishGoal(spec.id, next.x(), next.y())) throw RunFailed("DDS refused a Goal");
       to_goal[spec.id] = !to_goal[spec.id];
