@@ -14,6 +14,22 @@
 namespace hrvo::lab {
 namespace msg = hrvo_msgs::msg;
 
+namespace {
+
+/// One Goal of `spec`'s robot at (x, y) [m] with its preferred speed.
+bool writeGoal(dds::Writer<msg::Goal>& writer, const config::RobotSpec& spec, double x, double y,
+               const builtin_interfaces::msg::Time& stamp) {
+  msg::Goal goal;
+  goal.robot_id(spec.id);
+  goal.stamp(stamp);
+  goal.x(x);
+  goal.y(y);
+  goal.preferred_speed(spec.pref_speed);
+  return writer.write(goal);
+}
+
+}  // namespace
+
 struct LabNode::Dds {
   explicit Dds(const dds::ParticipantConfig& config)
       : participant(config, "lab_launcher"), goal_writer(participant) {}
@@ -141,13 +157,7 @@ bool LabNode::publishGoals() {
   bool all = true;
   for (const config::RobotSpec& spec : scenario_.robots) {
     if (!spec.goal_W) continue;
-    msg::Goal goal;
-    goal.robot_id(spec.id);
-    goal.stamp(stamp);
-    goal.x(spec.goal_W->x());
-    goal.y(spec.goal_W->y());
-    goal.preferred_speed(spec.pref_speed);
-    all = dds_->goal_writer.write(goal) && all;
+    all = writeGoal(dds_->goal_writer, spec, spec.goal_W->x(), spec.goal_W->y(), stamp) && all;
   }
   return all;
 }
@@ -156,13 +166,7 @@ bool LabNode::publishGoal(int robot_id, double x, double y) {
   const auto spec = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
                                  [&](const config::RobotSpec& r) { return r.id == robot_id; });
   if (spec == scenario_.robots.end() || !spec->goal_W) return false;
-  msg::Goal goal;
-  goal.robot_id(robot_id);
-  goal.stamp(dds::nowStamp());
-  goal.x(x);
-  goal.y(y);
-  goal.preferred_speed(spec->pref_speed);
-  return dds_->goal_writer.write(goal);
+  return writeGoal(dds_->goal_writer, *spec, x, y, dds::nowStamp());
 }
 
 std::map<std::string, HealthView> LabNode::health() const {
