@@ -28,7 +28,8 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
                         : mode == "vo" ? AvoidanceMode::kVo
                                        : AvoidanceMode::kHrvo;
     core.neighbor_dist = avoidance->positive("neighbor_dist", core.neighbor_dist);
-    core.max_neighbors = avoidance->integerIn("max_neighbors", 0, 1000, core.max_neighbors);
+    core.max_neighbors = avoidance->integerIn(
+        "max_neighbors", 0, static_cast<int>(AgentCore::kMaxTrackedRobots), core.max_neighbors);
     core.planner.obstacle.safety_margin =
         avoidance->nonNegative("safety_margin", core.planner.obstacle.safety_margin);
     core.planner.solver.fallback_time_horizon =

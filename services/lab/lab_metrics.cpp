@@ -161,11 +161,4 @@ std::string appendJsonFields(const std::string& json,
   return out;
 }
 
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char text[32];
-  std::snprintf(text, sizeof text, "%.6g", value);
-  return text;
-}
-
 }  // namespace hrvo::lab

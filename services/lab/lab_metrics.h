@@ -53,7 +53,4 @@ std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::strin
 std::string appendJsonFields(const std::string& json,
                              const std::vector<std::pair<std::string, std::string>>& fields);
 
-/// A number as JSON (non-finite values become null).
-std::string jsonNumber(double value);
-
 }  // namespace hrvo::lab

@@ -10,7 +10,11 @@
 namespace hrvo::lab {
 namespace {
 
-std::string emit(const YAML::Node& node, const std::string& header) {
+std::string emit(const YAML::Node& node, std::string header) {
+  // The header names the scenario, whose name may hold a line break: it must stay one comment.
+  for (char& c : header) {
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  }
   YAML::Emitter out;
   out.SetDoublePrecision(17);
   out << node;
@@ -55,6 +59,16 @@ void requireLabScenario(const config::Scenario& scenario, const std::filesystem:
     message << file.string() << ": time_step: the lab runs its camera and commands at 1 / "
             << "time_step and needs it in [" << kMinLabPeriod << ", " << kMaxLabPeriod
             << "] s (got '" << scenario.time_step << "')";
+    throw config::ConfigError(message.str());
+  }
+  // Found by the lab scenario fuzzer: wheel_base 1.26 gave a bridge.yaml the bridge refused.
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const config::RobotSpec& robot = scenario.robots[i];
+    if (!robot.goal_W || robot.wheel_base <= kMaxLabWheelBase) continue;  // obstacles: no link
+    std::ostringstream message;
+    message << file.string() << ": robots[" << i << "].wheel_base: the lab's bridge drives "
+            << "robots with a wheel base of at most " << kMaxLabWheelBase << " m (got '"
+            << robot.wheel_base << "', robot " << robot.id << ")";
     throw config::ConfigError(message.str());
   }
 }
@@ -118,7 +132,11 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
   robot_node["goal_radius"] = robot.goal_radius;
   YAML::Node avoidance = section(node, "avoidance");
   avoidance["neighbor_dist"] = robot.neighbor_dist;
-  avoidance["max_neighbors"] = robot.max_neighbors;
+  // No robot has more neighbours than the scenario's other robots (a scenario may say more to
+  // mean "all"), and the agent takes at most kAgentMaxNeighbors.
+  const int others = static_cast<int>(plan.scenario.robots.size()) - 1;
+  avoidance["max_neighbors"] =
+      std::clamp(robot.max_neighbors, 0, std::clamp(others, 0, kAgentMaxNeighbors));
   YAML::Node timing = section(node, "timing");
   const double period = commandPeriod(plan.scenario);
   timing["command_period"] = period;

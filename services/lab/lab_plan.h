@@ -29,9 +29,12 @@ struct RunPlan {
 /// [s] the scenario periods (time_step) the lab's services can run at.
 inline constexpr double kMinLabPeriod = 0.01;
 inline constexpr double kMaxLabPeriod = 1.0;
+/// [m] the widest wheel base the bridge takes (its robots[].wheel_base bound).
+inline constexpr double kMaxLabWheelBase = 1.0;
 
 /// @throws config::ConfigError naming `file` if the scenario cannot run in the lab (holonomic
-/// robots, a time_step outside [kMinLabPeriod, kMaxLabPeriod]).
+/// robots, a time_step outside [kMinLabPeriod, kMaxLabPeriod], a robot with a goal whose
+/// wheel_base exceeds kMaxLabWheelBase).
 void requireLabScenario(const config::Scenario& scenario, const std::filesystem::path& file);
 
 /// The scenario's period drives every rate: camera frame rate 1 / time_step, the agents'
@@ -76,5 +79,8 @@ std::string agentIdentity(int robot_id);
 
 /// [m/s] a Create wheel cannot go faster (Open Interface Drive Direct limit).
 inline constexpr double kCreateMaxWheelSpeed = 0.5;
+
+/// The most neighbours an agent takes (its avoidance.max_neighbors bound).
+inline constexpr int kAgentMaxNeighbors = 1000;
 
 }  // namespace hrvo::lab

@@ -28,6 +28,7 @@
 #include "hrvo/config/yaml_map.h"
 #include "hrvo/dds/dds.h"
 #include "hrvo/lab/trace_figure.h"
+#include "hrvo/world/metrics.h"
 #include "hrvo/world/output_file.h"
 #include "lab_config.h"
 #include "lab_metrics.h"
@@ -547,7 +548,7 @@ void LabRun::runSoak() {
 void LabRun::writeSoakReport(const YAML::Node& metrics) const {
   std::ostringstream json;
   json.precision(6);
-  json << "{\n  \"scenario\": \"" << scenario_.name << "\",\n  \"duration_s\": " << soak_time_
+  json << "{\n  \"scenario\": " << world::jsonString(scenario_.name) << ",\n  \"duration_s\": " << soak_time_
        << ",\n  \"collisions\": " << metrics["collisions"].as<int>()
        << ",\n  \"min_clearance_m\": " << metrics["min_clearance_m"].as<double>()
        << ",\n  \"goals_reached\": {";
@@ -578,7 +579,7 @@ void LabRun::writeSoakReport(const YAML::Node& metrics) const {
         end_t > warm_t ? 3600.0 * static_cast<double>(end_kb - warm_kb) / (end_t - warm_t) : 0.0;
     json << (first ? "\n" : ",\n") << "    \"" << name << "\": {\"start\": " << samples.front().second
          << ", \"warm\": " << warm_kb << ", \"end\": " << end_kb << ", \"max\": " << max_kb
-         << ", \"growth_kb_per_hour\": " << jsonNumber(growth_per_hour)
+         << ", \"growth_kb_per_hour\": " << world::jsonNumber(growth_per_hour)
          << ", \"samples\": " << samples.size() << "}";
     first = false;
     std::printf("hrvo-lab: %-14s %10ld %10ld %10ld %10ld %12.0f\n", name.c_str(),
@@ -677,13 +678,13 @@ int LabRun::report() {
   const Distribution latency =
       commandLatency(commands, (run_dir_ / "commands.csv").string(),
                      first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max());
-  fields.emplace_back("localization_error_p50_m", jsonNumber(localization.p50));
-  fields.emplace_back("localization_error_p95_m", jsonNumber(localization.p95));
-  fields.emplace_back("localization_error_max_m", jsonNumber(localization.max));
+  fields.emplace_back("localization_error_p50_m", world::jsonNumber(localization.p50));
+  fields.emplace_back("localization_error_p95_m", world::jsonNumber(localization.p95));
+  fields.emplace_back("localization_error_max_m", world::jsonNumber(localization.max));
   fields.emplace_back("localization_samples", std::to_string(localization.samples));
-  fields.emplace_back("e2e_latency_p50_ms", jsonNumber(1e3 * latency.p50));
-  fields.emplace_back("e2e_latency_p99_ms", jsonNumber(1e3 * latency.p99));
-  fields.emplace_back("e2e_latency_max_ms", jsonNumber(1e3 * latency.max));
+  fields.emplace_back("e2e_latency_p50_ms", world::jsonNumber(1e3 * latency.p50));
+  fields.emplace_back("e2e_latency_p99_ms", world::jsonNumber(1e3 * latency.p99));
+  fields.emplace_back("e2e_latency_max_ms", world::jsonNumber(1e3 * latency.max));
   fields.emplace_back("latency_samples", std::to_string(latency.samples));
   fields.emplace_back("shm_zombie_files_removed", std::to_string(shm_files_removed_));
   fields.emplace_back("shm_zombie_files_left", std::to_string(shm_files_left_));

@@ -19,14 +19,36 @@ bool countsAsPair(const RobotTruth& a, const RobotTruth& b) {
   return a.spec.cooperative || b.spec.cooperative;
 }
 
-std::string formatDouble(double value) {
+}  // namespace
+
+std::string jsonNumber(double value) {
   if (!std::isfinite(value)) return "null";
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.6g", value);
   return buffer;
 }
 
-}  // namespace
+std::string jsonString(std::string_view value) {
+  std::string out = "\"";
+  for (const char c : value) {
+    switch (c) {
+      case '"': out += "\\\""; break;
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\t': out += "\\t"; break;
+      case '\r': out += "\\r"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          char escaped[8];
+          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
+          out += escaped;
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
 
 void MetricsRecorder::observe(const World& world) {
   const auto& robots = world.robots();
@@ -124,8 +146,8 @@ Metrics MetricsRecorder::finish(const World& world) const {
 
 void writeMetricsJson(const Metrics& m, std::ostream& out) {
   out << "{\n";
-  out << "  \"scenario\": \"" << m.scenario << "\",\n";
-  out << "  \"mode\": \"" << m.mode << "\",\n";
+  out << "  \"scenario\": " << jsonString(m.scenario) << ",\n";
+  out << "  \"mode\": " << jsonString(m.mode) << ",\n";
   out << "  \"all_reached\": " << (m.all_reached ? "true" : "false") << ",\n";
   out << "  \"robots\": " << m.robots << ",\n";
   out << "  \"collisions\": " << m.collisions << ",\n";
@@ -135,16 +157,16 @@ void writeMetricsJson(const Metrics& m, std::ostream& out) {
         << m.collision_pairs[i].second << "]";
   }
   out << "],\n";
-  out << "  \"min_clearance_m\": " << formatDouble(m.min_clearance_m) << ",\n";
-  out << "  \"makespan_s\": " << formatDouble(m.makespan_s) << ",\n";
-  out << "  \"mean_time_ratio\": " << formatDouble(m.mean_time_ratio) << ",\n";
-  out << "  \"mean_path_ratio\": " << formatDouble(m.mean_path_ratio) << ",\n";
-  out << "  \"oscillations_per_robot\": " << formatDouble(m.oscillations_per_robot) << ",\n";
-  out << "  \"solver_ns_per_agent_step\": " << formatDouble(m.solver_ns_per_agent_step) << ",\n";
+  out << "  \"min_clearance_m\": " << jsonNumber(m.min_clearance_m) << ",\n";
+  out << "  \"makespan_s\": " << jsonNumber(m.makespan_s) << ",\n";
+  out << "  \"mean_time_ratio\": " << jsonNumber(m.mean_time_ratio) << ",\n";
+  out << "  \"mean_path_ratio\": " << jsonNumber(m.mean_path_ratio) << ",\n";
+  out << "  \"oscillations_per_robot\": " << jsonNumber(m.oscillations_per_robot) << ",\n";
+  out << "  \"solver_ns_per_agent_step\": " << jsonNumber(m.solver_ns_per_agent_step) << ",\n";
   out << "  \"infeasible_agent_steps\": " << m.infeasible_agent_steps << ",\n";
   out << "  \"agent_steps\": " << m.agent_steps << ",\n";
   out << "  \"steps\": " << m.steps << ",\n";
-  out << "  \"sim_time_s\": " << formatDouble(m.sim_time_s) << "\n";
+  out << "  \"sim_time_s\": " << jsonNumber(m.sim_time_s) << "\n";
   out << "}\n";
 }
 

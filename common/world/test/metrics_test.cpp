@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace hrvo::world {
@@ -107,6 +109,25 @@ TEST(Metrics, JsonHasTheRequiredKeys) {
                           "\"oscillations_per_robot\"", "\"solver_ns_per_agent_step\""}) {
     EXPECT_NE(out.str().find(key), std::string::npos) << key;
   }
+}
+
+TEST(Json, NumbersAndStringsAreValidJsonWhateverTheirValue) {
+  EXPECT_EQ(jsonNumber(0.25), "0.25");
+  EXPECT_EQ(jsonNumber(std::nan("")), "null");
+  EXPECT_EQ(jsonNumber(-std::numeric_limits<double>::infinity()), "null");
+  EXPECT_EQ(jsonString("four_corners"), "\"four_corners\"");
+  EXPECT_EQ(jsonString("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
+}
+
+TEST(Metrics, AScenarioNameWithQuotesStaysOneJsonString) {
+  World world(twoRobots(1.0));
+  MetricsRecorder recorder;
+  recorder.observe(world);
+  Metrics metrics = recorder.finish(world);
+  metrics.scenario = "say \"hi\"";
+  std::ostringstream out;
+  writeMetricsJson(metrics, out);
+  EXPECT_NE(out.str().find("\"scenario\": \"say \\\"hi\\\"\",\n"), std::string::npos) << out.str();
 }
 
 TEST(Trace, HeaderAndOneRowPerRobot) {

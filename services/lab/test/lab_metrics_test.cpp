@@ -83,8 +83,6 @@ TEST(AppendJsonFields, AddsFieldsBeforeTheClosingBrace) {
             "{\n  \"a\": 1,\n  \"b\": 2,\n  \"c\": \"x\"\n}\n");
   EXPECT_EQ(appendJsonFields("{}", {{"b", "2"}}), "{\n  \"b\": 2\n}\n");
   EXPECT_THROW(appendJsonFields("[1]", {{"b", "2"}}), std::runtime_error);
-  EXPECT_EQ(jsonNumber(0.25), "0.25");
-  EXPECT_EQ(jsonNumber(std::nan("")), "null");
 }
 
 }  // namespace

@@ -75,6 +75,21 @@ TEST_F(LabPlanTest, PeriodsTheServicesCannotRunAreRefused) {
   EXPECT_NO_THROW(requireLabScenario(scenario_, "/lab/scenarios/two.yaml"));
 }
 
+TEST_F(LabPlanTest, WheelBasesTheBridgeCannotDriveAreRefused) {
+  ASSERT_TRUE(scenario_.robots[0].goal_W);
+  scenario_.robots[0].wheel_base = 1.26;
+  try {
+    requireLabScenario(scenario_, "/lab/scenarios/two.yaml");
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    EXPECT_EQ(std::string(error.what()),
+              "/lab/scenarios/two.yaml: robots[0].wheel_base: the lab's bridge drives robots "
+              "with a wheel base of at most 1 m (got '1.26', robot 1)");
+  }
+  scenario_.robots[0].wheel_base = 1.0;
+  EXPECT_NO_THROW(requireLabScenario(scenario_, "/lab/scenarios/two.yaml"));
+}
+
 TEST_F(LabPlanTest, BridgeHasOneLinkPerRobotWithAGoalAndTheScenarioPeriod) {
   const YAML::Node settings = YAML::Load(bridgeSettings(
       plan_, YAML::Load("instance: bridge\ncommand_period: 0.0667\nstale_after: 0.2\n"
@@ -105,7 +120,7 @@ TEST_F(LabPlanTest, AgentTakesItsRobotFromTheScenario) {
   EXPECT_DOUBLE_EQ(one["timing"]["stale_after"].as<double>(), 0.6);  // 3 periods > 0.5
   const YAML::Node seven = YAML::Load(agentSettings(plan_, agent_template, scenario_.robots[1]));
   EXPECT_DOUBLE_EQ(seven["avoidance"]["neighbor_dist"].as<double>(), 3.0);
-  EXPECT_EQ(seven["avoidance"]["max_neighbors"].as<int>(), 4);
+  EXPECT_EQ(seven["avoidance"]["max_neighbors"].as<int>(), 2);  // 4 given, 2 other robots
   EXPECT_EQ(seven["ownership_strength"].as<int>(), 10);
 }
 

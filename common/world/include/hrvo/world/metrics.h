@@ -3,6 +3,7 @@
 #include <iosfwd>
 #include <set>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -70,6 +71,11 @@ class MetricsRecorder {
 
 /// Writes metrics as a JSON object.
 void writeMetricsJson(const Metrics& metrics, std::ostream& out);
+
+/// A number as JSON text, 6 significant digits (non-finite values become null).
+std::string jsonNumber(double value);
+/// A string as a quoted JSON string (quotes, backslashes and control characters escaped).
+std::string jsonString(std::string_view value);
 
 /// Writes the trace CSV header "t,id,x,y,theta,vx,vy".
 void writeTraceHeader(std::ostream& out);
