@@ -243,6 +243,7 @@ bool RobotLink::commandFresh(Time now) const {
 }
 
 void RobotLink::onSetpoint(Time now, const Setpoint& setpoint) {
+  ++setpoints_received_;
   setpoint_ = setpoint;
   setpoint_time_ = now;
   if (phase_ == Phase::kActive && !estop_ && !shutting_down_) {
@@ -329,6 +330,7 @@ void RobotLink::emitTelemetry() {
   const oi::StreamParserStats& stats = parser_.stats();
   t.packets_corrupt = stats.framesCorrupt();
   t.packets_total = stats.frames_ok + t.packets_corrupt;
+  t.setpoints_received = setpoints_received_;
   telemetry_.push_back(t);
 }
 

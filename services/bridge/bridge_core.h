@@ -100,6 +100,7 @@ struct Telemetry {
   std::uint8_t bumps_wheel_drops = 0;         ///< packet 7 bits
   std::uint64_t packets_total = 0;    ///< frames seen: valid + corrupt
   std::uint64_t packets_corrupt = 0;  ///< frames rejected by checksum, layout or range
+  std::uint64_t setpoints_received = 0;  ///< validated wheel commands taken (onSetpoint)
 };
 
 /// Counters of one link since start.
@@ -199,6 +200,7 @@ class RobotLink {
 
   bool estop_ = false;
   bool shutting_down_ = false;
+  std::uint64_t setpoints_received_ = 0;
   std::optional<Setpoint> setpoint_;
   std::optional<Time> setpoint_time_;
   bool driving_ = false;  // the last Drive Direct queued was not a stop

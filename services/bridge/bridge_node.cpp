@@ -284,6 +284,7 @@ void BridgeNode::publishOutputs(Time now) {
       out.bumps_wheel_drops(t.bumps_wheel_drops);
       out.packets_total(static_cast<std::uint32_t>(t.packets_total));
       out.packets_corrupt(static_cast<std::uint32_t>(t.packets_corrupt));
+      out.commands_received(static_cast<std::uint32_t>(t.setpoints_received));
       telemetry_writer_->write(out);
     }
   }

@@ -69,6 +69,7 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           if (robot == robots_.end()) return;
           robot->second.link_state = telemetry.link_state();
           robot->second.oi_mode = telemetry.oi_mode();
+          robot->second.bridge_commands = telemetry.commands_received();
         }
         ring();
       });
@@ -137,7 +138,7 @@ std::string LabNode::missing(int goal_readers) const {
       const bool driving = robot.oi_mode == msg::RobotTelemetry_Constants::OI_MODE_SAFE ||
                            robot.oi_mode == msg::RobotTelemetry_Constants::OI_MODE_FULL;
       if (robot.link_state != msg::RobotTelemetry_Constants::LINK_UP || !driving) append(links);
-      if (robot.commands == 0) append(commands);
+      if (robot.bridge_commands == 0) append(commands);
     }
   }
   std::string what;
@@ -147,7 +148,7 @@ std::string LabNode::missing(int goal_readers) const {
   }
   if (!states.empty()) what += "states of" + states + "; ";
   if (!links.empty()) what += "links (up, Safe) of" + links + "; ";
-  if (!commands.empty()) what += "commands of" + commands + "; ";
+  if (!commands.empty()) what += "commands at the bridge of" + commands + "; ";
   if (!what.empty()) what.resize(what.size() - 2);
   return what;
 }

@@ -19,7 +19,8 @@ namespace hrvo::lab {
 struct RobotView {
   std::uint64_t states = 0;     ///< RobotState samples received
   double x = 0.0, y = 0.0;      ///< [m] last estimate
-  std::uint64_t commands = 0;   ///< WheelCommand samples seen
+  std::uint64_t commands = 0;   ///< WheelCommand samples seen by the launcher
+  std::uint64_t bridge_commands = 0;  ///< RobotTelemetry.commands_received: taken by the bridge
   std::uint8_t link_state = 0;  ///< RobotTelemetry.link_state (0: none yet)
   std::uint8_t oi_mode = 255;   ///< RobotTelemetry.oi_mode (255: unknown)
 };
@@ -51,7 +52,9 @@ class LabNode {
 
   /// What the lab still lacks before the goals can go out ("" when ready): `goal_readers`
   /// matched Goal readers (every agent and the simulator), a state of every robot and obstacle,
-  /// every robot's link up in Safe mode, a command from every robot's agent.
+  /// every robot's link up in Safe mode, a command from every robot's agent taken by the bridge
+  /// (seen in its telemetry: with DDS Security the launcher may be matched to an agent that the
+  /// bridge is not, and then the robot would never move).
   [[nodiscard]] std::string missing(int goal_readers) const;
   /// Publishes the Goal of every robot that has one (transient local: late joiners get it too).
   /// @return false if DDS refused one

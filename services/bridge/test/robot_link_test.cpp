@@ -122,6 +122,18 @@ TEST(RobotLink, DriveDirectIsRightWheelFirstInMmPerSecond) {
   EXPECT_EQ(drainBytes(link), (std::vector<std::uint8_t>{145, 0x00, 0x00, 0xFF, 0x9C}));
 }
 
+TEST(RobotLink, TelemetryCountsTheCommandsTaken) {
+  RobotLink link(testRobot(), LinkTiming{});
+  const Time t = bringUp(link, kT0);
+  link.takeTelemetry();
+  link.onSetpoint(t, Setpoint{0.1, 0.1});
+  link.onSetpoint(t + 1ms, Setpoint{0.2, 0.2});
+  link.onBytes(t + 15ms, frame(oi::encodeOiMode(oi::OiMode::kSafe, oi::OiModeEncoding::kSpec)));
+  const auto telemetry = link.takeTelemetry();
+  ASSERT_FALSE(telemetry.empty());
+  EXPECT_EQ(telemetry.back().setpoints_received, 2U);
+}
+
 TEST(RobotLink, ClampsToTheRobotsMaxWheelSpeed) {
   RobotLink link(testRobot(1, oi::Model::kCreate2, 0.3), LinkTiming{});
   oi::CommandParser robot;

@@ -54,6 +54,10 @@ TEST_F(BridgeIntegration, HandshakeAndDriveDirectBytesAreExact) {
   agents_[0]->start(-1.0, 2.0);
   ASSERT_TRUE(robots_[0]->waitFor(driveAfter(300, -300), 5s));
   agents_[0]->stop();
+  // The commands taken are counted in robot 1's telemetry (the launcher's readiness uses it).
+  ASSERT_TRUE(telemetry_.waitFor(1, [](const msg::RobotTelemetry& s) {
+    return s.commands_received() >= 2;
+  }, 5s));
   // Robot 2 (Create 1, 57600 baud) is driven by its own commands only.
   agents_[1]->start(0.05, 0.05);
   ASSERT_TRUE(robots_[1]->waitFor(driveAfter(50, 50), 5s));

@@ -92,6 +92,7 @@ hrvo_msgs::msg::RobotTelemetry makeSample(std::uint32_t index) {
   s.bumps_wheel_drops(static_cast<std::uint8_t>(index & 0x1fu));
   s.packets_total(1000 + index);
   s.packets_corrupt(index / 10);
+  s.commands_received(2 * index);
   return s;
 }
 
