@@ -33,6 +33,7 @@ hrvo_target_warnings(hrvo_vision)
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(vision_test
     SOURCES test/camera_model_test.cpp test/tag_family_test.cpp test/render_detect_test.cpp
+            test/frame_renderer_test.cpp
     LIBS hrvo::vision)
 endif()
 if(HRVO_BUILD_BENCHMARKS)

@@ -41,6 +41,9 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
   const int height = camera.height();
   std::mt19937_64 random(style.seed);
 
+  // 3 sigma each side: what OpenCV picks for 8-bit images when given no size.
+  if (style.blur_sigma > 0.0) blur_kernel_ = 2 * static_cast<int>(std::ceil(3.0 * style.blur_sigma)) + 1;
+
   floor_ = cv::Mat(height, width, CV_8UC1, cv::Scalar(style.floor_grey));
   if (style.floor_texture > 0.0) {
     cv::Mat coarse(height / kTextureCell + 2, width / kTextureCell + 2, CV_32FC1);
@@ -53,6 +56,12 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
     smooth.convertTo(floor_, CV_8UC1, style.floor_texture, style.floor_grey);
   }
 
+  floor_.copyTo(canvas_);
+  if (blur_kernel_ > 0) {
+    blurred_floor_.create(height, width, CV_8UC1);
+    blur(floor_, blurred_floor_, cv::Rect(0, 0, width, height));
+  }
+
   if (style.noise_sigma > 0.0) {
     noise_bank_.resize(static_cast<std::size_t>(kNoiseBankFrames) * width * height);
     std::normal_distribution<double> normal(0.0, style.noise_sigma);
@@ -62,7 +71,16 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
   }
 }
 
-void FrameRenderer::drawDisc(const RobotAppearance& robot, cv::Mat& frame) const {
+void FrameRenderer::blur(const cv::Mat& source, cv::Mat& target, const cv::Rect& area) const {
+  // On a sub-matrix OpenCV reads the pixels around it, so an area's blur equals the whole
+  // image's there; BORDER_REPLICATE applies at the image's own edges only.
+  const cv::Mat in = source(area);
+  cv::Mat out = target(area);
+  cv::GaussianBlur(in, out, cv::Size(blur_kernel_, blur_kernel_), style_.blur_sigma,
+                   style_.blur_sigma, cv::BORDER_REPLICATE);
+}
+
+cv::Rect FrameRenderer::drawDisc(const RobotAppearance& robot, cv::Mat& frame) const {
   std::vector<cv::Point> rims;
   rims.reserve(2 * kRimPoints);
   const double scale = 1 << kShiftBits;
@@ -72,7 +90,7 @@ void FrameRenderer::drawDisc(const RobotAppearance& robot, cv::Mat& frame) const
       const Eigen::Vector3d p_W(robot.x + robot.radius * std::cos(angle),
                                 robot.y + robot.radius * std::sin(angle), z);
       const auto pixel = camera_.project(p_W);
-      if (!pixel) return;
+      if (!pixel) return {};
       rims.emplace_back(static_cast<int>(std::lround(pixel->x() * scale)),
                         static_cast<int>(std::lround(pixel->y() * scale)));
     }
@@ -80,36 +98,49 @@ void FrameRenderer::drawDisc(const RobotAppearance& robot, cv::Mat& frame) const
   std::vector<cv::Point> hull;
   cv::convexHull(rims, hull);
   cv::fillConvexPoly(frame, hull, cv::Scalar(style_.disc_grey), cv::LINE_AA, kShiftBits);
+  // The hull's pixel box, grown for the anti-aliased edge (OpenCV's reaches 2 px out).
+  constexpr int kEdge = 3;
+  const cv::Rect box = cv::boundingRect(hull);
+  const cv::Rect pixels(cv::Point((box.x >> kShiftBits) - kEdge, (box.y >> kShiftBits) - kEdge),
+                        cv::Point(((box.x + box.width) >> kShiftBits) + kEdge + 1,
+                                  ((box.y + box.height) >> kShiftBits) + kEdge + 1));
+  return pixels & cv::Rect(0, 0, frame.cols, frame.rows);
 }
 
 void FrameRenderer::addNoise(cv::Mat& frame) {
   const std::size_t frame_size = static_cast<std::size_t>(frame.rows) * frame.cols;
   const std::size_t span = noise_bank_.size() - frame_size + 1;
   const std::size_t offset = nextRandom(noise_state_) % span;
-  const std::int8_t* noise = noise_bank_.data() + offset;
-  for (int r = 0; r < frame.rows; ++r) {
-    std::uint8_t* row = frame.ptr<std::uint8_t>(r);
-    const std::int8_t* n = noise + static_cast<std::size_t>(r) * frame.cols;
-    for (int c = 0; c < frame.cols; ++c) {
-      const int value = row[c] + n[c];
-      row[c] = static_cast<std::uint8_t>(value < 0 ? 0 : (value > 255 ? 255 : value));
-    }
-  }
+  // A view of the bank as an image (rows of frame.cols samples); OpenCV adds it with
+  // saturation, vectorised.
+  const cv::Mat noise(frame.rows, frame.cols, CV_8SC1, noise_bank_.data() + offset);
+  cv::add(frame, noise, frame, cv::noArray(), CV_8U);
 }
 
 void FrameRenderer::render(std::span<const RobotAppearance> robots, cv::Mat& frame) {
-  floor_.copyTo(frame);
+  for (const cv::Rect& area : drawn_) floor_(area).copyTo(canvas_(area));
+  drawn_.clear();
   for (const RobotAppearance& robot : robots) {
-    drawDisc(robot, frame);
+    drawn_.push_back(drawDisc(robot, canvas_));
     if (robot.tag_id >= 0) {
-      tags_.draw(robot.tag_id, robot.tag_size,
-                 TagRenderer::poseOnRobot(robot.x, robot.y, robot.heading, robot.height), camera_,
-                 frame);
+      drawn_.push_back(tags_.draw(robot.tag_id, robot.tag_size,
+                                  TagRenderer::poseOnRobot(robot.x, robot.y, robot.heading,
+                                                           robot.height),
+                                  camera_, canvas_));
     }
   }
-  if (style_.blur_sigma > 0.0) {
-    cv::GaussianBlur(frame, frame, cv::Size(0, 0), style_.blur_sigma, style_.blur_sigma,
-                     cv::BORDER_REPLICATE);
+  std::erase_if(drawn_, [](const cv::Rect& area) { return area.empty(); });
+
+  if (blur_kernel_ == 0) {
+    canvas_.copyTo(frame);
+  } else {
+    blurred_floor_.copyTo(frame);
+    // The blur changes pixels up to half a kernel away from what was drawn.
+    const int reach = blur_kernel_ / 2;
+    const cv::Rect image(0, 0, canvas_.cols, canvas_.rows);
+    for (const cv::Rect& area : drawn_) {
+      blur(canvas_, frame, (area + cv::Size(2 * reach, 2 * reach) - cv::Point(reach, reach)) & image);
+    }
   }
   if (!noise_bank_.empty()) addNoise(frame);
 }

@@ -3,7 +3,9 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 
 #include "hrvo/base/check.h"
 
@@ -12,6 +14,8 @@ namespace {
 
 // [px] Bounding-box margin: anti-aliased edges plus the curvature of distorted edges.
 constexpr int kBoxMargin = 2;
+// TagRenderer::CellIndex of a point that is not in front of the camera on the tag plane.
+constexpr int kBehind = std::numeric_limits<int>::min();
 
 }  // namespace
 
@@ -30,8 +34,8 @@ Eigen::Isometry3d TagRenderer::poseOnRobot(double x, double y, double heading, d
   return X_FloorTag;
 }
 
-void TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
-                       const CameraModel& camera, cv::Mat& image) const {
+cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
+                           const CameraModel& camera, cv::Mat& image) const {
   HRVO_CHECK(id >= 0 && id < codeCount(), "tag id out of range");
   HRVO_CHECK(image.type() == CV_8UC1, "tags are drawn into CV_8UC1 images");
   const double outer = size * total_width_ / width_at_border_;  // [m] whole printed square
@@ -39,7 +43,7 @@ void TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
   // The camera must be on the printed side.
   const Eigen::Isometry3d X_CameraTag = camera.X_CameraFloor() * X_FloorTag;
   const Eigen::Vector3d p_T_camera = X_CameraTag.inverse().translation();
-  if (!(p_T_camera.z() > 0.0)) return;
+  if (!(p_T_camera.z() > 0.0)) return {};
 
   // Pixel bounding box of the whole square.
   double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
@@ -48,7 +52,7 @@ void TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
        {Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(h, h, 0),
         Eigen::Vector3d(-h, h, 0)}) {
     const auto pixel = camera.project(X_FloorTag * corner_T);
-    if (!pixel) return;
+    if (!pixel) return {};
     u_min = std::min(u_min, pixel->x());
     u_max = std::max(u_max, pixel->x());
     v_min = std::min(v_min, pixel->y());
@@ -58,7 +62,7 @@ void TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
   const int u1 = std::min(image.cols - 1, static_cast<int>(std::ceil(u_max)) + kBoxMargin);
   const int v0 = std::max(0, static_cast<int>(std::floor(v_min)) - kBoxMargin);
   const int v1 = std::min(image.rows - 1, static_cast<int>(std::ceil(v_max)) + kBoxMargin);
-  if (u0 > u1 || v0 > v1) return;
+  if (u0 > u1 || v0 > v1) return {};
 
   // Normalised image coordinates n ~ M [a b 1] with M = [r1 r2 t] of X_CameraTag, for a point
   // (a, b, 0) of the tag plane; cells (col, row) ~ A [a b 1]. So cells ~ A M^-1 n, and without
@@ -77,57 +81,98 @@ void TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
   const Eigen::Matrix3d H = G * K_inv;  // cells from pixels (no distortion)
   const bool distorted = !camera.distortion().isZero();
 
+  // Cell coordinates (col, row, 1) ~ of an image point.
+  const auto cellsAt = [&](double u, double v) -> Eigen::Vector3d {
+    if (!distorted) return H * Eigen::Vector3d(u, v, 1.0);
+    const Eigen::Vector2d xy = camera.normalizedFromPixel(Eigen::Vector2d(u, v));
+    return G * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
+  };
+  // The cell of an image point; coordinates left of / above the tag are -1, right of / below
+  // it total_width_; kBehind if the point does not map onto the tag plane in front.
+  const auto cellOf = [&](double u, double v) -> CellIndex {
+    const Eigen::Vector3d c = cellsAt(u, v);
+    if (!(c.z() > 0.0)) return {kBehind, kBehind};
+    const auto index = [&](double x) {
+      return x < 0.0 ? -1 : (x >= w ? total_width_ : static_cast<int>(x));
+    };
+    return {index(c.x() / c.z()), index(c.y() / c.z())};
+  };
+
   const int s = style_.supersampling;
+  const int samples = s * s;
   const double step = 1.0 / s;
   const int box_width = u1 - u0 + 1;
   const std::vector<std::uint8_t>& cells = cells_[static_cast<std::size_t>(id)];
   const int black = style_.black;
   const int white = style_.white;
-  sums_.assign(static_cast<std::size_t>(box_width), 0);
-  outside_.assign(static_cast<std::size_t>(box_width), 0);
+  const auto shade = [&](int col, int row) {
+    return cells[static_cast<std::size_t>(row * total_width_ + col)] != 0 ? white : black;
+  };
 
+  // A pixel whose four corners lie in one cell lies in it whole (a homography keeps a pixel a
+  // convex quadrilateral, and cells are convex), and one whose corners are all beyond one edge of
+  // the tag lies outside: only the pixels across an edge are supersampled. Corners of the pixels
+  // of row v: top_ (v - 0.5) and bottom_ (v + 0.5).
+  top_.resize(static_cast<std::size_t>(box_width) + 1);
+  bottom_.resize(static_cast<std::size_t>(box_width) + 1);
+  for (int i = 0; i <= box_width; ++i) {
+    top_[static_cast<std::size_t>(i)] = cellOf(u0 - 0.5 + i, v0 - 0.5);
+  }
   for (int v = v0; v <= v1; ++v) {
-    std::fill(sums_.begin(), sums_.end(), 0);
-    std::fill(outside_.begin(), outside_.end(), 0);
-    for (int j = 0; j < s; ++j) {
-      // Sample centres at pixel - 0.5 + (i + 0.5) / s (OpenCV pixel centres at integers).
-      const double sv = v - 0.5 + (j + 0.5) * step;
-      const double su0 = u0 - 0.5 + 0.5 * step;
-      Eigen::Vector3d q = H * Eigen::Vector3d(su0, sv, 1.0);
-      const Eigen::Vector3d dq = H.col(0) * step;
-      for (int n = 0; n < box_width * s; ++n) {
-        Eigen::Vector3d c = q;
-        if (distorted) {
-          const Eigen::Vector2d xy = camera.normalizedFromPixel(Eigen::Vector2d(su0 + n * step, sv));
-          c = G * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
-        }
-        q += dq;
-        const int pixel = n / s;
-        if (!(c.z() > 0.0)) {
-          ++outside_[static_cast<std::size_t>(pixel)];
-          continue;
-        }
-        const double col = c.x() / c.z();
-        const double row = c.y() / c.z();
-        if (col >= 0.0 && col < w && row >= 0.0 && row < w) {
-          const int index = static_cast<int>(row) * total_width_ + static_cast<int>(col);
-          sums_[static_cast<std::size_t>(pixel)] += cells[static_cast<std::size_t>(index)] != 0
-                                                        ? white
-                                                        : black;
-        } else {
-          ++outside_[static_cast<std::size_t>(pixel)];
-        }
-      }
+    for (int i = 0; i <= box_width; ++i) {
+      bottom_[static_cast<std::size_t>(i)] = cellOf(u0 - 0.5 + i, v + 0.5);
     }
     std::uint8_t* out = image.ptr<std::uint8_t>(v) + u0;
-    const int samples = s * s;
     for (int p = 0; p < box_width; ++p) {
-      const int outside = outside_[static_cast<std::size_t>(p)];
+      const std::array<CellIndex, 4> corners = {
+          top_[static_cast<std::size_t>(p)], top_[static_cast<std::size_t>(p) + 1],
+          bottom_[static_cast<std::size_t>(p)], bottom_[static_cast<std::size_t>(p) + 1]};
+      const auto all = [&](auto predicate) {
+        return std::all_of(corners.begin(), corners.end(), predicate);
+      };
+      const CellIndex& first = corners[0];
+      if (first.col != kBehind && all([&](const CellIndex& c) { return c == first; })) {
+        if (first.col >= 0 && first.col < total_width_ && first.row >= 0 &&
+            first.row < total_width_) {
+          out[p] = static_cast<std::uint8_t>(shade(first.col, first.row));
+          continue;
+        }
+      }
+      if (all([](const CellIndex& c) { return c.col != kBehind; }) &&
+          (all([](const CellIndex& c) { return c.col < 0; }) ||
+           all([&](const CellIndex& c) { return c.col >= total_width_; }) ||
+           all([](const CellIndex& c) { return c.row < 0; }) ||
+           all([&](const CellIndex& c) { return c.row >= total_width_; }))) {
+        continue;  // beyond one edge of the tag: the image keeps its value
+      }
+      // Sample centres at pixel - 0.5 + (i + 0.5) / s (OpenCV pixel centres at integers).
+      const int u = u0 + p;
+      int sum = 0;
+      int outside = 0;
+      for (int j = 0; j < s; ++j) {
+        const double sv = v - 0.5 + (j + 0.5) * step;
+        for (int i = 0; i < s; ++i) {
+          const Eigen::Vector3d c = cellsAt(u - 0.5 + (i + 0.5) * step, sv);
+          if (!(c.z() > 0.0)) {
+            ++outside;
+            continue;
+          }
+          const double col = c.x() / c.z();
+          const double row = c.y() / c.z();
+          if (col >= 0.0 && col < w && row >= 0.0 && row < w) {
+            sum += shade(static_cast<int>(col), static_cast<int>(row));
+          } else {
+            ++outside;
+          }
+        }
+      }
       if (outside == samples) continue;
-      const int total = sums_[static_cast<std::size_t>(p)] + outside * out[p];
+      const int total = sum + outside * out[p];
       out[p] = static_cast<std::uint8_t>((total + samples / 2) / samples);
     }
+    std::swap(top_, bottom_);
   }
+  return {u0, v0, u1 - u0 + 1, v1 - v0 + 1};
 }
 
 }  // namespace hrvo::vision

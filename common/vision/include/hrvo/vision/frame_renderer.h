@@ -39,6 +39,12 @@ struct FrameStyle {
 /// sensor noise. The noise comes from a bank of Gaussian samples generated once (seeded), read
 /// at a random offset per frame, so a frame costs no random number generation. Deterministic for
 /// a given seed and sequence of calls.
+///
+/// Only what the robots cover is drawn and blurred per frame: the floor and the blurred floor
+/// are made once, the robots drawn into a copy of the floor (the previous frame's robots wiped
+/// from it first), and the blur is recomputed only near them. The result is blurring the whole
+/// frame (a pixel's blur reads only pixels within blurKernelSize() / 2), to 1 grey level: OpenCV
+/// rounds a sub-image's blur differently at some pixels.
 class FrameRenderer {
  public:
   FrameRenderer(const CameraModel& camera, const FrameStyle& style = {});
@@ -50,15 +56,24 @@ class FrameRenderer {
   [[nodiscard]] const CameraModel& camera() const { return camera_; }
   [[nodiscard]] const FrameStyle& style() const { return style_; }
   [[nodiscard]] const TagRenderer& tagRenderer() const { return tags_; }
+  /// [px] side of the Gaussian kernel of the blur (odd; 0 without blur).
+  [[nodiscard]] int blurKernelSize() const { return blur_kernel_; }
 
  private:
-  void drawDisc(const RobotAppearance& robot, cv::Mat& frame) const;
+  // Returns the pixels it may have changed (inside the frame; empty if none).
+  cv::Rect drawDisc(const RobotAppearance& robot, cv::Mat& frame) const;
   void addNoise(cv::Mat& frame);
+  // Blurs `area` of `source` into the same area of `target` (as blurring the whole image).
+  void blur(const cv::Mat& source, cv::Mat& target, const cv::Rect& area) const;
 
   CameraModel camera_;
   FrameStyle style_;
   TagRenderer tags_;
+  int blur_kernel_ = 0;
   cv::Mat floor_;
+  cv::Mat blurred_floor_;        // floor_ blurred once (empty without blur)
+  cv::Mat canvas_;               // floor_ with the last frame's robots drawn in
+  std::vector<cv::Rect> drawn_;  // where canvas_ differs from floor_
   std::vector<std::int8_t> noise_bank_;
   std::uint64_t noise_state_;
 };

@@ -22,7 +22,8 @@ struct TagStyle {
 };
 
 /// Draws the tags of one family as flat textured squares at 3-D poses, anti-aliased by
-/// supersampling inside each tag's bounding box only. Each sample is mapped from the pixel back to
+/// supersampling the pixels across cell edges (a pixel inside one cell takes its shade, one off
+/// the tag is left alone: the same result as sampling all). Each sample is mapped from the pixel back to
 /// the tag plane (the inverse of CameraModel::project, lens distortion included), so the result
 /// agrees with CameraModel::project to the sample spacing.
 ///
@@ -37,8 +38,9 @@ class TagRenderer {
   /// Draws tag `id` (detected square of edge `size` [m]) at X_FloorTag into a CV_8UC1 `image`.
   /// Samples outside the tag keep what the image had. A tag facing away from the camera, or with
   /// a corner behind it, is not drawn. Aborts for an id out of range or a non-CV_8UC1 image.
-  void draw(int id, double size, const Eigen::Isometry3d& X_FloorTag, const CameraModel& camera,
-            cv::Mat& image) const;
+  /// Returns the pixels it may have changed (inside the image; empty if none).
+  cv::Rect draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
+                const CameraModel& camera, cv::Mat& image) const;
 
   /// Pose of a tag lying face up on top of a robot at (x, y) [m] with heading [rad], at
   /// `height` [m] above the floor: centred, the tag's x axis along the heading.
@@ -53,9 +55,16 @@ class TagRenderer {
   TagStyle style_;
   int total_width_;
   int width_at_border_;
+  // The cell (column, row) of the tag an image point falls in (see draw()).
+  struct CellIndex {
+    int col = 0;
+    int row = 0;
+    bool operator==(const CellIndex&) const = default;
+  };
+
   std::vector<std::vector<std::uint8_t>> cells_;  // per id: 0 / 1 per cell, row-major
-  mutable std::vector<int> sums_;                 // scratch: per-pixel sums of one bbox row
-  mutable std::vector<int> outside_;              // scratch: samples outside the tag per pixel
+  mutable std::vector<CellIndex> top_;            // scratch: cells of a row's pixel corners
+  mutable std::vector<CellIndex> bottom_;
 };
 
 }  // namespace hrvo::vision

@@ -1,0 +1,91 @@
+// FrameRenderer draws and blurs only near the robots: its frames must equal blurring the whole
+// drawn frame, whatever the robots did in earlier frames.
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "hrvo/vision/camera_model.h"
+#include "hrvo/vision/frame_renderer.h"
+
+namespace hrvo::vision {
+namespace {
+
+CameraModel camera() {
+  return CameraModel::overhead(640, 480, Eigen::Vector2d(-2.0, -2.0), Eigen::Vector2d(2.0, 2.0),
+                               3.5);
+}
+
+// Robots in the middle, overlapping each other, and cut by the image's edges.
+std::vector<RobotAppearance> robots(double shift) {
+  std::vector<RobotAppearance> out;
+  const double positions[][2] = {{0.0, 0.0}, {0.25, 0.1}, {-2.75, 0.3}, {1.0, 2.1}, {2.7, -2.0}};
+  int id = 3;
+  for (const auto& p : positions) {
+    RobotAppearance robot;
+    robot.tag_id = id;
+    id += 5;
+    robot.x = p[0] + shift;
+    robot.y = p[1] - 0.5 * shift;
+    robot.heading = 0.4 * id + shift;
+    out.push_back(robot);
+  }
+  return out;
+}
+
+FrameStyle style(double blur_sigma) {
+  FrameStyle s;
+  s.floor_texture = 25.0;  // a floor that is not uniform, so a wrong blur shows
+  s.blur_sigma = blur_sigma;
+  s.noise_sigma = 0.0;
+  return s;
+}
+
+// The frame blurred as a whole, from an unblurred rendering of the same robots.
+cv::Mat blurredAsAWhole(const std::vector<RobotAppearance>& scene, const FrameRenderer& blurring) {
+  FrameRenderer sharp(camera(), style(0.0));
+  cv::Mat drawn;
+  sharp.render(scene, drawn);
+  cv::Mat expected;
+  const int k = blurring.blurKernelSize();
+  cv::GaussianBlur(drawn, expected, cv::Size(k, k), blurring.style().blur_sigma,
+                   blurring.style().blur_sigma, cv::BORDER_REPLICATE);
+  return expected;
+}
+
+TEST(FrameRenderer, BlurNearTheRobotsEqualsBlurringTheWholeFrame) {
+  FrameRenderer renderer(camera(), style(0.8));
+  EXPECT_EQ(renderer.blurKernelSize(), 7);
+  cv::Mat frame;
+  renderer.render(robots(0.0), frame);
+  const cv::Mat expected = blurredAsAWhole(robots(0.0), renderer);
+  // OpenCV's own blur of a sub-image differs from the whole image's by 1 grey level at some
+  // pixels (another rounding path), so that is the tolerance.
+  EXPECT_LE(cv::norm(frame, expected, cv::NORM_INF), 1.0);
+  // Not a trivial pass: the robots are there.
+  FrameRenderer empty(camera(), style(0.8));
+  cv::Mat floor_only;
+  empty.render({}, floor_only);
+  EXPECT_GT(cv::norm(frame, floor_only, cv::NORM_INF), 100.0);
+}
+
+TEST(FrameRenderer, RobotsThatMovedLeaveNoTrace) {
+  for (const double blur_sigma : {0.0, 1.5}) {
+    FrameRenderer renderer(camera(), style(blur_sigma));
+    cv::Mat frame;
+    renderer.render(robots(0.0), frame);
+    renderer.render(robots(0.6), frame);
+    FrameRenderer fresh(camera(), style(blur_sigma));
+    cv::Mat expected;
+    fresh.render(robots(0.6), expected);
+    EXPECT_EQ(cv::norm(frame, expected, cv::NORM_INF), 0.0) << "blur " << blur_sigma;
+    renderer.render({}, frame);
+    fresh.render({}, expected);
+    EXPECT_EQ(cv::norm(frame, expected, cv::NORM_INF), 0.0) << "blur " << blur_sigma;
+  }
+}
+
+}  // namespace
+}  // namespace hrvo::vision
