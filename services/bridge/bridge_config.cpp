@@ -20,16 +20,6 @@ std::string formatSeconds(double s) {
   return out.str();
 }
 
-// A number of seconds in [low, high] (the schema's ranges are in README.md).
-double secondsIn(const config::YamlMap& map, std::string_view key, double low, double high,
-                 double fallback) {
-  const double value = map.number(key, fallback);
-  if (value < low || value > high) {
-    map.fail(key, "must be in [" + formatSeconds(low) + ", " + formatSeconds(high) + "]");
-  }
-  return value;
-}
-
 RobotConfig readRobot(const config::YamlMap& map) {
   RobotConfig robot;
   robot.id = map.integerIn("id", 0, std::numeric_limits<int>::max());
@@ -52,25 +42,25 @@ BridgeConfig readBridgeConfig(const config::YamlMap& root) {
   config.instance = root.string("instance", config.instance);
 
   LinkTiming& timing = config.timing;
-  const double period = secondsIn(root, "command_period", 1e-3, 1.0, 1.0 / 15.0);
+  const double period = root.numberIn("command_period", 1e-3, 1.0, 1.0 / 15.0);
   timing.command_period = seconds(period);
-  const double stale_after = secondsIn(root, "stale_after", 1e-3, 10.0, 3.0 * period);
+  const double stale_after = root.numberIn("stale_after", 1e-3, 10.0, 3.0 * period);
   if (stale_after < period) {
     root.fail("stale_after", "must be >= command_period (" + formatSeconds(period) + ")");
   }
   timing.stale_after = seconds(stale_after);
-  timing.link_timeout = seconds(secondsIn(root, "link_timeout", 0.05, 5.0, 0.2));
-  timing.handshake_timeout = seconds(secondsIn(root, "handshake_timeout", 0.1, 30.0, 1.0));
-  const double backoff_min = secondsIn(root, "reconnect_backoff_min", 0.01, 10.0, 0.1);
+  timing.link_timeout = seconds(root.numberIn("link_timeout", 0.05, 5.0, 0.2));
+  timing.handshake_timeout = seconds(root.numberIn("handshake_timeout", 0.1, 30.0, 1.0));
+  const double backoff_min = root.numberIn("reconnect_backoff_min", 0.01, 10.0, 0.1);
   const double backoff_max =
-      secondsIn(root, "reconnect_backoff_max", 0.01, 60.0, std::max(2.0, backoff_min));
+      root.numberIn("reconnect_backoff_max", 0.01, 60.0, std::max(2.0, backoff_min));
   if (backoff_max < backoff_min) {
     root.fail("reconnect_backoff_max",
               "must be >= reconnect_backoff_min (" + formatSeconds(backoff_min) + ")");
   }
   timing.reconnect_backoff_min = seconds(backoff_min);
   timing.reconnect_backoff_max = seconds(backoff_max);
-  timing.max_command_age = seconds(secondsIn(root, "max_command_age", 0.0, 60.0, 1.0));
+  timing.max_command_age = seconds(root.numberIn("max_command_age", 0.0, 60.0, 1.0));
 
   std::set<int> ids;
   std::set<std::string> devices;

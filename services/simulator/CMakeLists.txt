@@ -7,10 +7,9 @@ add_library(simulator_core
 )
 add_library(hrvo::simulator_core ALIAS simulator_core)
 target_include_directories(simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers).
+# hrvo::dds only for the strict reading of the `dds:` section (no Fast DDS headers).
 target_link_libraries(simulator_core
   PUBLIC hrvo::world hrvo::config hrvo::kinematics hrvo::oi hrvo::vision hrvo::dds
-  PRIVATE yaml-cpp
 )
 hrvo_target_warnings(simulator_core)
 

@@ -143,11 +143,11 @@ int main(int argc, char** argv) {
     participant = config.dds.value_or(
         hrvo::dds::ParticipantConfig{HRVO_DDS_QOS_FILE, std::string(hrvo::dds::kDefaultParticipantProfile), 0});
     participant = hrvo::dds::applyEnvironment(participant);
-  } catch (const sim::SimulatorConfigError& error) {
+  } catch (const hrvo::config::ConfigError& error) {  // the settings or the scenario file
     fail(error.what());
-  } catch (const hrvo::config::ScenarioError& error) {
+  } catch (const sim::ScenarioMismatchError& error) {
     fail(error.what());
-  } catch (const hrvo::dds::DdsConfigError& error) {
+  } catch (const hrvo::dds::DdsConfigError& error) {  // HRVO_DDS_* from the environment
     fail(error.what());
   }
 

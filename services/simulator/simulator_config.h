@@ -1,23 +1,27 @@
 #pragma once
 
-// Strict loading of the simulator's YAML (schema in README.md). The scenario itself (robots,
-// goals, max_time) stays in the hrvo::config scenario file that this file names.
+// The simulator's YAML settings, read strictly with hrvo::config::YamlMap (schema in README.md).
+// The scenario itself (robots, goals, max_time) stays in the hrvo::config scenario file that
+// this file names.
 
 #include <Eigen/Core>
 
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "hrvo/config/yaml_map.h"
 #include "hrvo/dds/participant_config.h"
 #include "hrvo/oi/oi_mode.h"
 #include "hrvo/oi/packets.h"
 #include "hrvo/vision/camera_model.h"
 
 namespace hrvo::simulator {
+
+/// Highest tag36h11 id (the family has 587 codes).
+inline constexpr int kMaxTagId = 586;
 
 /// The simulated camera. Absent pose or intrinsics: an overhead camera `mount_height` above the
 /// centre of the bounding box of all starts and goals, its view covering the box plus `margin`.
@@ -45,7 +49,8 @@ struct CameraConfig {
 struct AppearanceConfig {
   double robot_height = 0.08;  ///< [m] top of the robot, where the tag lies, >= 0
   double tag_size = 0.15;      ///< [m] edge of the tag's detected square, (0, 2 * radius)
-  /// Robot id -> tag36h11 id; robots not listed use their id (which must then be in 0..586).
+  /// Robot id -> tag36h11 id; robots not listed use their id (which must then be in
+  /// [0, kMaxTagId]).
   std::map<int, int> tag_ids;
 };
 
@@ -82,21 +87,17 @@ struct SimulatorConfig {
   std::vector<FaultSpec> faults;
 };
 
-/// One line: "<file>: <key>: <rule> (got '<value>')", e.g.
-/// "lab.yaml: camera.frame_rate: must be in (0, 100] (got '0')"; also "<file>: cannot open
-/// file" and "<file>: line <n>, column <m>: YAML syntax error: <message>".
-class SimulatorConfigError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Loads `file` strictly (unknown keys, wrong types, out-of-range values are errors). Relative
-/// paths in it (scenario, run_dir, outputs, dds.profiles_file) are taken relative to the file.
-/// @throws SimulatorConfigError
+/// paths in it (scenario, run_dir, outputs, dds.profiles_file, dds.security.dir) are taken
+/// relative to the file. An empty file means every default (the scenario then comes from the
+/// command line).
+/// @throws config::ConfigError, one line: "<file>: <key>: <problem> (got '<value>')", e.g.
+/// "sim.yaml: camera.frame_rate: must be in (0, 100] (got '0')"; also "<file>: cannot open
+/// file" and "<file>: line <n>, column <m>: YAML syntax error: <message>".
 SimulatorConfig loadSimulatorConfig(const std::filesystem::path& file);
 
 /// Same for YAML text; `origin` names it in messages; relative paths are taken from `base_dir`.
-/// @throws SimulatorConfigError
+/// @throws config::ConfigError
 SimulatorConfig parseSimulatorConfig(const std::string& yaml_text, const std::string& origin,
                                      const std::filesystem::path& base_dir = {});
 

@@ -7,7 +7,6 @@
 namespace hrvo::simulator {
 namespace {
 
-constexpr int kMaxTagId = 586;  // tag36h11
 constexpr double kTimeEpsilon = 1e-9;
 
 vision::FrameStyle frameStyle(const CameraConfig& camera) {
@@ -81,9 +80,9 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
       mission_started_(start == Start::kNow),
       trace_period_(config.trace_period > 0.0 ? config.trace_period : scenario.time_step) {
   if (scenario.kinematics != config::Kinematics::kDifferentialDrive) {
-    throw SimulatorConfigError(scenario.name +
-                               ": kinematics: the simulator drives Create robots and needs "
-                               "differential_drive (got 'holonomic')");
+    throw ScenarioMismatchError(scenario.name +
+                                ": kinematics: the simulator drives Create robots and needs "
+                                "differential_drive (got 'holonomic')");
   }
   std::set<int> tags;
   std::set<int> ids;
@@ -92,19 +91,19 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
     ids.insert(spec.id);
     const int tag = tagIdOf(config.appearance, spec.id);
     if (tag < 0 || tag > kMaxTagId) {
-      throw SimulatorConfigError("robots.tag_ids: robot " + std::to_string(spec.id) +
-                                 " needs a tag36h11 id in [0, 586] (got '" + std::to_string(tag) +
-                                 "')");
+      throw ScenarioMismatchError("robots.tag_ids: robot " + std::to_string(spec.id) +
+                                  " needs a tag36h11 id in [0, 586] (got '" + std::to_string(tag) +
+                                  "')");
     }
     if (!tags.insert(tag).second) {
-      throw SimulatorConfigError("robots.tag_ids: tag " + std::to_string(tag) +
-                                 " is used by two robots (robot " + std::to_string(spec.id) + ")");
+      throw ScenarioMismatchError("robots.tag_ids: tag " + std::to_string(tag) +
+                                  " is used by two robots (robot " + std::to_string(spec.id) + ")");
     }
     // The printed square (10 of 8 cells) must fit inside the disc: edge <= radius * sqrt(2).
     if (config.appearance.tag_size * 10.0 / 8.0 > spec.radius * std::sqrt(2.0)) {
-      throw SimulatorConfigError("robots.tag_size: the tag does not fit on robot " +
-                                 std::to_string(spec.id) + " (got '" +
-                                 std::to_string(config.appearance.tag_size) + "')");
+      throw ScenarioMismatchError("robots.tag_size: the tag does not fit on robot " +
+                                  std::to_string(spec.id) + " (got '" +
+                                  std::to_string(config.appearance.tag_size) + "')");
     }
     tag_ids_.push_back(tag);
     if (spec.velocity_W) continue;  // moving obstacle: no serial port
@@ -121,9 +120,9 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
   for (const FaultSpec& fault : config.faults) {
     if (fault.kind == FaultSpec::Kind::kCameraStall) continue;
     if (std::find(robot_ids_.begin(), robot_ids_.end(), fault.robot_id) == robot_ids_.end()) {
-      throw SimulatorConfigError("faults: robot " + std::to_string(fault.robot_id) +
-                                 " is not a robot of the scenario (got '" +
-                                 std::to_string(fault.robot_id) + "')");
+      throw ScenarioMismatchError("faults: robot " + std::to_string(fault.robot_id) +
+                                  " is not a robot of the scenario (got '" +
+                                  std::to_string(fault.robot_id) + "')");
     }
   }
   recorder_.observe(world_);

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,17 @@
 #include "simulator_config.h"
 
 namespace hrvo::simulator {
+
+/// The scenario and the settings do not fit together: a scenario that is not differential drive,
+/// a robot whose tag id is out of [0, kMaxTagId] or shared, a tag that does not fit on its robot,
+/// a fault naming a robot without a link. Not a config::ConfigError: it shows only once both the
+/// settings (file and command line) and the scenario are read, and no one file is to blame.
+/// what() is one line naming the key and the value, e.g. "faults: robot 77 is not a robot of the
+/// scenario (got '77')".
+class ScenarioMismatchError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// The camera a configuration asks for: the configured pose and intrinsics, or the default
 /// overhead camera over the bounding box of all starts and goals (see CameraConfig).
@@ -38,7 +50,7 @@ class SimulatorCore {
  public:
   enum class Start { kNow, kOnRequest };
 
-  /// @throws SimulatorConfigError if the scenario cannot be run here (not differential drive,
+  /// @throws ScenarioMismatchError if the scenario cannot be run here (not differential drive,
   /// a tag id out of range or shared, a fault naming a robot that is not in the scenario).
   SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config,
                 Start start = Start::kNow);

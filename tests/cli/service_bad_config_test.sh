@@ -82,7 +82,7 @@ case $service in
   simulator)
     lead="hrvo-simulator: "
     bad_value=("camera.frame_rate: must be in (0, 100] (got '0')" "s/frame_rate: 15.0/frame_rate: 0/")
-    wrong_type=("camera.width: must be an integer (got '1024.5')" "s/width: 1024/width: 1024.5/")
+    wrong_type=("camera.width: must be an integer in [64, 4096] (got '1024.5')" "s/width: 1024/width: 1024.5/")
     ;;
   lab)
     lead="hrvo-lab: "
@@ -114,10 +114,7 @@ wrong_type_text=$(printf '%s\n' "$good" | sed "${wrong_type[1]}")
 [ "$wrong_type_text" != "$good" ] || { echo "FAIL wrong_type: the edit changed nothing"; failures=$((failures + 1)); }
 expect bad_value "${bad_value[0]}" "$bad_value_text"
 expect wrong_type "${wrong_type[0]}" "$wrong_type_text"
-# The simulator lists the keys it knows instead of the value.
-unknown_key="colour: unknown key (got 'red')"
-[ "$service" = simulator ] && unknown_key="colour: unknown key; known: camera, dds, faults, link, metrics, physics_step, real_time_factor, robots, run_dir, scenario, trace, trace_period"
-expect unknown_key "$unknown_key" "$good
+expect unknown_key "colour: unknown key (got 'red')" "$good
 colour: red"
 # An unclosed flow sequence on the last line: yaml-cpp reports the end of the text.
 expect malformed "line $(( $(printf '%s\n' "$good" | wc -l) + 2 )), column 1: YAML syntax error: end of sequence flow not found" "$good

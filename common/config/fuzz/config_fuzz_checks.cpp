@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <set>
 #include <stdexcept>
@@ -82,6 +83,18 @@ Problem readKey(const YamlMap& map, std::string_view key, int depth) {
         const int v = map.integerIn(key, -3, 587);
         rule(v >= -3 && v <= 587, "integerIn() out of its range");
       }),
+      tryRead([&] {
+        const std::int64_t v = map.integer64In(key, -1, std::int64_t{1} << 40);
+        rule(v >= -1 && v <= std::int64_t{1} << 40, "integer64In() out of its range");
+      }),
+      tryRead([&] {
+        const double v = map.numberIn(key, -0.5, 2.5, 0.0);
+        rule(v >= -0.5 && v <= 2.5, "numberIn() out of its range");
+      }),
+      tryRead([&] {
+        const double v = map.positiveUpTo(key, 100.0);
+        rule(v > 0.0 && v <= 100.0, "positiveUpTo() out of its range");
+      }),
       tryRead([&] { (void)map.boolean(key); }),
       tryRead([&] { rule(!map.string(key).empty(), "string() empty"); }),
       tryRead([&] { (void)map.oneOf(key, {"holonomic", "differential_drive"}, "holonomic"); }),
@@ -92,6 +105,14 @@ Problem readKey(const YamlMap& map, std::string_view key, int depth) {
   };
   for (const Problem& problem : problems) {
     if (problem) return problem;
+  }
+  if (Problem p = tryRead([&] {
+        // A mapping keyed by ids (robot id -> tag id).
+        if (const auto ids = map.optionalMap(key)) {
+          for (const std::string& id : ids->keys()) (void)ids->integerKey(id);
+        }
+      })) {
+    return p;
   }
   if (depth > 0) {
     Problem nested;
@@ -107,6 +128,13 @@ Problem readKey(const YamlMap& map, std::string_view key, int depth) {
           for (std::size_t i = 0; i < elements.size() && i < 3 && !nested; ++i) {
             nested = readEverything(elements[i], depth - 1);
           }
+        })) {
+      return p;
+    }
+    if (nested) return nested;
+    if (Problem p = tryRead([&] {
+          const std::vector<YamlMap> elements = map.optionalMaps(key);
+          if (!elements.empty()) nested = readEverything(elements.front(), depth - 1);
         })) {
       return p;
     }

@@ -350,26 +350,57 @@ double NodeReader::nonNegative(const YAML::Node& node, const std::string& path) 
   return value;
 }
 
-int NodeReader::integer(const YAML::Node& node, const std::string& path) const {
-  if (!node.IsScalar() || (node.Tag() != kPlainTag && node.Tag() != kIntTag)) {
-    fail(path, "expected an integer", node);
-  }
-  std::string_view digits = node.Scalar();
-  if (digits.starts_with('+')) {
-    digits.remove_prefix(1);
-    if (digits.starts_with('-')) {
-      fail(path, "expected an integer", node);
+namespace {
+
+/// Reads `text` as a plain decimal integer: an optional '+' (which std::from_chars does not take)
+/// or '-', then digits only.
+template <typename Int>
+std::errc parseDecimal(std::string_view text, Int& value) {
+  if (text.starts_with('+')) {
+    text.remove_prefix(1);
+    if (text.starts_with('-')) {
+      return std::errc::invalid_argument;
     }
   }
-  int value = 0;
-  const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-  if (error == std::errc::result_out_of_range) {
-    fail(path, "out of range for an integer", node);
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc{}) {
+    return error;
   }
-  if (error != std::errc{} || end != digits.data() + digits.size()) {
-    fail(path, "expected an integer", node);
+  return end == text.data() + text.size() ? std::errc{} : std::errc::invalid_argument;
+}
+
+template <typename Int>
+Int parseInteger(const NodeReader& reader, const YAML::Node& node, const std::string& path) {
+  if (!node.IsScalar() || (node.Tag() != kPlainTag && node.Tag() != kIntTag)) {
+    reader.fail(path, "expected an integer", node);
+  }
+  Int value = 0;
+  const std::errc error = parseDecimal(node.Scalar(), value);
+  if (error == std::errc::result_out_of_range) {
+    reader.fail(path, "out of range for an integer", node);
+  }
+  if (error != std::errc{}) {
+    reader.fail(path, "expected an integer", node);
   }
   return value;
+}
+
+}  // namespace
+
+std::optional<int> decimalInteger(std::string_view text) {
+  int value = 0;
+  if (parseDecimal(text, value) != std::errc{}) {
+    return std::nullopt;
+  }
+  return value;
+}
+
+int NodeReader::integer(const YAML::Node& node, const std::string& path) const {
+  return parseInteger<int>(*this, node, path);
+}
+
+std::int64_t NodeReader::integer64(const YAML::Node& node, const std::string& path) const {
+  return parseInteger<std::int64_t>(*this, node, path);
 }
 
 bool NodeReader::boolean(const YAML::Node& node, const std::string& path) const {

@@ -6,9 +6,11 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -28,6 +30,9 @@ std::string formatNumber(double value);
 
 /// Joins parts into one string (a chain of operator+ trips a GCC 12 -Wrestrict false positive).
 std::string concat(std::initializer_list<std::string_view> parts);
+
+/// `text` as a plain decimal integer that fits an int ("7", "+7", "-7"; not "7.0", "0x7", " 7").
+std::optional<int> decimalInteger(std::string_view text);
 
 /// "parent.key", or "key" at the root.
 std::string childPath(std::string_view parent, std::string_view key);
@@ -88,6 +93,8 @@ class NodeReader {
   [[nodiscard]] double nonNegative(const YAML::Node& node, const std::string& path) const;
   /// A plain decimal integer that fits an int.
   [[nodiscard]] int integer(const YAML::Node& node, const std::string& path) const;
+  /// A plain decimal integer that fits 64 bits.
+  [[nodiscard]] std::int64_t integer64(const YAML::Node& node, const std::string& path) const;
   /// true/false (also True, TRUE, False, FALSE); not yes/no/on/off/1/0.
   [[nodiscard]] bool boolean(const YAML::Node& node, const std::string& path) const;
   /// Any scalar, as written.

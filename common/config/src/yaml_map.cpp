@@ -91,12 +91,14 @@ struct YamlMap::Impl {
 YamlMap::YamlMap(std::shared_ptr<Impl> impl) : impl_(std::move(impl)) {}
 
 YamlMap YamlMap::parse(const std::string& text, const std::string& origin,
-                       const std::filesystem::path& base_directory) {
-  const YAML::Node root = detail::parseDocument(text, origin);
+                       const std::filesystem::path& base_directory, EmptyDocument empty) {
+  const YAML::Node document = detail::parseDocument(text, origin);
   detail::NodeReader reader(origin);
-  if (!root.IsDefined() || root.IsNull()) {
+  const bool no_document = !document.IsDefined() || document.IsNull();
+  if (no_document && empty == EmptyDocument::kError) {
     reader.fail(detail::kDocumentPath, "empty document");
   }
+  const YAML::Node root = no_document ? YAML::Node(YAML::NodeType::Map) : document;
   return YamlMap(std::make_shared<Impl>(std::move(reader), std::string(), base_directory, root));
 }
 
@@ -110,10 +112,8 @@ YamlMap YamlMap::fromNode(const YAML::Node& node, const std::string& origin,
   return YamlMap(std::make_shared<Impl>(std::move(reader), path, base_directory, node));
 }
 
-YamlMap YamlMap::loadFile(const std::filesystem::path& file) {
-  YamlMap map = parse(detail::readFile(file), file.string());
-  map.impl_->base_directory = file.parent_path();
-  return map;
+YamlMap YamlMap::loadFile(const std::filesystem::path& file, EmptyDocument empty) {
+  return parse(detail::readFile(file), file.string(), file.parent_path(), empty);
 }
 
 bool YamlMap::has(std::string_view key) const { return impl_->find(key) != nullptr; }
@@ -145,6 +145,31 @@ double YamlMap::nonNegative(std::string_view key, double fallback) const {
   return slot == nullptr ? fallback : impl_->reader.nonNegative(slot->entry.value, pathOf(key));
 }
 
+double YamlMap::numberIn(std::string_view key, double low, double high) const {
+  const double value = number(key);
+  if (value < low || value > high) {
+    fail(key, detail::concat({"must be in [", detail::formatNumber(low), ", ",
+                              detail::formatNumber(high), "]"}));
+  }
+  return value;
+}
+
+double YamlMap::numberIn(std::string_view key, double low, double high, double fallback) const {
+  return has(key) ? numberIn(key, low, high) : fallback;
+}
+
+double YamlMap::positiveUpTo(std::string_view key, double high) const {
+  const double value = number(key);
+  if (!(value > 0.0) || value > high) {
+    fail(key, detail::concat({"must be in (0, ", detail::formatNumber(high), "]"}));
+  }
+  return value;
+}
+
+double YamlMap::positiveUpTo(std::string_view key, double high, double fallback) const {
+  return has(key) ? positiveUpTo(key, high) : fallback;
+}
+
 int YamlMap::integer(std::string_view key) const {
   return impl_->reader.integer(impl_->require(key).entry.value, pathOf(key));
 }
@@ -155,15 +180,23 @@ int YamlMap::integer(std::string_view key, int fallback) const {
 }
 
 int YamlMap::integerIn(std::string_view key, int low, int high) const {
+  return static_cast<int>(integer64In(key, low, high));
+}
+
+int YamlMap::integerIn(std::string_view key, int low, int high, int fallback) const {
+  return has(key) ? integerIn(key, low, high) : fallback;
+}
+
+std::int64_t YamlMap::integer64In(std::string_view key, std::int64_t low, std::int64_t high) const {
   const YAML::Node& node = impl_->require(key).entry.value;
   const std::string key_path = pathOf(key);
   const std::string rule = detail::concat(
       {"must be an integer in [", std::to_string(low), ", ", std::to_string(high), "]"});
-  int value = 0;
+  std::int64_t value = 0;
   try {
-    value = impl_->reader.integer(node, key_path);
+    value = impl_->reader.integer64(node, key_path);
   } catch (const ConfigError&) {
-    // Not an integer at all, or beyond int: the rule says what is wanted.
+    // Not an integer at all, or beyond 64 bits: the rule says what is wanted.
     impl_->reader.fail(key_path, rule, node);
   }
   if (value < low || value > high) {
@@ -172,8 +205,9 @@ int YamlMap::integerIn(std::string_view key, int low, int high) const {
   return value;
 }
 
-int YamlMap::integerIn(std::string_view key, int low, int high, int fallback) const {
-  return has(key) ? integerIn(key, low, high) : fallback;
+std::int64_t YamlMap::integer64In(std::string_view key, std::int64_t low, std::int64_t high,
+                                  std::int64_t fallback) const {
+  return has(key) ? integer64In(key, low, high) : fallback;
 }
 
 bool YamlMap::boolean(std::string_view key) const {
@@ -253,6 +287,40 @@ std::vector<YamlMap> YamlMap::maps(std::string_view key) const {
     result.push_back(YamlMap(element));
   }
   return result;
+}
+
+std::vector<YamlMap> YamlMap::optionalMaps(std::string_view key) const {
+  Impl::Slot* slot = impl_->take(key);
+  if (slot == nullptr) {
+    return {};
+  }
+  const std::string key_path = pathOf(key);
+  if (!slot->entry.value.IsSequence()) {
+    impl_->reader.fail(key_path, "expected a sequence of mappings", slot->entry.value);
+  }
+  std::vector<YamlMap> result;
+  for (const std::shared_ptr<Impl>& element : impl_->children(*slot, key_path)) {
+    result.push_back(YamlMap(element));
+  }
+  return result;
+}
+
+std::vector<std::string> YamlMap::keys() const {
+  std::vector<std::string> result;
+  result.reserve(impl_->slots.size());
+  for (const Impl::Slot& slot : impl_->slots) {
+    result.push_back(slot.entry.key);
+  }
+  return result;
+}
+
+int YamlMap::integerKey(std::string_view key) const {
+  const std::optional<int> value = detail::decimalInteger(key);
+  if (!value) {
+    impl_->reader.fail(impl_->path.empty() ? detail::kDocumentPath : std::string_view(impl_->path),
+                       "expected an integer key", YAML::Node(std::string(key)));
+  }
+  return *value;
 }
 
 YAML::Node YamlMap::node(std::string_view key) const { return impl_->require(key).entry.value; }

@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "hrvo/config/scenario.h"
@@ -116,6 +119,9 @@ TEST(YamlMapErrors, MissingRequiredKey) {
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.nonNegative("rate"); }), expected);
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.integer("rate"); }), expected);
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.integerIn("rate", 0, 1); }), expected);
+  EXPECT_EQ(missing([](const YamlMap& m) { (void)m.integer64In("rate", 0, 1); }), expected);
+  EXPECT_EQ(missing([](const YamlMap& m) { (void)m.numberIn("rate", 0.0, 1.0); }), expected);
+  EXPECT_EQ(missing([](const YamlMap& m) { (void)m.positiveUpTo("rate", 1.0); }), expected);
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.boolean("rate"); }), expected);
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.string("rate"); }), expected);
   EXPECT_EQ(missing([](const YamlMap& m) { (void)m.oneOf("rate", {"a", "b"}); }), expected);
@@ -144,6 +150,50 @@ TEST(YamlMapErrors, OutOfRangeNumbers) {
             "bridge.yaml: rate: expected a number (got '\"2\"')");
   EXPECT_EQ(errorOf("margin: -0.01\n", [](const YamlMap& m) { (void)m.nonNegative("margin"); }),
             "bridge.yaml: margin: must be >= 0 (got '-0.01')");
+}
+
+TEST(YamlMapErrors, NumberIn) {
+  const auto gain = [](const YamlMap& m) { return m.numberIn("gain", -0.5, 2.5); };
+  EXPECT_DOUBLE_EQ(gain(parse("gain: -0.5\n")), -0.5);  // both ends are in
+  EXPECT_DOUBLE_EQ(gain(parse("gain: 2.5\n")), 2.5);
+  EXPECT_EQ(errorOf("gain: 2.51\n", gain),
+            "bridge.yaml: gain: must be in [-0.5, 2.5] (got '2.51')");
+  EXPECT_EQ(errorOf("gain: -1\n", gain), "bridge.yaml: gain: must be in [-0.5, 2.5] (got '-1')");
+  EXPECT_EQ(errorOf("gain: high\n", gain), "bridge.yaml: gain: expected a number (got 'high')");
+  EXPECT_EQ(errorOf("gain: .inf\n", gain), "bridge.yaml: gain: must be finite (got '.inf')");
+  EXPECT_EQ(errorOf("t: 2e6\n", [](const YamlMap& m) { (void)m.numberIn("t", 0.0, 1e6); }),
+            "bridge.yaml: t: must be in [0, 1e+06] (got '2e6')");
+  EXPECT_DOUBLE_EQ(parse("a: 1\n").numberIn("gain", 0.0, 1.0, 0.25), 0.25);
+  EXPECT_EQ(errorOf("gain: 3\n", [](const YamlMap& m) { (void)m.numberIn("gain", 0.0, 1.0, 0.5); }),
+            "bridge.yaml: gain: must be in [0, 1] (got '3')");
+}
+
+TEST(YamlMapErrors, PositiveUpTo) {
+  const auto rate = [](const YamlMap& m) { return m.positiveUpTo("rate", 100.0); };
+  EXPECT_DOUBLE_EQ(rate(parse("rate: 100\n")), 100.0);  // the upper end is in
+  EXPECT_DOUBLE_EQ(rate(parse("rate: 1e-9\n")), 1e-9);
+  EXPECT_EQ(errorOf("rate: 0\n", rate), "bridge.yaml: rate: must be in (0, 100] (got '0')");
+  EXPECT_EQ(errorOf("rate: -3\n", rate), "bridge.yaml: rate: must be in (0, 100] (got '-3')");
+  EXPECT_EQ(errorOf("rate: 100.5\n", rate), "bridge.yaml: rate: must be in (0, 100] (got '100.5')");
+  EXPECT_EQ(errorOf("rate: [1]\n", rate), "bridge.yaml: rate: expected a number (got '[1]')");
+  EXPECT_DOUBLE_EQ(parse("a: 1\n").positiveUpTo("step", 0.05, 0.005), 0.005);
+  EXPECT_EQ(
+      errorOf("step: 0.06\n", [](const YamlMap& m) { (void)m.positiveUpTo("step", 0.05, 0.005); }),
+      "bridge.yaml: step: must be in (0, 0.05] (got '0.06')");
+}
+
+TEST(YamlMapErrors, Integer64In) {
+  const auto seed = [](const YamlMap& m) {
+    return m.integer64In("seed", 0, std::numeric_limits<std::int64_t>::max());
+  };
+  EXPECT_EQ(seed(parse("seed: 9223372036854775807\n")), std::numeric_limits<std::int64_t>::max());
+  EXPECT_EQ(seed(parse("seed: 4294967296\n")), std::int64_t{1} << 32);  // beyond int
+  const std::string rule = "bridge.yaml: seed: must be an integer in [0, 9223372036854775807]";
+  EXPECT_EQ(errorOf("seed: -1\n", seed), rule + " (got '-1')");
+  EXPECT_EQ(errorOf("seed: 9223372036854775808\n", seed), rule + " (got '9223372036854775808')");
+  EXPECT_EQ(errorOf("seed: 1.5\n", seed), rule + " (got '1.5')");
+  EXPECT_EQ(errorOf("seed: '7'\n", seed), rule + " (got '\"7\"')");
+  EXPECT_EQ(parse("a: 1\n").integer64In("seed", 0, 10, 3), 3);
 }
 
 TEST(YamlMapErrors, ExpectedAnInteger) {
@@ -219,6 +269,64 @@ TEST(YamlMapErrors, Maps) {
             "bridge.yaml: robots: expected a non-empty sequence of mappings (got '{id: 1}')");
   EXPECT_EQ(errorOf("robots: [{id: 1}, 7]\n", robots),
             "bridge.yaml: robots[1]: expected a mapping (got '7')");
+}
+
+TEST(YamlMapErrors, OptionalMaps) {
+  const YamlMap map = parse("faults:\n  - {kind: a}\n  - {kind: b, colour: red}\nnone: []\n");
+  EXPECT_TRUE(map.optionalMaps("absent").empty());
+  EXPECT_TRUE(map.optionalMaps("none").empty());
+  const std::vector<YamlMap> faults = map.optionalMaps("faults");
+  ASSERT_EQ(faults.size(), 2U);
+  EXPECT_EQ(faults[1].pathOf("kind"), "faults[1].kind");
+  EXPECT_EQ(faults[0].string("kind"), "a");
+  EXPECT_EQ(faults[1].string("kind"), "b");
+  try {
+    map.finish();  // finish() checks the elements too
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "bridge.yaml: faults[1].colour: unknown key (got 'red')");
+  }
+  const auto faults_of = [](const YamlMap& m) { (void)m.optionalMaps("faults"); };
+  EXPECT_EQ(errorOf("faults: {kind: a}\n", faults_of),
+            "bridge.yaml: faults: expected a sequence of mappings (got '{kind: a}')");
+  EXPECT_EQ(errorOf("faults: ~\n", faults_of),
+            "bridge.yaml: faults: expected a sequence of mappings (got 'null')");
+  EXPECT_EQ(errorOf("faults: [{kind: a}, 7]\n", faults_of),
+            "bridge.yaml: faults[1]: expected a mapping (got '7')");
+}
+
+TEST(YamlMap, KeysOfAMappingKeyedByIds) {
+  const YamlMap ids = parse("tag_ids: {7: 1, -3: 2, +2: 3, \"4\": 4}\n").map("tag_ids");
+  EXPECT_EQ(ids.keys(), (std::vector<std::string>{"7", "-3", "+2", "4"}));
+  EXPECT_EQ(ids.integerKey("7"), 7);
+  EXPECT_EQ(ids.integerKey("-3"), -3);
+  EXPECT_EQ(ids.integerKey("+2"), 2);
+  EXPECT_EQ(ids.integerKey("4"), 4);
+  try {
+    ids.finish();  // keys() reads nothing
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_STREQ(e.what(), "bridge.yaml: tag_ids.7: unknown key (got '1')");
+  }
+  for (const std::string& key : ids.keys()) {
+    (void)ids.integer(key);
+  }
+  EXPECT_NO_THROW(ids.finish());
+}
+
+TEST(YamlMapErrors, IntegerKey) {
+  const auto key = [](std::string_view k) {
+    return [k](const YamlMap& m) { (void)m.map("tag_ids").integerKey(k); };
+  };
+  const std::string yaml = "tag_ids: {}\n";
+  EXPECT_EQ(errorOf(yaml, key("one")), "bridge.yaml: tag_ids: expected an integer key (got 'one')");
+  EXPECT_EQ(errorOf(yaml, key("1.5")), "bridge.yaml: tag_ids: expected an integer key (got '1.5')");
+  EXPECT_EQ(errorOf(yaml, key("99999999999")),
+            "bridge.yaml: tag_ids: expected an integer key (got '99999999999')");
+  EXPECT_EQ(errorOf(yaml, key("a\nb")),
+            "bridge.yaml: tag_ids: expected an integer key (got 'a\\nb')");
+  EXPECT_EQ(errorOf("a: 1\n", [](const YamlMap& m) { (void)m.integerKey("a"); }),
+            "bridge.yaml: (document): expected an integer key (got 'a')");
 }
 
 TEST(YamlMapErrors, UnknownKeyIsTheFirstUnreadInFileOrder) {
@@ -342,6 +450,20 @@ TEST(YamlMapErrors, Documents) {
             "bridge.yaml: (document): expected a string key (got '[a, b]')");
 }
 
+TEST(YamlMap, AnEmptyDocumentMayMeanAnEmptyMapping) {
+  for (const char* empty : {"", "# nothing here\n", "~\n"}) {
+    const YamlMap map = YamlMap::parse(empty, kOrigin, {}, YamlMap::EmptyDocument::kEmptyMapping);
+    EXPECT_TRUE(map.keys().empty()) << empty;
+    EXPECT_DOUBLE_EQ(map.positive("rate", 15.0), 15.0) << empty;
+    EXPECT_FALSE(map.optionalMap("serial")) << empty;
+    EXPECT_NO_THROW(map.finish()) << empty;
+    EXPECT_EQ(errorOf(empty, [](const YamlMap& m) { (void)m; }),
+              "bridge.yaml: (document): empty document")
+        << empty;  // the default
+  }
+  EXPECT_EQ(parseErrorOf("[1]\n"), "bridge.yaml: (document): expected a mapping (got '[1]')");
+}
+
 TEST(YamlMapErrors, SyntaxErrorNamesOriginAndLine) {
   const std::string message = parseErrorOf("rate: 15\nrobots: [{id: 1, start: [0, 0, 0]\n");
   EXPECT_EQ(message.rfind("bridge.yaml: line ", 0), 0U) << message;
@@ -375,6 +497,19 @@ TEST_F(YamlMapFile, LoadFileNamesTheFileAndItsDirectory) {
   EXPECT_EQ(map.baseDirectory(), directory_);
   EXPECT_EQ(map.path(), "");
   EXPECT_DOUBLE_EQ(map.positive("rate"), 15.0);
+}
+
+TEST_F(YamlMapFile, AnEmptyFileMayMeanAnEmptyMapping) {
+  const std::filesystem::path file = write("empty.yaml", "# all defaults\n");
+  const YamlMap map = YamlMap::loadFile(file, YamlMap::EmptyDocument::kEmptyMapping);
+  EXPECT_EQ(map.baseDirectory(), directory_);
+  EXPECT_EQ(map.integer("count", 3), 3);
+  try {
+    (void)YamlMap::loadFile(file);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.what(), file.string() + ": (document): empty document");
+  }
 }
 
 TEST_F(YamlMapFile, ParsedTextHasNoBaseDirectory) {

@@ -57,7 +57,7 @@ TEST(BridgeConfig, ErrorsNameFileKeyAndValue) {
   EXPECT_EQ(errorOf(kDds + kRobot + "command_period: fast\n"),
             "bridge.yaml: command_period: expected a number (got 'fast')");
   EXPECT_EQ(errorOf(kDds + kRobot + "command_period: 2\n"),
-            "bridge.yaml: command_period: must be in [0.001 s, 1 s] (got '2')");
+            "bridge.yaml: command_period: must be in [0.001, 1] (got '2')");
   EXPECT_EQ(errorOf(kDds + kRobot + "command_period: 0.1\nstale_after: 0.05\n"),
             "bridge.yaml: stale_after: must be >= command_period (0.1 s) (got '0.05')");
   EXPECT_EQ(errorOf(kDds + kRobot + "link_timeout: .nan\n"),

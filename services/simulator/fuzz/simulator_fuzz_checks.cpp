@@ -8,7 +8,7 @@
 
 #include "delay_line.h"
 #include "hrvo/config/scenario.h"
-#include "hrvo/dds/error.h"
+#include "hrvo/config/yaml_map.h"
 #include "hrvo/fuzz/fuzz_input.h"
 #include "hrvo/oi/command_parser.h"
 #include "hrvo/oi/commands.h"
@@ -237,7 +237,7 @@ Problem checkSimulatorHostBytes(std::span<const std::uint8_t> input) {
 
 hrvo::fuzz::Problem checkSimulatorConfigText(std::span<const std::uint8_t> input) {
   constexpr std::string_view kOrigin = "fuzz/simulator.yaml";
-  return hrvo::fuzz::checkLoad<SimulatorConfigError, dds::DdsConfigError>(kOrigin, [&] {
+  return hrvo::fuzz::checkLoad<config::ConfigError>(kOrigin, [&] {
     (void)parseSimulatorConfig({reinterpret_cast<const char*>(input.data()), input.size()},
                                std::string(kOrigin), HRVO_CONFIG_DIR "/simulator");
   });

@@ -12,8 +12,8 @@
 
 namespace hrvo::simulator::fuzz {
 
-/// The input is the text of a simulator YAML: parseSimulatorConfig() returns or throws
-/// SimulatorConfigError / dds::DdsConfigError naming the file; nothing else.
+/// The input is the text of a simulator YAML: parseSimulatorConfig() returns or throws a
+/// config::ConfigError naming the file on one line; nothing else.
 hrvo::fuzz::Problem checkSimulatorConfigText(std::span<const std::uint8_t> input);
 
 /// The input is a sequence of events for a SimulatorCore of three emulated Create 1 robots and a

@@ -152,13 +152,13 @@ TEST(SimulatorCore, AnEndlessRunOutlivesMaxTimeAndTakesNewGoals) {
 TEST(SimulatorCore, RejectsHolonomicScenariosAndUnknownFaultRobots) {
   config::Scenario holonomic = fourCorners();
   holonomic.kinematics = config::Kinematics::kHolonomic;
-  EXPECT_THROW(SimulatorCore(holonomic, SimulatorConfig{}), SimulatorConfigError);
+  EXPECT_THROW(SimulatorCore(holonomic, SimulatorConfig{}), ScenarioMismatchError);
   SimulatorConfig config;
   config.faults.push_back(FaultSpec{FaultSpec::Kind::kLinkDrop, 77, 0.0, 1.0, 0.0});
   try {
     SimulatorCore core(fourCorners(), config);
     ADD_FAILURE() << "no error";
-  } catch (const SimulatorConfigError& error) {
+  } catch (const ScenarioMismatchError& error) {
     EXPECT_STREQ(error.what(), "faults: robot 77 is not a robot of the scenario (got '77')");
   }
 }

@@ -27,8 +27,8 @@ TEST(SimulatorFuzzFindings, ANonScalarKeyIsAConfigError) {
   try {
     (void)parseSimulatorConfig(text, "x.yaml");
     FAIL() << "no error";
-  } catch (const SimulatorConfigError& error) {
-    EXPECT_STREQ(error.what(), "x.yaml: (document): expected a string key (got '[1, 2]: 3')");
+  } catch (const config::ConfigError& error) {
+    EXPECT_STREQ(error.what(), "x.yaml: (document): expected a string key (got '{[1, 2]: 3}')");
   }
 }
 
@@ -39,9 +39,9 @@ TEST(SimulatorFuzzFindings, AnUnknownEscapeOfAControlCharacterStaysOneLine) {
   try {
     (void)parseSimulatorConfig(text, "x.yaml");
     FAIL() << "no error";
-  } catch (const SimulatorConfigError& error) {
+  } catch (const config::ConfigError& error) {
     EXPECT_STREQ(error.what(),
-                 "x.yaml: line 1, column 13: YAML syntax error: unknown escape character: ?");
+                 "x.yaml: line 1, column 13: YAML syntax error: unknown escape character: \\x01");
   }
 }
 

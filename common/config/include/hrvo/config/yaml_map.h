@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <initializer_list>
 #include <memory>
@@ -36,19 +37,29 @@ class ConfigError : public std::runtime_error {
 /// Problems: "missing required key", "duplicate key", "unknown key", "expected a number",
 /// "expected an integer", "expected true or false", "expected a string", "expected a mapping",
 /// "must be finite", "must be > 0", "must be >= 0", "must not be empty",
-/// "must be an integer in [low, high]", "must be one of a, b, c",
-/// "expected a sequence of N numbers", "expected a non-empty sequence of mappings".
+/// "must be in [low, high]", "must be in (0, high]", "must be an integer in [low, high]",
+/// "must be one of a, b, c", "expected a sequence of N numbers",
+/// "expected a non-empty sequence of mappings", "expected a sequence of mappings",
+/// "expected an integer key".
 class YamlMap {
  public:
+  /// What a file without a document (empty, only comments, or `~`) means.
+  enum class EmptyDocument {
+    kError,         ///< "<file>: (document): empty document"
+    kEmptyMapping,  ///< no keys: every optional key takes its fallback
+  };
+
   /// The root mapping of a file; origin() is `file` as given. @throws ConfigError
   /// ("<file>: cannot open file", "<file>: line <n>, column <m>: YAML syntax error: <message>",
   /// "<file>: (document): empty document", "<file>: (document): expected a mapping (got ...)",
   /// "<file>: (document): expected one YAML document, found <n>", or a duplicate key)
-  static YamlMap loadFile(const std::filesystem::path& file);
+  static YamlMap loadFile(const std::filesystem::path& file,
+                          EmptyDocument empty = EmptyDocument::kError);
   /// The root mapping of YAML text; `origin` names it in messages; relative paths in it are taken
   /// from `base_directory`. @throws ConfigError
   static YamlMap parse(const std::string& text, const std::string& origin,
-                       const std::filesystem::path& base_directory = {});
+                       const std::filesystem::path& base_directory = {},
+                       EmptyDocument empty = EmptyDocument::kError);
   /// A mapping node that some other reader already holds, at key path `path` of `origin`
   /// (relative paths in it are taken from `base_directory`). @throws ConfigError if not a mapping
   static YamlMap fromNode(const YAML::Node& node, const std::string& origin,
@@ -65,12 +76,24 @@ class YamlMap {
   [[nodiscard]] double positive(std::string_view key, double fallback) const;
   [[nodiscard]] double nonNegative(std::string_view key) const;  ///< >= 0
   [[nodiscard]] double nonNegative(std::string_view key, double fallback) const;
+  /// A number in [low, high], else "must be in [low, high]" (not a number: "expected a number").
+  [[nodiscard]] double numberIn(std::string_view key, double low, double high) const;
+  [[nodiscard]] double numberIn(std::string_view key, double low, double high,
+                                double fallback) const;
+  /// A number in (0, high], else "must be in (0, high]" (a period, a rate, a size with a cap).
+  [[nodiscard]] double positiveUpTo(std::string_view key, double high) const;
+  [[nodiscard]] double positiveUpTo(std::string_view key, double high, double fallback) const;
   [[nodiscard]] int integer(std::string_view key) const;
   [[nodiscard]] int integer(std::string_view key, int fallback) const;
   /// An integer in [low, high]; any other value (also a non-integer) is
   /// "must be an integer in [low, high]".
   [[nodiscard]] int integerIn(std::string_view key, int low, int high) const;
   [[nodiscard]] int integerIn(std::string_view key, int low, int high, int fallback) const;
+  /// The same for integers beyond int (seeds): "must be an integer in [low, high]".
+  [[nodiscard]] std::int64_t integer64In(std::string_view key, std::int64_t low,
+                                         std::int64_t high) const;
+  [[nodiscard]] std::int64_t integer64In(std::string_view key, std::int64_t low, std::int64_t high,
+                                         std::int64_t fallback) const;
   [[nodiscard]] bool boolean(std::string_view key) const;
   [[nodiscard]] bool boolean(std::string_view key, bool fallback) const;
   /// Any non-empty scalar, as written (`42` is the string "42"); "" is "must not be empty".
@@ -91,6 +114,16 @@ class YamlMap {
   [[nodiscard]] std::optional<YamlMap> optionalMap(std::string_view key) const;
   /// A non-empty sequence of mappings; their paths are `key[i]`.
   [[nodiscard]] std::vector<YamlMap> maps(std::string_view key) const;
+  /// A sequence of mappings that may be empty (`[]`), or none when the key is absent; anything
+  /// else is "expected a sequence of mappings".
+  [[nodiscard]] std::vector<YamlMap> optionalMaps(std::string_view key) const;
+
+  /// The keys of this map in file order, for a mapping whose keys are data rather than schema
+  /// (robot id -> tag id): read each value by its key. Does not mark them read.
+  [[nodiscard]] std::vector<std::string> keys() const;
+  /// A key of such a mapping as an integer: plain decimal digits that fit an int, else
+  /// "<path of this map>: expected an integer key (got '<key>')".
+  [[nodiscard]] int integerKey(std::string_view key) const;
 
   /// The raw node of a key, for readers that take YAML themselves (hrvo::dds's `dds` section).
   /// Marks the key as read. @throws ConfigError when absent.
