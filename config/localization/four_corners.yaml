@@ -26,6 +26,10 @@ detector:
   refine_edges: true
   max_hamming: 1
   min_decision_margin: 30.0
+scan:                       # detect near the tracks and in one band per frame once tracking
+  windows: true
+  bands: 8
+  window_margin: 0.08
 tags:                       # the simulator draws tag id = robot id on top of each robot
   - {tag_id: 1, robot_id: 1, radius: 0.17, cooperative: true, height: 0.08, size: 0.15}
   - {tag_id: 2, robot_id: 2, radius: 0.17, cooperative: true, height: 0.08, size: 0.15}

@@ -64,6 +64,14 @@ LocalizationSettings parseRoot(const config::YamlMap& root) {
     core.detector.max_bits_corrected = core.rules.max_hamming;
   }
 
+  if (const auto scan = root.optionalMap("scan")) {
+    ScanConfig& s = core.scan;
+    s.windows = scan->boolean("windows", s.windows);
+    s.bands = scan->integerIn("bands", 1, 64, s.bands);
+    s.window_margin = scan->positiveUpTo("window_margin", 10.0, s.window_margin);
+    scan->finish();
+  }
+
   const double camera_z = core.camera.X_FloorCamera.translation().z();
   std::set<int> tag_ids;
   std::set<int> robot_ids;

@@ -101,6 +101,14 @@ LocalizationCore::LocalizationCore(const LocalizationConfig& config)
     }
     tracks_.push_back(Track{tag, estimation::ConstantVelocityKalmanFilter(params), 0.0, 0.0});
   }
+  double largest = 0.0;
+  double highest = 0.0;
+  for (const TagSpec& tag : tags) {
+    largest = std::max(largest, outerSize(tag.size));
+    highest = std::max(highest, tag.height);
+  }
+  planner_ = std::make_unique<ScanPlanner>(camera_, config_.scan, largest, highest,
+                                           ScanPlanner::alignmentFor(config_.detector));
 }
 
 LocalizationCore::~LocalizationCore() = default;
@@ -132,8 +140,35 @@ FrameResult LocalizationCore::processFrame(const FrameView& frame, double captur
   const cv::Mat image(frame.height, frame.width, CV_8UC1,
                       const_cast<std::uint8_t*>(frame.data),  // NOLINT(cppcoreguidelines-pro-type-const-cast)
                       frame.step);
-  const std::vector<vision::TagDetection> detections = detector_->detect(image);
-  return advance(detections, capture_time);
+  const std::vector<vision::TagDetection> detections = detectTags(image, capture_time);
+  FrameResult processed = advance(detections, capture_time);
+  // A tracked tag not found where it was predicted may be anywhere: look everywhere next time.
+  detect_whole_next_ = std::any_of(processed.states.begin(), processed.states.end(),
+                                   [](const RobotStateOut& state) { return !state.measured; });
+  return processed;
+}
+
+std::vector<vision::TagDetection> LocalizationCore::detectTags(const cv::Mat& image,
+                                                               double capture_time) {
+  std::vector<PredictedTag> predicted;
+  for (const Track& track : tracks_) {
+    if (!track.filter.initialized()) continue;
+    const double ahead = capture_time - track.filter.time();
+    predicted.push_back({track.filter.position() + ahead * track.filter.velocity(),
+                         track.spec.height, outerSize(track.spec.size)});
+  }
+  if (!config_.scan.windows || detect_whole_next_ || predicted.empty()) {
+    ++counters_.frames_detected_whole;
+    return detector_->detect(image);
+  }
+  ++counters_.frames_detected_windowed;
+  const std::vector<cv::Rect> areas = planner_->plan(predicted);
+  return detectInAreas(*detector_, image, areas);
+}
+
+double LocalizationCore::outerSize(double size) const {
+  const vision::TagFamily& family = detector_->family();
+  return size * family.totalWidth() / family.widthAtBorder();
 }
 
 FrameResult LocalizationCore::processDetections(

@@ -19,6 +19,7 @@
 #include "hrvo/estimation/kalman_filter.h"
 #include "hrvo/vision/camera_model.h"
 #include "hrvo/vision/tag_detector.h"
+#include "scan_plan.h"
 
 namespace hrvo::localization {
 
@@ -71,6 +72,7 @@ struct FilterConfig {
 struct LocalizationConfig {
   CameraConfig camera;
   vision::TagDetectorParams detector;
+  ScanConfig scan;
   DetectionRules rules;
   std::vector<TagSpec> tags;
   FilterConfig filter;
@@ -116,6 +118,8 @@ struct LocalizationCounters {
   std::uint64_t frames_bad_image = 0;      ///< empty, wrong size or inconsistent buffer
   std::uint64_t frames_bad_stamp = 0;      ///< capture time not finite
   std::uint64_t frames_stale = 0;          ///< capture time not after the previous frame's
+  std::uint64_t frames_detected_whole = 0;     ///< detected over the whole image
+  std::uint64_t frames_detected_windowed = 0;  ///< detected in windows and one band (ScanConfig)
   std::uint64_t detections = 0;            ///< tags the detector found
   std::uint64_t detections_used = 0;       ///< fused into a filter
   std::uint64_t dropped_unknown_id = 0;    ///< tag id not in the config
@@ -183,12 +187,19 @@ class LocalizationCore {
   };
 
   FrameResult advance(const std::vector<vision::TagDetection>& detections, double capture_time);
+  // The whole image when nothing is tracked, a tracked tag was missed in the last frame, or
+  // windows are off; else windows around the tracks' predictions and one band (ScanPlanner).
+  std::vector<vision::TagDetection> detectTags(const cv::Mat& image, double capture_time);
   // The status of a frame whose stamp is not finite or does not move forward (counted), if so.
   std::optional<FrameStatus> rejectStamp(double capture_time);
+  // [m] edge of a tag's whole printed square (white ring included) from its detected edge.
+  [[nodiscard]] double outerSize(double size) const;
 
   LocalizationConfig config_;
   vision::CameraModel camera_;
   std::unique_ptr<vision::TagDetector> detector_;
+  std::unique_ptr<ScanPlanner> planner_;
+  bool detect_whole_next_ = true;
   std::map<int, std::size_t> index_of_tag_;  // tag id -> tracks_ index
   std::vector<Track> tracks_;                // in robot id order
   std::optional<double> last_time_;

@@ -1,6 +1,8 @@
-// Per-frame latency of hrvo-localization for 4, 16 and 64 tags at 1024x768 (noise sigma 2,
-// blur 0.8 px):
-// - BM_CoreProcessFrame: LocalizationCore::processFrame alone (detect, floor poses, filters).
+// Per-frame latency of hrvo-localization for 4, 16 and 64 tags (noise sigma 2, blur 0.8 px):
+// - BM_CoreProcessFrame/TAGS/WIDTH/WINDOWS: LocalizationCore::processFrame alone (detect, floor
+//   poses, filters) at 1024x768, or 2048x1536 over a scene twice as wide (the lab's HD camera:
+//   tags as many pixels across); WINDOWS 1: detection near the tracks and in one band per frame
+//   (scan.windows, the default), 0: the whole frame every time.
 // - BM_NodeFrameToRobotState: the real LocalizationNode with its DDS source in this process: a
 //   CameraFrame is written on DDS (isolated domain 219), and the time is measured by the node
 //   from the frame's arrival in the Reader callback to its last RobotState written. Frames are
@@ -32,14 +34,26 @@ double quantile(std::vector<double> values, double q) {
   return values[std::min(index, values.size() - 1)];
 }
 
+// The test scenes' camera, or one of twice the pixels each way over a scene twice as wide.
+hrvo::vision::CameraModel benchCamera(int width) {
+  if (width == 1024) return test::simulatorCamera();
+  return hrvo::vision::CameraModel::overhead(2048, 1536, Eigen::Vector2d(-4.34, -4.34),
+                                             Eigen::Vector2d(4.34, 4.34), 3.5);
+}
+
 // Pre-rendered frames of `count` robots moving a little from frame to frame.
-std::vector<cv::Mat> renderFrames(int count, int frames) {
+std::vector<cv::Mat> renderFrames(int count, int frames, int width = 1024) {
   hrvo::vision::FrameStyle style;
   style.noise_sigma = 2.0;
   style.blur_sigma = 0.8;
-  hrvo::vision::FrameRenderer renderer(test::simulatorCamera(), style);
+  hrvo::vision::FrameRenderer renderer(benchCamera(width), style);
   std::vector<cv::Mat> out;
   auto robots = test::gridScene(count, 1);
+  const double scale = width / 1024.0;
+  for (auto& robot : robots) {
+    robot.x *= scale;
+    robot.y *= scale;
+  }
   for (int k = 0; k < frames; ++k) {
     for (auto& robot : robots) robot.x += 0.25 / 15.0 * (k % 2 == 0 ? 1.0 : -1.0);
     cv::Mat frame;
@@ -57,8 +71,12 @@ void report(benchmark::State& state, const std::vector<double>& latencies, int t
 
 void BM_CoreProcessFrame(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
-  const auto frames = renderFrames(count, 16);
-  LocalizationCore core(test::configWithTags(count));
+  const int width = static_cast<int>(state.range(1));
+  const auto frames = renderFrames(count, 16, width);
+  LocalizationConfig config = test::configWithTags(count);
+  config.camera = test::cameraConfigOf(benchCamera(width));
+  config.scan.windows = state.range(2) != 0;
+  LocalizationCore core(config);
   std::vector<double> latencies;
   double t = 0.0;
   std::size_t k = 0;
@@ -75,7 +93,10 @@ void BM_CoreProcessFrame(benchmark::State& state) {
   }
   report(state, latencies, used);
 }
-BENCHMARK(BM_CoreProcessFrame)->Arg(4)->Arg(16)->Arg(64)->UseManualTime()->Iterations(200)
+BENCHMARK(BM_CoreProcessFrame)
+    ->ArgsProduct({{4, 16, 64}, {1024, 2048}, {0, 1}})
+    ->UseManualTime()
+    ->Iterations(200)
     ->Unit(benchmark::kMillisecond);
 
 void BM_NodeFrameToRobotState(benchmark::State& state) {
