@@ -119,6 +119,24 @@ TEST(LocalizationConfig, ExactMessages) {
             "loc.yaml: tags[0].height: must be below the camera (got '4')");
   EXPECT_EQ(errorOf(kHead + kCamera),
             "loc.yaml: tags: missing required key");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "scan: {bands: 0}\n"),
+            "loc.yaml: scan.bands: must be an integer in [1, 64] (got '0')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "scan: {window_margin: -0.1}\n"),
+            "loc.yaml: scan.window_margin: must be in (0, 10] (got '-0.1')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "scan: {windows: yes}\n"),
+            "loc.yaml: scan.windows: expected true or false (got 'yes')");
+}
+
+TEST(LocalizationConfig, ScanSettings) {
+  const auto settings = parseLocalizationSettings(
+      kHead + kCamera + kTags + "scan: {windows: false, bands: 12, window_margin: 0.2}\n",
+      "loc.yaml");
+  EXPECT_FALSE(settings.core.scan.windows);
+  EXPECT_EQ(settings.core.scan.bands, 12);
+  EXPECT_DOUBLE_EQ(settings.core.scan.window_margin, 0.2);
+  const auto defaults = parseLocalizationSettings(kHead + kCamera + kTags, "loc.yaml");
+  EXPECT_TRUE(defaults.core.scan.windows);
+  EXPECT_EQ(defaults.core.scan.bands, 8);
 }
 
 }  // namespace
