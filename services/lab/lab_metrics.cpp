@@ -124,20 +124,32 @@ std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::strin
   return first;
 }
 
-Distribution commandLatency(const std::string& command_log_csv, const std::string& origin,
-                            std::int64_t since_ns) {
+CommandLatency commandLatency(const std::string& command_log_csv, const std::string& origin,
+                              std::int64_t since_ns) {
   CsvReader csv(command_log_csv, origin, kCommandLogHeader);
   std::vector<std::string> f;
-  std::vector<double> latencies;
+  std::vector<double> to_command;
+  std::vector<double> to_bridge;
   std::set<std::pair<std::int64_t, std::int64_t>> seen;  // (robot, capture stamp)
   while (csv.next(f)) {
     const std::int64_t robot = csv.integer(f[0]);
     const std::int64_t capture = csv.integer(f[2]);
+    const std::int64_t stamp = csv.integer(f[3]);
     const std::int64_t received = csv.integer(f[4]);
     if (capture <= 0 || capture < since_ns) continue;  // a stop without a state, or pre-mission
     // Only the command the state triggered: the agent's periodic repeats of it are not latency.
     if (!seen.insert({robot, capture}).second) continue;
-    latencies.push_back(1e-9 * static_cast<double>(received - capture));
+    to_command.push_back(1e-9 * static_cast<double>(stamp - capture));
+    to_bridge.push_back(1e-9 * static_cast<double>(received - capture));
+  }
+  return {distributionOf(std::move(to_command)), distributionOf(std::move(to_bridge))};
+}
+
+Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t since_ns) {
+  std::vector<double> latencies;
+  for (const StateSample& state : states) {
+    if (state.received_ns <= 0 || state.capture_ns < since_ns) continue;
+    latencies.push_back(1e-9 * static_cast<double>(state.received_ns - state.capture_ns));
   }
   return distributionOf(std::move(latencies));
 }

@@ -19,6 +19,7 @@ struct StateSample {
   int robot_id = 0;
   std::int64_t capture_ns = 0;  ///< capture_stamp, ns since the Unix epoch
   double x = 0.0, y = 0.0;      ///< [m] in W
+  std::int64_t received_ns = 0;  ///< when the launcher took it, ns since the Unix epoch (0: unknown)
 };
 
 /// Order statistics of a sample set (0 when empty).
@@ -36,13 +37,23 @@ Distribution distributionOf(std::vector<double> values);
 Distribution localizationError(const std::string& frame_truth_csv, const std::string& origin,
                                const std::vector<StateSample>& states);
 
-/// [s] camera capture -> WheelCommand received at the bridge, for every command in the bridge's
-/// command log ("robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns") whose
-/// state was captured at or after `since_ns` (the mission's first frame). Only the first command
-/// per robot and state counts: repeats of it (sent while no newer state came) are not latency.
+/// [s] latency of the commands in the bridge's command log
+/// ("robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns") whose state was
+/// captured at or after `since_ns` (the mission's first frame). Only the first command per robot
+/// and state counts: repeats of it (sent while no newer state came) are not latency. The stages
+/// are told apart by one host's clock (the simulated lab's processes share it).
+struct CommandLatency {
+  Distribution to_command;  ///< camera capture -> the agent's WheelCommand stamp
+  Distribution to_bridge;   ///< camera capture -> WheelCommand received at the bridge (end to end)
+};
 /// @throws std::runtime_error "<origin>: line <n>: <problem>" on a malformed file
-Distribution commandLatency(const std::string& command_log_csv, const std::string& origin,
-                            std::int64_t since_ns);
+CommandLatency commandLatency(const std::string& command_log_csv, const std::string& origin,
+                              std::int64_t since_ns);
+
+/// [s] camera capture -> RobotState received by the launcher (render or exposure, frame
+/// transfer, localization, state transfer), for states captured at or after `since_ns` with a
+/// known receive time.
+Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t since_ns);
 
 /// The earliest capture stamp of the frame-truth CSV (the mission's first frame), or 0.
 std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin);

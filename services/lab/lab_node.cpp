@@ -57,7 +57,8 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           robot->second.y = state.y();
           states_.push_back(StateSample{state.robot_id(),
                                         dds::nanosSinceEpoch(dds::fromStamp(state.capture_stamp())),
-                                        state.x(), state.y()});
+                                        state.x(), state.y(),
+                                        dds::nanosSinceEpoch(std::chrono::system_clock::now())});
         }
         ring();
       });

@@ -675,13 +675,22 @@ int LabRun::report() {
                                    : std::string(kCommandLogHeader) + "\n";
   // No mission frame (the run never started): no command is the mission's.
   const std::int64_t first_frame = firstCaptureNs(truth, truth_origin);
-  const Distribution latency =
-      commandLatency(commands, (run_dir_ / "commands.csv").string(),
-                     first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max());
+  const std::int64_t since =
+      first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max();
+  const CommandLatency command_latency =
+      commandLatency(commands, (run_dir_ / "commands.csv").string(), since);
+  const Distribution& latency = command_latency.to_bridge;
+  const Distribution state_latency = stateLatency(node_states_, since);
   fields.emplace_back("localization_error_p50_m", world::jsonNumber(localization.p50));
   fields.emplace_back("localization_error_p95_m", world::jsonNumber(localization.p95));
   fields.emplace_back("localization_error_max_m", world::jsonNumber(localization.max));
   fields.emplace_back("localization_samples", std::to_string(localization.samples));
+  fields.emplace_back("state_latency_p50_ms", world::jsonNumber(1e3 * state_latency.p50));
+  fields.emplace_back("state_latency_p99_ms", world::jsonNumber(1e3 * state_latency.p99));
+  fields.emplace_back("command_latency_p50_ms",
+                      world::jsonNumber(1e3 * command_latency.to_command.p50));
+  fields.emplace_back("command_latency_p99_ms",
+                      world::jsonNumber(1e3 * command_latency.to_command.p99));
   fields.emplace_back("e2e_latency_p50_ms", world::jsonNumber(1e3 * latency.p50));
   fields.emplace_back("e2e_latency_p99_ms", world::jsonNumber(1e3 * latency.p99));
   fields.emplace_back("e2e_latency_max_ms", world::jsonNumber(1e3 * latency.max));
@@ -715,13 +724,16 @@ int LabRun::report() {
         "hrvo-lab: %s: %s, %d collisions, min clearance %.3f m, makespan %.1f s, time ratio "
         "%.2f, path ratio %.3f, oscillations/robot %.2f\n"
         "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end "
-        "latency capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n",
+        "latency capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n"
+        "hrvo-lab: latency stages p50 / p99: capture -> state %.1f / %.1f ms, -> agent's "
+        "command %.1f / %.1f ms\n",
         scenario_.name.c_str(), arrived ? "all arrived" : "NOT all arrived", collisions,
         m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
         m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
         m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50,
         1e3 * localization.p95, localization.samples, 1e3 * latency.p50, 1e3 * latency.p99,
-        latency.samples);
+        latency.samples, 1e3 * state_latency.p50, 1e3 * state_latency.p99,
+        1e3 * command_latency.to_command.p50, 1e3 * command_latency.to_command.p99);
   }
   std::printf("hrvo-lab: wrote %s, %s, %s\n", (out_ / "trace.csv").c_str(),
               (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());

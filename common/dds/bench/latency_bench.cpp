@@ -12,7 +12,9 @@
 //
 // Environment: HRVO_DDS_BENCH_DOMAIN (default 200), HRVO_DDS_BENCH_SECONDS scales the run
 // (default 10 s of RobotState, 20 s of frames per transport), HRVO_DDS_PROFILES_FILE replaces
-// the profiles file (to compare QoS variants; profile names must stay), HRVO_DDS_BENCH_SECURITY_DIR
+// the profiles file (to compare QoS variants; profile names must stay), HRVO_DDS_BENCH_FRAME_WIDTH
+// sets the frames' width (height 3/4 of it; default 1024, the lab's HD camera 2048),
+// HRVO_DDS_BENCH_SECURITY_DIR
 // turns DDS Security on with the identities of a deploy/security/hrvo-security directory (the
 // publisher is localization for RobotState and simulator for CameraFrame, the subscriber monitor;
 // make it with `hrvo-security init DIR --robots 1 --monitor`).
@@ -112,13 +114,16 @@ msg::RobotState makeSample() {
 
 template <>
 msg::CameraFrame makeSample() {
+  const char* width_text = std::getenv("HRVO_DDS_BENCH_FRAME_WIDTH");
+  const int width = std::clamp(width_text != nullptr ? std::atoi(width_text) : 1024, 64, 4096);
+  const int height = width * 3 / 4;
   msg::CameraFrame frame;
   frame.camera_id(0);
-  frame.width(1024);
-  frame.height(768);
-  frame.step(1024);
+  frame.width(static_cast<std::uint32_t>(width));
+  frame.height(static_cast<std::uint32_t>(height));
+  frame.step(static_cast<std::uint32_t>(width));
   frame.encoding("mono8");
-  frame.data().assign(std::size_t{1024} * 768, 0x5a);
+  frame.data().assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), 0x5a);
   return frame;
 }
 

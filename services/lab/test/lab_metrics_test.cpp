@@ -66,16 +66,32 @@ TEST(LocalizationError, MalformedTruthNamesFileLineAndValue) {
 TEST(CommandLatency, CountsCommandsFromStatesOfTheMissionOnly) {
   const std::string log =
       "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n"
-      "1,1,1000000000,0,1012000000\n"   // 12 ms
+      "1,1,1000000000,1010000000,1012000000\n"   // 12 ms, the agent's command after 10
       "1,2,1000000000,0,1070000000\n"   // the same state again 58 ms later: a repeat, ignored
       "1,3,0,0,1050000000\n"            // a stop without a state: ignored
       "2,1,900000000,0,905000000\n"     // before the mission's first frame: ignored
-      "2,2,1100000000,0,1104000000\n";  // 4 ms
-  const Distribution d = commandLatency(log, "commands.csv", 1000000000);
+      "2,2,1100000000,1103000000,1104000000\n";  // 4 ms, the agent's command after 3
+  const CommandLatency latency = commandLatency(log, "commands.csv", 1000000000);
+  const Distribution& d = latency.to_bridge;
   EXPECT_EQ(d.samples, 2u);
   EXPECT_NEAR(d.p50, 0.008, 1e-12);
   EXPECT_NEAR(d.max, 0.012, 1e-12);
+  EXPECT_EQ(latency.to_command.samples, 2u);
+  EXPECT_NEAR(latency.to_command.p50, 0.0065, 1e-12);
+  EXPECT_NEAR(latency.to_command.max, 0.010, 1e-12);
   EXPECT_THROW(commandLatency("robot_id\n", "c.csv", 0), std::runtime_error);
+}
+
+TEST(StateLatency, CaptureToReceiptOfTheMissionsStates) {
+  const std::vector<StateSample> states = {
+      {1, 1000000000, 0.0, 0.0, 1005000000},  // 5 ms
+      {2, 1000000000, 0.0, 0.0, 1009000000},  // 9 ms
+      {1, 900000000, 0.0, 0.0, 901000000},    // before the mission: ignored
+      {3, 1100000000, 0.0, 0.0, 0}};          // receive time unknown: ignored
+  const Distribution d = stateLatency(states, 1000000000);
+  EXPECT_EQ(d.samples, 2u);
+  EXPECT_NEAR(d.p50, 0.007, 1e-12);
+  EXPECT_NEAR(d.max, 0.009, 1e-12);
 }
 
 TEST(AppendJsonFields, AddsFieldsBeforeTheClosingBrace) {
