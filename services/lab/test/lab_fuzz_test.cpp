@@ -46,27 +46,27 @@ TEST(LabFuzzFindings, ATemplateNameTooLongIsAConfigError) {
   }
 }
 
+// The lab scenario check on the shipped four_corners.yaml with `shipped` replaced by `given`.
+hrvo::fuzz::Problem checkFourCornersWith(const std::string& shipped, const std::string& given) {
+  std::string text = hrvo::fuzz::readText(HRVO_CONFIG_DIR "/scenarios/four_corners.yaml");
+  const std::size_t at = text.find(shipped);
+  if (at == std::string::npos) return "four_corners.yaml has no '" + shipped + "'";
+  text.replace(at, shipped.size(), given);
+  return checkLabScenarioText({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+}
+
 // Found by the fuzzer in CI: wheel_base 1.26 passed the lab's plan and gave a bridge.yaml the
 // bridge refused (it drives wheel bases of at most 1 m); the plan now refuses the scenario.
 TEST(LabFuzzFindings, AWheelBaseTheBridgeRefusesIsRefusedByThePlan) {
-  std::string text = hrvo::fuzz::readText(HRVO_CONFIG_DIR "/scenarios/four_corners.yaml");
-  const std::string shipped = "wheel_base: 0.26";
-  ASSERT_NE(text.find(shipped), std::string::npos);
-  text.replace(text.find(shipped), shipped.size(), "wheel_base: 1.26");
-  const hrvo::fuzz::Problem problem = checkLabScenarioText(
-      {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  const hrvo::fuzz::Problem problem = checkFourCornersWith("wheel_base: 0.26", "wheel_base: 1.26");
   EXPECT_FALSE(problem) << *problem;
 }
 
 // Found while reading the plan against the loaders: a scenario name with a line break ended
 // the settings files' header comment and its second line was read as a key.
 TEST(LabFuzzFindings, AScenarioNameWithALineBreakStaysInTheHeaderComment) {
-  std::string text = hrvo::fuzz::readText(HRVO_CONFIG_DIR "/scenarios/four_corners.yaml");
-  const std::string shipped = "name: four_corners";
-  ASSERT_NE(text.find(shipped), std::string::npos);
-  text.replace(text.find(shipped), shipped.size(), "name: \"four\\ncorners: 1\\r\"");
-  const hrvo::fuzz::Problem problem = checkLabScenarioText(
-      {reinterpret_cast<const std::uint8_t*>(text.data()), text.size()});
+  const hrvo::fuzz::Problem problem =
+      checkFourCornersWith("name: four_corners", "name: \"four\\ncorners: 1\\r\"");
   EXPECT_FALSE(problem) << *problem;
 }
 

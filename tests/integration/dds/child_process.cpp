@@ -96,11 +96,14 @@ std::optional<std::string> ChildProcess::readLine(std::chrono::milliseconds time
       return line;
     }
     pollfd fd{stdout_fd_, POLLIN, 0};
-    if (poll(&fd, 1, remainingMs(deadline)) <= 0) {
+    const int ready = poll(&fd, 1, remainingMs(deadline));
+    if (ready < 0 && errno == EINTR) continue;  // a signal is not the end of the output
+    if (ready <= 0) {
       return std::nullopt;
     }
     char chunk[256];
     const ssize_t n = read(stdout_fd_, chunk, sizeof chunk);
+    if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       return std::nullopt;  // the child closed stdout
     }

@@ -169,7 +169,12 @@ class SecurityIntegration : public ::testing::Test {
     const auto deadline = std::chrono::steady_clock::now() + 20s;
     while (std::chrono::steady_clock::now() < deadline) {
       const auto line = probe.readLine(20s);
-      ASSERT_TRUE(line.has_value()) << "no status line from the probe";
+      if (!line) {
+        // Say how the probe ended: a crash (128 + signal) is not a denial.
+        const std::optional<int> code = probe.waitExit(5s);
+        FAIL() << "no status line from the probe; it "
+               << (code ? "exited with " + std::to_string(*code) : std::string("still runs"));
+      }
       for (const char* status : {"WRITING", "LISTENING", "DENIED"}) {
         const std::size_t at = line->find(status);
         if (at != std::string::npos) {
