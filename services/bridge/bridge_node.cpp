@@ -14,6 +14,7 @@
 
 #include "hrvo/serial/serial_port.h"
 #include "hrvo/world/output_file.h"
+#include "hrvo/world/run_logs.h"
 
 namespace hrvo::bridge {
 namespace {
@@ -50,7 +51,7 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
       core_(config_.robots, config_.timing),
       command_log_path_(std::move(command_log)) {
   if (!command_log_path_.empty()) {
-    command_log_ << "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n";
+    command_log_ << world::kCommandLogHeader << '\n';
   }
   fds_.resize(core_.links().size());
   for (const RobotConfig& robot : config_.robots) {

@@ -32,9 +32,9 @@ class BridgeNode {
  public:
   /// Creates the participant, readers and writers.
   /// @throws dds::DdsError
-  /// `command_log`: if set, every accepted WheelCommand is logged there at exit, CSV
-  /// "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns" (received = wall
-  /// clock when the DDS callback got it; 0 = unset), to measure latency end to end.
+  /// `command_log`: if set, every accepted WheelCommand is logged there at exit, CSV with the
+  /// columns of world::kCommandLogHeader (received = wall clock when the DDS callback got it;
+  /// 0 = unset), to measure latency end to end.
   explicit BridgeNode(BridgeConfig config, std::filesystem::path command_log = {});
   ~BridgeNode();
   BridgeNode(const BridgeNode&) = delete;

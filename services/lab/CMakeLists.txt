@@ -6,7 +6,7 @@ add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp child_process.c
 add_library(hrvo::lab_core ALIAS lab_core)
 target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers).
-target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds PRIVATE yaml-cpp)
+target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world PRIVATE yaml-cpp)
 hrvo_target_warnings(lab_core)
 
 add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)

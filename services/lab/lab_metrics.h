@@ -6,13 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "hrvo/world/run_logs.h"
+
 namespace hrvo::lab {
 
-/// Headers of the CSV files the simulator (`--frame-truth`) and the bridge (`--command-log`)
-/// write for the lab.
-inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
-inline constexpr const char* kCommandLogHeader =
-    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
+// The CSV files the simulator (`--frame-truth`) and the bridge (`--command-log`) write.
+using world::kCommandLogHeader;
+using world::kFrameTruthHeader;
 
 /// One RobotState as the launcher received it.
 struct StateSample {

@@ -11,6 +11,7 @@
 
 #include "hrvo/dds/dds.h"
 #include "hrvo/world/output_file.h"
+#include "hrvo/world/run_logs.h"
 
 namespace hrvo::simulator {
 namespace {
@@ -65,7 +66,7 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
           onGoal(goal.robot_id(), goal.x(), goal.y());
         });
   }
-  if (!options.frame_truth.empty()) frame_truth_ << "sequence,capture_stamp_ns,t,id,x,y,theta\n";
+  if (!options.frame_truth.empty()) frame_truth_ << world::kFrameTruthHeader << '\n';
 
   hrvo_msgs::msg::CameraFrame& msg = dds_->frame_msg;
   msg.camera_id(config.camera.id);

@@ -23,8 +23,8 @@ struct NodeOptions {
   /// With start_on_goals: after the start, every Goal received moves its robot's goal in the
   /// world too, and the run ends only when stopped (SIGINT/SIGTERM): the launcher's soak run.
   bool endless = false;
-  /// If set: the ground truth at every frame captured during the mission, CSV
-  /// "sequence,capture_stamp_ns,t,id,x,y,theta" (t = mission time), to compare estimates with.
+  /// If set: the ground truth at every frame captured during the mission, CSV with the columns
+  /// of world::kFrameTruthHeader (t = mission time), to compare estimates with.
   std::filesystem::path frame_truth;
 };
 

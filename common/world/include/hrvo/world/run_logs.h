@@ -1,0 +1,15 @@
+#pragma once
+
+// Headers of the CSV logs that the lab's services write for the launcher (hrvo-lab) to read: one
+// spelling for the writer and the reader.
+
+namespace hrvo::world {
+
+/// hrvo-simulator --frame-truth: one row per robot and camera frame (t = mission time).
+inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
+
+/// hrvo-bridge --command-log: one row per WheelCommand taken (received = the bridge's wall clock).
+inline constexpr const char* kCommandLogHeader =
+    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
+
+}  // namespace hrvo::world
