@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "hrvo/dds/dds.h"
+#include "lab_plan.h"
 
 namespace hrvo::lab {
 namespace msg = hrvo_msgs::msg;
@@ -92,15 +93,18 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
       dds::ReaderEvents{}, command_options);
   dds_->health_reader = std::make_unique<dds::Reader<msg::Health>>(
       dds_->participant, [this](const msg::Health& health, const dds::SampleInfo&) {
-        const std::lock_guard lock(mutex_);
-        HealthView& view = health_[health.instance()];
-        view.service = health.service();
-        view.samples_received = health.samples_received();
-        view.dropped = health.dropped_not_finite() + health.dropped_out_of_range() +
-                       health.dropped_unknown_id() + health.dropped_stale();
-        view.samples_lost = health.samples_lost();
-        view.deadline_misses = health.deadline_misses();
-        view.last_error = health.last_error();
+        {
+          const std::lock_guard lock(mutex_);
+          HealthView& view = health_[health.instance()];
+          view.service = health.service();
+          view.samples_received = health.samples_received();
+          view.dropped = health.dropped_not_finite() + health.dropped_out_of_range() +
+                         health.dropped_unknown_id() + health.dropped_stale();
+          view.samples_lost = health.samples_lost();
+          view.deadline_misses = health.deadline_misses();
+          view.last_error = health.last_error();
+        }
+        ring();
       });
 }
 
@@ -124,7 +128,7 @@ void LabNode::clearEvents() const {
 }
 
 std::string LabNode::missing(int goal_readers) const {
-  std::string states, links, commands;
+  std::string states, links, commands, heard;
   {
     const std::lock_guard lock(mutex_);
     for (const config::RobotSpec& spec : scenario_.robots) {
@@ -140,6 +144,9 @@ std::string LabNode::missing(int goal_readers) const {
                            robot.oi_mode == msg::RobotTelemetry_Constants::OI_MODE_FULL;
       if (robot.link_state != msg::RobotTelemetry_Constants::LINK_UP || !driving) append(links);
       if (robot.bridge_commands == 0) append(commands);
+      // An agent without states still commands (stops): its Health says whether it hears them.
+      const auto agent = health_.find(agentInstance(spec.id));
+      if (agent == health_.end() || agent->second.samples_received == 0) append(heard);
     }
   }
   std::string what;
@@ -150,6 +157,7 @@ std::string LabNode::missing(int goal_readers) const {
   if (!states.empty()) what += "states of" + states + "; ";
   if (!links.empty()) what += "links (up, Safe) of" + links + "; ";
   if (!commands.empty()) what += "commands at the bridge of" + commands + "; ";
+  if (!heard.empty()) what += "states at the agents of" + heard + "; ";
   if (!what.empty()) what.resize(what.size() - 2);
   return what;
 }

@@ -52,7 +52,8 @@ class LabNode {
 
   /// What the lab still lacks before the goals can go out ("" when ready): `goal_readers`
   /// matched Goal readers (every agent and the simulator), a state of every robot and obstacle,
-  /// every robot's link up in Safe mode, a command from every robot's agent taken by the bridge
+  /// every robot's link up in Safe mode, its agent hearing states (its Health), a command from
+  /// every robot's agent taken by the bridge
   /// (seen in its telemetry: with DDS Security the launcher may be matched to an agent that the
   /// bridge is not, and then the robot would never move).
   [[nodiscard]] std::string missing(int goal_readers) const;

@@ -153,6 +153,12 @@ std::string agentIdentity(int robot_id) {
   return identity;
 }
 
+std::string agentInstance(int robot_id) {
+  std::string instance = "agent_";
+  instance += std::to_string(robot_id);
+  return instance;
+}
+
 std::filesystem::path securityDir(const LabSecurity& security,
                                   const std::filesystem::path& out_dir) {
   return security.dir.empty() ? std::filesystem::absolute(out_dir) / "security" : security.dir;

@@ -76,6 +76,8 @@ dds::ParticipantConfig securedParticipant(dds::ParticipantConfig dds,
 /// Identity names of the lab's services in the security directory.
 inline constexpr const char* kLauncherIdentity = "lab";
 std::string agentIdentity(int robot_id);
+/// The agent of a robot as a process of the run and as its Health.instance: agent_<id>.
+std::string agentInstance(int robot_id);
 
 /// [m/s] a Create wheel cannot go faster (Open Interface Drive Direct limit).
 inline constexpr double kCreateMaxWheelSpeed = 0.5;

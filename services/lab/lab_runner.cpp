@@ -135,9 +135,26 @@ class RunFailed : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The services started but the lab never became ready (waitUntilReady).
+class NotReady : public RunFailed {
+ public:
+  using RunFailed::RunFailed;
+};
+
+// LabRun::run(): a secured start that never became ready, to be tried again from scratch.
+constexpr int kExitStartAgain = -1;
+// Starts of a secured run at most: Fast DDS 2.9 with DDS Security now and then leaves one pair
+// of endpoints unmatched for good (a bridge that never hears an agent, an agent that never hears
+// the localization); measured on this machine: 5 of 24 back-to-back runs on one domain, 0 of 10
+// on fresh domains. A new start makes new participants.
+constexpr int kSecuredStartAttempts = 3;
+
 class LabRun {
  public:
-  explicit LabRun(const LabOptions& options) : options_(options) {}
+  /// `may_start_again`: a secured start that never gets ready returns kExitStartAgain (after
+  /// stopping every process, without a report) instead of failing.
+  LabRun(const LabOptions& options, bool may_start_again)
+      : options_(options), may_start_again_(may_start_again) {}
 
   int run();
 
@@ -179,6 +196,8 @@ class LabRun {
   std::vector<std::string> services_order_;  // stop order
   std::string failure_;
   bool interrupted_ = false;
+  bool not_ready_ = false;
+  bool may_start_again_ = false;
   int shm_files_left_ = 0;
   int shm_files_removed_ = 0;
   std::vector<StateSample> node_states_;
@@ -366,14 +385,14 @@ void LabRun::startServices() {
     const std::string id = std::to_string(robot.id);
     const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
     writeFile(settings, agentSettings(plan(), agent_template, robot));
-    const std::string name = "agent_" + id;
+    const std::string name = agentInstance(robot.id);
     processes_.start({name,
                       wrapped("agent", name, id,
                               {agent_binary.string(), "--robot-id", id, "--config",
                                settings.string()}),
                       log_dir_ / (name + ".log"),
                       {}});
-    services_order_.push_back("agent_" + id);
+    services_order_.push_back(name);
   }
   services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
   if (options_.soak_duration) {
@@ -396,7 +415,7 @@ void LabRun::waitUntilReady() {
     const std::string missing = node_->missing(agents + 1);
     if (missing.empty()) break;
     if (secondsSince(start) > lab_.startup_timeout) {
-      throw RunFailed("the lab was not ready within " + std::to_string(lab_.startup_timeout) +
+      throw NotReady("the lab was not ready within " + std::to_string(lab_.startup_timeout) +
                       " s; still waiting for " + missing);
     }
     if (secondsSince(last_progress) >= lab_.progress_period) {
@@ -466,7 +485,7 @@ void LabRun::runMission() {
     for (const auto& [robot_id, at] : options_.kill_agents) {
       if (t < at || killed[robot_id]) continue;
       killed[robot_id] = true;
-      const std::string name = "agent_" + std::to_string(robot_id);
+      const std::string name = agentInstance(robot_id);
       expected_exits_.insert(name);
       processes_.find(name)->signal(SIGKILL);
       char line[96];
@@ -768,6 +787,9 @@ int LabRun::run() {
   } catch (const Interrupted&) {
     interrupted_ = true;
     std::fprintf(stderr, "hrvo-lab: interrupted: stopping every process\n");
+  } catch (const NotReady& error) {
+    failure_ = error.what();
+    not_ready_ = true;
   } catch (const config::ConfigError& error) {
     failure_ = error.what();
   } catch (const std::exception& error) {
@@ -776,6 +798,7 @@ int LabRun::run() {
   if (!failure_.empty()) std::fprintf(stderr, "hrvo-lab: %s: stopping every process\n", failure_.c_str());
   if (node_) node_states_ = node_->states();
   shutdown();
+  if (not_ready_ && may_start_again_ && lab_.security.enabled) return kExitStartAgain;
   try {
     return report();
   } catch (const std::exception& error) {
@@ -786,6 +809,19 @@ int LabRun::run() {
 
 }  // namespace
 
-int runLab(const LabOptions& options) { return LabRun(options).run(); }
+int runLab(const LabOptions& options) {
+  for (int attempt = 1;; ++attempt) {
+    const int code = LabRun(options, attempt < kSecuredStartAttempts).run();
+    if (code != kExitStartAgain) return code;
+    // The failed start's logs are kept beside the next one's.
+    const fs::path logs = fs::absolute(options.out_dir) / "logs";
+    const fs::path kept = logs.string() + ".start" + std::to_string(attempt);
+    std::error_code ignored;
+    fs::remove_all(kept, ignored);
+    fs::rename(logs, kept, ignored);
+    std::fprintf(stderr, "hrvo-lab: starting every process again (start %d of %d; the failed "
+                 "start's logs are in %s)\n", attempt + 1, kSecuredStartAttempts, kept.c_str());
+  }
+}
 
 }  // namespace hrvo::lab

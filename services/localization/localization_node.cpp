@@ -325,4 +325,21 @@ void LocalizationNode::run(const std::atomic<bool>& stop) {
   publishHealth();
 }
 
+std::string LocalizationNode::summary() const {
+  const LocalizationCounters& core = core_.counters();  // run() has returned: ours alone
+  const std::lock_guard lock(mutex_);
+  const auto n = [](std::uint64_t value) { return static_cast<unsigned long long>(value); };
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "frames: %llu received, %llu processed (%llu whole, %llu in windows), %llu "
+                "superseded, %llu missed; tags: %llu detected, %llu used; tracks: %llu started, "
+                "%llu lost; states: %llu written",
+                n(counters_.frames_received), n(core.frames_processed),
+                n(core.frames_detected_whole), n(core.frames_detected_windowed),
+                n(counters_.frames_superseded), n(counters_.frames_missed), n(core.detections),
+                n(core.detections_used), n(core.tracks_started), n(core.tracks_lost),
+                n(counters_.states_written));
+  return text;
+}
+
 }  // namespace hrvo::localization

@@ -59,6 +59,10 @@ class LocalizationNode {
   /// source reached its end and its last frame was processed.
   void run(const std::atomic<bool>& stop);
 
+  /// One line of what happened since start (frames, detections, tracks, states), for the log at
+  /// exit; call it when run() has returned.
+  [[nodiscard]] std::string summary() const;
+
   /// The RobotState writer's matched readers (tests).
   [[nodiscard]] int matchedStateReaders() const { return state_writer_->matchedCount(); }
 

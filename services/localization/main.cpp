@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
     std::cout << "hrvo-localization: " << settings.core.tags.size() << " tags on DDS domain "
               << settings.dds.domain_id << " (" << settings.dds.profile << ")" << std::endl;
     node.run(g_stop);
+    std::cout << "hrvo-localization: " << node.summary() << std::endl;
   } catch (const std::exception& error) {
     std::cerr << "hrvo-localization: " << error.what() << "\n";
     return 1;

@@ -119,38 +119,45 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
   }
 }
 
+namespace {
+
+// The publisher or subscriber of a partition set, made on first use with `qos` plus the
+// partitions by `create`; `what` names it in the error.
+template <typename Entity, typename Qos, typename Create>
+Entity* entityOfPartitions(std::map<std::vector<std::string>, Entity*>& made,
+                           const std::vector<std::string>& partitions, Qos qos, Create create,
+                           const char* what, const std::string& participant) {
+  Entity*& entity = made[partitions];
+  if (entity == nullptr) {
+    for (const std::string& partition : partitions) qos.partition().push_back(partition.c_str());
+    entity = create(qos);
+    if (entity == nullptr) {
+      made.erase(partitions);
+      throw DdsError(std::string("cannot create a ") + what + " for partition " +
+                     partitions.front() + " (" + participant + ")");
+    }
+  }
+  return entity;
+}
+
+}  // namespace
+
 fdds::Publisher* ParticipantImpl::publisher(const std::vector<std::string>& partitions) {
   if (partitions.empty()) return publisher_;
   const std::lock_guard lock(mutex_);
-  fdds::Publisher*& publisher = partitioned_publishers_[partitions];
-  if (publisher == nullptr) {
-    fdds::PublisherQos qos = fdds::PUBLISHER_QOS_DEFAULT;
-    for (const std::string& partition : partitions) qos.partition().push_back(partition.c_str());
-    publisher = participant_->create_publisher(qos);
-    if (publisher == nullptr) {
-      partitioned_publishers_.erase(partitions);
-      throw DdsError("cannot create a publisher for partition " + partitions.front() + " (" +
-                     describe() + ")");
-    }
-  }
-  return publisher;
+  return entityOfPartitions(
+      partitioned_publishers_, partitions, fdds::PUBLISHER_QOS_DEFAULT,
+      [&](const fdds::PublisherQos& qos) { return participant_->create_publisher(qos); },
+      "publisher", describe());
 }
 
 fdds::Subscriber* ParticipantImpl::subscriber(const std::vector<std::string>& partitions) {
   if (partitions.empty()) return subscriber_;
   const std::lock_guard lock(mutex_);
-  fdds::Subscriber*& subscriber = partitioned_subscribers_[partitions];
-  if (subscriber == nullptr) {
-    fdds::SubscriberQos qos = fdds::SUBSCRIBER_QOS_DEFAULT;
-    for (const std::string& partition : partitions) qos.partition().push_back(partition.c_str());
-    subscriber = participant_->create_subscriber(qos);
-    if (subscriber == nullptr) {
-      partitioned_subscribers_.erase(partitions);
-      throw DdsError("cannot create a subscriber for partition " + partitions.front() + " (" +
-                     describe() + ")");
-    }
-  }
-  return subscriber;
+  return entityOfPartitions(
+      partitioned_subscribers_, partitions, fdds::SUBSCRIBER_QOS_DEFAULT,
+      [&](const fdds::SubscriberQos& qos) { return participant_->create_subscriber(qos); },
+      "subscriber", describe());
 }
 
 ParticipantImpl::~ParticipantImpl() {

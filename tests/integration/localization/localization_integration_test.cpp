@@ -309,6 +309,15 @@ TEST(LocalizationProcess, ReplaysAnImageSequence) {
                               ", frame_rate: 5}\n"));
   ASSERT_TRUE(lab.states_reader.waitForMatch(1, 20s));
   EXPECT_EQ(process->waitExit(30s), 0);
+  // The summary at exit: every frame processed, the first whole, the others in windows.
+  std::optional<std::string> summary;
+  while (const auto line = process->readLine(5s)) {
+    if (line->find("hrvo-localization: frames:") != std::string::npos) summary = line;
+  }
+  ASSERT_TRUE(summary) << "no summary line";
+  EXPECT_NE(summary->find("frames: 10 received, 10 processed (1 whole, 9 in windows)"),
+            std::string::npos)
+      << *summary;
   const auto entries = lab.states.entries();
   std::map<int, int> per_robot;
   for (const auto& entry : entries) {
