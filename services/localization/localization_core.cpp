@@ -150,16 +150,16 @@ FrameResult LocalizationCore::processFrame(const FrameView& frame, double captur
 
 std::vector<vision::TagDetection> LocalizationCore::detectTags(const cv::Mat& image,
                                                                double capture_time) {
+  if (!config_.scan.windows || detect_whole_next_ || trackedCount() == 0) {
+    ++counters_.frames_detected_whole;
+    return detector_->detect(image);
+  }
   std::vector<PredictedTag> predicted;
   for (const Track& track : tracks_) {
     if (!track.filter.initialized()) continue;
     const double ahead = capture_time - track.filter.time();
     predicted.push_back({track.filter.position() + ahead * track.filter.velocity(),
                          track.spec.height, outerSize(track.spec.size)});
-  }
-  if (!config_.scan.windows || detect_whole_next_ || predicted.empty()) {
-    ++counters_.frames_detected_whole;
-    return detector_->detect(image);
   }
   ++counters_.frames_detected_windowed;
   const std::vector<cv::Rect> areas = planner_->plan(predicted);
