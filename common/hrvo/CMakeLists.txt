@@ -4,6 +4,7 @@ add_library(hrvo_core
   src/neighbor_index.cpp
   src/planner.cpp
   src/half_plane_program.cpp
+  src/unseen_neighbor.cpp
 )
 add_library(hrvo::hrvo ALIAS hrvo_core)
 target_include_directories(hrvo_core PUBLIC include)
@@ -14,7 +15,7 @@ if(HRVO_BUILD_TESTS)
   hrvo_add_test(hrvo_test
     SOURCES test/velocity_obstacle_test.cpp test/velocity_solver_test.cpp
             test/neighbor_index_test.cpp test/solver_property_test.cpp
-            test/half_plane_program_test.cpp
+            test/half_plane_program_test.cpp test/unseen_neighbor_test.cpp
     LIBS hrvo::hrvo)
 endif()
 

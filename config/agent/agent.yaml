@@ -17,6 +17,10 @@ avoidance:
   tau_cycles: 3           # Section IV-B: tau = 3 dt
 timing:
   command_period: 0.0667  # s, a command at least this often (15 Hz)
-  stale_after: 0.5        # s, own state older than this stops the robot
+  stale_after: 0.5        # s, own robot last measured longer ago than this stops it
+  slow_after: 0.1         # s, older than one frame period + this: the speed limit falls, 0 at stale_after
   health_period: 1.0      # s
+unseen:                   # neighbours the camera has not measured lately are never ignored
+  neighbor_max_speed: 0.5 # m/s, their disc grows by (this + their speed) * time unseen
+  reciprocity_timeout: 0.5 # s, unseen longer: avoided as non-cooperative (their agent stopped them)
 ownership_strength: 10

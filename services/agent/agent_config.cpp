@@ -41,8 +41,16 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
     settings.command_period = timing->positive("command_period", settings.command_period);
     core.default_cycle = settings.command_period;
     core.stale_after = timing->positive("stale_after", core.stale_after);
+    core.slow_after = timing->nonNegative("slow_after", core.slow_after);
     settings.health_period = timing->positive("health_period", settings.health_period);
     timing->finish();
+  }
+  if (const auto unseen = root.optionalMap("unseen")) {
+    core.unseen.neighbor_max_speed =
+        unseen->positive("neighbor_max_speed", core.unseen.neighbor_max_speed);
+    core.unseen.reciprocity_timeout =
+        unseen->nonNegative("reciprocity_timeout", core.unseen.reciprocity_timeout);
+    unseen->finish();
   }
   settings.ownership_strength = static_cast<std::uint32_t>(
       root.integerIn("ownership_strength", 0, std::numeric_limits<int>::max(),

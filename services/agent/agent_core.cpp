@@ -34,7 +34,11 @@ DiscState discOf(const ObservedState& state, const Eigen::Vector2d& p_W) {
 bool finite(const ObservedState& state) {
   return std::isfinite(state.capture_time) && state.p_W.allFinite() && state.v_W.allFinite() &&
          std::isfinite(state.heading) && state.covariance.allFinite() &&
-         std::isfinite(state.radius);
+         std::isfinite(state.radius) && std::isfinite(state.last_seen_time.value_or(0.0));
+}
+
+double lastSeen(const ObservedState& state) {
+  return state.last_seen_time.value_or(state.capture_time);
 }
 
 }  // namespace
@@ -66,7 +70,8 @@ bool AgentCore::accept(const ObservedState& state) {
   }
   const Eigen::Vector4d variances = state.covariance.diagonal();
   if (state.robot_id < 0 || !(state.radius > 0.0) || (variances.array() < 0.0).any() ||
-      state.capture_time <= 0.0) {
+      state.capture_time <= 0.0 || !(lastSeen(state) > 0.0) ||
+      lastSeen(state) > state.capture_time) {
     ++counters_.dropped_out_of_range;
     return false;
   }
@@ -97,14 +102,15 @@ std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double
       ++counters_.dropped_stale;
       return std::nullopt;
     }
+    if (state.status == TrackStatus::kLeftView) {
+      ++counters_.neighbors_left_view;
+      others_.erase(known);
+      return std::nullopt;
+    }
     *known = state;
     return std::nullopt;
   }
-  // A plan uses an own state at most stale_after old and others within stale_after of it, so a
-  // state older than 2 * stale_after now is never used again (the robot's next sample returns it).
-  std::erase_if(others_, [&](const ObservedState& other) {
-    return now - other.capture_time > 2.0 * config_.stale_after;
-  });
+  if (state.status == TrackStatus::kLeftView) return std::nullopt;  // nothing to forget
   if (others_.size() >= kMaxTrackedRobots) {
     ++counters_.dropped_out_of_range;
     return std::nullopt;
@@ -129,10 +135,30 @@ void AgentCore::onGoal(const GoalInput& goal) {
 
 void AgentCore::onEmergencyStop(bool engaged) { emergency_stop_ = engaged; }
 
+double AgentCore::ownAge(double now) const {
+  if (!own_ || own_->status == TrackStatus::kLeftView) return INFINITY;
+  return now - lastSeen(*own_);
+}
+
+double AgentCore::speedScale(double age) const {
+  const double slow_from = config_.default_cycle + config_.slow_after;
+  if (!(age > slow_from)) return 1.0;
+  if (!(age < config_.stale_after) || !(config_.stale_after > slow_from)) return 0.0;
+  return (config_.stale_after - age) / (config_.stale_after - slow_from);
+}
+
+DataAge AgentCore::dataAge(double now) const {
+  DataAge age;
+  age.own = ownAge(now);
+  age.speed_scale = speedScale(age.own);
+  age.oldest_neighbor = last_oldest_neighbor_;
+  return age;
+}
+
 StopReason AgentCore::stopReason(double now) const {
   if (emergency_stop_) return StopReason::kEmergencyStop;
   if (!own_) return StopReason::kNoOwnState;
-  if (now - own_->capture_time > config_.stale_after) return StopReason::kStaleState;
+  if (!(ownAge(now) <= config_.stale_after)) return StopReason::kStaleState;
   if (!goal_) return StopReason::kNoGoal;
   if (arrived_) return StopReason::kArrived;
   return StopReason::kNone;
@@ -140,7 +166,16 @@ StopReason AgentCore::stopReason(double now) const {
 
 WheelOutput AgentCore::hold(double now) const {
   const StopReason reason = stopReason(now);
-  if (reason == StopReason::kNone) return last_;
+  if (reason == StopReason::kNone) {
+    // The same arc, slower, as the last plan's data ages: both wheels scaled alike.
+    WheelOutput held = last_;
+    const double scale = speedScale(ownAge(now));
+    if (scale < last_speed_scale_ && last_speed_scale_ > 0.0) {
+      held.left *= scale / last_speed_scale_;
+      held.right *= scale / last_speed_scale_;
+    }
+    return held;
+  }
   WheelOutput stop;
   stop.stop = reason;
   stop.state_capture_time = own_ ? own_->capture_time : 0.0;
@@ -162,38 +197,55 @@ WheelOutput AgentCore::plan(double now) {
   output.state_capture_time = own.capture_time;
   output.state_capture_stamp_ns = own.capture_stamp_ns;
   output.stop = stopReason(now);
+  last_speed_scale_ = speedScale(ownAge(now));
+  last_oldest_neighbor_ = 0.0;
   if (output.stop != StopReason::kNone) return output;
 
-  // Neighbours: the others' latest states predicted to this frame's capture time.
+  // Neighbours: the others' latest states predicted to this frame's capture time, each grown by
+  // how far it could have gone since it was last measured (none are dropped for their age).
   const double t = own.capture_time;
+  const double max_speed = config_.unseen.neighbor_max_speed;
+  const auto discOfOther = [&](const ObservedState& other) {
+    const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
+    return widenUnseen(discOf(other, p_W), t - lastSeen(other), max_speed);
+  };
   candidates_.clear();
   for (int slot = 0; slot < static_cast<int>(others_.size()); ++slot) {
-    const ObservedState& other = others_[slot];
-    if (std::abs(t - other.capture_time) > config_.stale_after) continue;
-    const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
-    const double distance_sq = (p_W - own.p_W).squaredNorm();
-    if (distance_sq > config_.neighbor_dist * config_.neighbor_dist) continue;
-    candidates_.emplace_back(distance_sq, slot);
+    const DiscState disc = discOfOther(others_[slot]);
+    // Surface distance: a grown disc counts from its edge.
+    const double gap = (disc.p_W - own.p_W).norm() - (disc.radius - others_[slot].radius);
+    if (gap > config_.neighbor_dist) continue;
+    candidates_.emplace_back(gap, slot);
   }
   const std::size_t keep =
       std::min<std::size_t>(candidates_.size(), std::max(config_.max_neighbors, 0));
   std::partial_sort(candidates_.begin(), candidates_.begin() + keep, candidates_.end());
   neighbors_.clear();
+  bool any_unseen = false;
   for (std::size_t k = 0; k < keep; ++k) {
     const ObservedState& other = others_[candidates_[k].second];
-    const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
-    neighbors_.push_back({discOf(other, p_W), other.cooperative});
+    const double unseen = t - lastSeen(other);
+    any_unseen = any_unseen || unseen > 0.0;
+    last_oldest_neighbor_ = std::max(last_oldest_neighbor_, unseen);
+    // Unseen for long, its own agent has stopped it: it no longer reciprocates.
+    const bool reciprocates = other.cooperative && unseen <= config_.unseen.reciprocity_timeout;
+    neighbors_.push_back({discOfOther(other), reciprocates});
   }
+  if (any_unseen) ++counters_.unseen_neighbor_plans;
 
   const double dt = cycleTime();
   const double tau = config_.tau_cycles * dt;
   planner_.setResponseTime(tau);
-  const Vector2 v_pref =
-      preferredVelocity(own.p_W, goal_->goal_W, goal_->preferred_speed, dt);
+  // Late own data: a lower speed limit for the plan, never a higher one.
+  const double speed_limit = config_.max_wheel_speed * last_speed_scale_;
+  if (last_speed_scale_ < 1.0) ++counters_.slowed_commands;
+  const Vector2 v_pref = preferredVelocity(own.p_W, goal_->goal_W,
+                                           goal_->preferred_speed * last_speed_scale_, dt);
   const VelocityChoice choice =
-      planner_.plan(discOf(own, own.p_W), v_pref, config_.max_wheel_speed, neighbors_);
+      planner_.plan(discOf(own, own.p_W), v_pref, speed_limit, neighbors_);
+  last_choice_ = choice;
   if (!choice.feasible) ++counters_.infeasible_cycles;
-  const kinematics::DifferentialDriveParams params{config_.wheel_base, config_.max_wheel_speed};
+  const kinematics::DifferentialDriveParams params{config_.wheel_base, speed_limit};
   const auto wheels = kinematics::wheelSpeedsFor(choice.velocity, own.heading, tau, params);
   output.left = wheels.wheels.left;
   output.right = wheels.wheels.right;

@@ -5,12 +5,21 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
 #include "hrvo/hrvo/planner.h"
+#include "hrvo/hrvo/unseen_neighbor.h"
 
 namespace hrvo::agent {
+
+/// What the localization says of a robot's tag (RobotState.track_status).
+enum class TrackStatus {
+  kMeasured,   ///< measured in the frame of capture_time
+  kPredicted,  ///< unseen since last_seen_time, still there
+  kLeftView,   ///< left the camera's view: forget it
+};
 
 /// One robot's state as the localization publishes it, in plain types. Times are seconds on the
 /// wall clock (CLOCK_REALTIME, as in DDS stamps); positions in the floor frame W.
@@ -28,6 +37,10 @@ struct ObservedState {
   Eigen::Matrix4d covariance = Eigen::Matrix4d::Zero();
   double radius = 0.0;  ///< [m]
   bool cooperative = true;
+  TrackStatus status = TrackStatus::kMeasured;
+  /// [s] capture time of the last frame that measured the tag; absent: capture_time (a publisher
+  /// that does not track it). Never after capture_time.
+  std::optional<double> last_seen_time;
 };
 
 struct GoalInput {
@@ -57,9 +70,13 @@ struct AgentConfig {
   double goal_radius = 0.05;       ///< [m]
   double neighbor_dist = 5.0;      ///< [m]
   int max_neighbors = 10;
-  /// [s] Own state older than this (now - capture time) stops the robot; neighbours older than
-  /// this relative to the own state are ignored.
+  /// [s] Own state older than this (now - the capture time of the last frame that measured the
+  /// robot) stops the robot. Neighbours are never ignored for their age: UnseenPolicy.
   double stale_after = 0.5;
+  /// [s] Own state older than one frame period (default_cycle) plus this: the speed limit falls
+  /// linearly from full to 0 at stale_after (slower on late data, then stopped).
+  double slow_after = 0.1;
+  UnseenPolicy unseen;              ///< how neighbours not measured lately are grown
   double default_cycle = 1.0 / 15.0;  ///< [s] dt before two own frames have been seen
   double tau_cycles = 3.0;            ///< Section IV-B: tau = tau_cycles * dt
   PlannerOptions planner;             ///< mode, safety margin, fallback horizon (response time set per cycle)
@@ -75,21 +92,35 @@ struct AgentCounters {
   std::uint64_t goals_dropped = 0;
   std::uint64_t commands = 0;
   std::uint64_t infeasible_cycles = 0;
+  /// Commands sent slowed or stopped because the own state was late (DataAge).
+  std::uint64_t slowed_commands = 0;
+  /// Plans that avoided at least one neighbour not measured in the own state's frame.
+  std::uint64_t unseen_neighbor_plans = 0;
+  std::uint64_t neighbors_left_view = 0;  ///< neighbours forgotten because they left the view
+};
+
+/// How old the data of the last command was, and what the agent did about it.
+struct DataAge {
+  double own = 0.0;             ///< [s] now - last measurement of the own robot
+  double speed_scale = 1.0;     ///< in [0, 1]: the fraction of full speed allowed
+  double oldest_neighbor = 0.0; ///< [s] longest a neighbour in the last plan had gone unseen
 };
 
 /// The robot agent of Fig. 3, free of DDS, threads and clocks: states, goals and the emergency
 /// stop go in with the current time, wheel speeds come out.
 ///
-/// On each new own state it predicts the other robots' latest states to its capture time, keeps
+/// On each new own state it predicts the other robots' latest states to its capture time, grows
+/// those not measured in that frame by how far they could have moved since (widenUnseen), keeps
 /// the max_neighbors nearest within neighbor_dist, gives cooperative ones an HRVO* and
-/// non-cooperative ones a VO* (sigmas from the covariances), chooses v_new and converts it with
-/// Section IV-B (tau = tau_cycles * dt, dt from the frame stamps). It stops the robot while its own
-/// state is missing or stale, it has no goal, it has arrived (until a different goal comes), or
-/// the emergency stop is engaged, and resumes by itself when those clear.
+/// non-cooperative ones (and those unseen past unseen.reciprocity_timeout) a VO* (sigmas from the
+/// covariances), chooses v_new and converts it with Section IV-B (tau = tau_cycles * dt, dt from
+/// the frame stamps). It stops the robot while its own state is missing or stale, it has no goal,
+/// it has arrived (until a different goal comes), or the emergency stop is engaged, and resumes by
+/// itself when those clear. Late own data first lowers the speed limit (slow_after), then stops.
 ///
-/// Memory is bounded whatever ids arrive: when a robot it does not track yet sends a state, the
-/// others whose latest state can no longer be used (older than 2 * stale_after at `now`) are
-/// forgotten, and beyond kMaxTrackedRobots the new robot is dropped and counted out of range.
+/// A neighbour once seen is avoided until the localization says it left the view: a robot whose
+/// states stop arriving keeps its last state, growing with its age. Memory is bounded whatever
+/// ids arrive: beyond kMaxTrackedRobots a new robot is dropped and counted out of range.
 class AgentCore {
  public:
   /// Other robots tracked at most (the largest avoidance.max_neighbors the loader accepts).
@@ -115,11 +146,22 @@ class AgentCore {
   /// True once a state of this robot has been seen.
   bool seenOwnState() const { return own_.has_value(); }
   StopReason stopReason(double now) const;
+  /// The age of the data behind the command that hold(now) would send.
+  DataAge dataAge(double now) const;
+  /// The neighbours of the last plan as avoided (predicted, grown), for inspection and tests.
+  std::span<const NeighborDisc> lastNeighbors() const { return neighbors_; }
+  const HrvoPlanner& planner() const { return planner_; }
+  /// The velocity the last plan chose (before the conversion to wheel speeds).
+  const VelocityChoice& lastChoice() const { return last_choice_; }
 
  private:
   bool accept(const ObservedState& state);
   WheelOutput plan(double now);
   double cycleTime() const;
+  // [s] now - the last measurement of the own robot (infinite without one).
+  double ownAge(double now) const;
+  // Fraction of full speed allowed with own data `age` old (1 fresh, 0 stale).
+  double speedScale(double age) const;
 
   AgentConfig config_;
   HrvoPlanner planner_;
@@ -130,6 +172,9 @@ class AgentCore {
   bool arrived_ = false;
   bool emergency_stop_ = false;
   WheelOutput last_;
+  double last_speed_scale_ = 1.0;  // the scale last_ was planned with
+  double last_oldest_neighbor_ = 0.0;
+  VelocityChoice last_choice_;
   AgentCounters counters_;
   std::vector<std::pair<double, int>> candidates_;
   std::vector<NeighborDisc> neighbors_;

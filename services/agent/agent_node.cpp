@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 namespace hrvo::agent {
@@ -39,6 +40,27 @@ ObservedState toObservedState(const hrvo_msgs::msg::RobotState& sample) {
   }
   state.radius = sample.radius();
   state.cooperative = sample.cooperative();
+  // Unset: the publisher does not track it; a stamp the core cannot take is left for it to drop.
+  if (dds::isValidStamp(sample.last_seen_stamp())) {
+    state.last_seen_time = seconds(dds::fromStamp(sample.last_seen_stamp()));
+  } else if (sample.last_seen_stamp().sec() != 0 || sample.last_seen_stamp().nanosec() != 0) {
+    state.last_seen_time = std::numeric_limits<double>::quiet_NaN();
+  }
+  namespace constants = hrvo_msgs::msg::RobotState_Constants;
+  switch (sample.track_status()) {
+    case constants::TRACK_MEASURED:
+      state.status = TrackStatus::kMeasured;
+      break;
+    case constants::TRACK_PREDICTED:
+      state.status = TrackStatus::kPredicted;
+      break;
+    case constants::TRACK_LEFT_VIEW:
+      state.status = TrackStatus::kLeftView;
+      break;
+    default:
+      state.radius = std::numeric_limits<double>::quiet_NaN();  // dropped as not finite
+      break;
+  }
   return state;
 }
 
@@ -68,7 +90,17 @@ AgentNode::AgentNode(const AgentSettings& settings)
       [this](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&) {
         {
           const std::lock_guard lock(mutex_);
-          states_.push_back(toObservedState(sample));
+          // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
+          // instead of working through a queue of old frames.
+          ObservedState state = toObservedState(sample);
+          if (states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
+            ++inbox_refused_;  // the core tracks fewer than this anyway
+            return;
+          }
+          auto& slot = states_[state.robot_id];
+          if (slot) ++superseded_;
+          slot = std::move(state);
+          ++pending_states_;
         }
         wake_.notify_one();
       },
@@ -127,17 +159,32 @@ void AgentNode::publishHealth(double now) {
   health.dropped_stale(counters.dropped_stale);
   {
     const std::lock_guard lock(mutex_);
-    health.samples_lost(samples_lost_);
+    health.samples_lost(samples_lost_ + superseded_);
+    health.dropped_unknown_id(inbox_refused_);
     health.deadline_misses(deadline_misses_);
   }
+  health.degraded(counters.slowed_commands + counters.unseen_neighbor_plans);
   const StopReason reason = core_.stopReason(now);
+  const DataAge age = core_.dataAge(now);
+  const std::string robot = std::to_string(settings_.core.robot_id);
   std::string error;
+  char text[160];
   if (reason == StopReason::kNoOwnState) {
-    error = "robot " + std::to_string(settings_.core.robot_id) +
-            " is not in the states: waiting, wheels stopped";
+    error = "robot " + robot + " is not in the states: waiting, wheels stopped";
   } else if (reason == StopReason::kStaleState) {
-    error = "state of robot " + std::to_string(settings_.core.robot_id) +
-            " is stale: wheels stopped";
+    std::snprintf(text, sizeof text, "robot %s last measured %.2f s ago: wheels stopped",
+                  robot.c_str(), age.own);
+    error = text;
+  } else if (age.speed_scale < 1.0) {
+    std::snprintf(text, sizeof text,
+                  "robot %s acts on a state %.0f ms old: speed limited to %.0f %%", robot.c_str(),
+                  1e3 * age.own, 100.0 * age.speed_scale);
+    error = text;
+  } else if (age.oldest_neighbor > settings_.core.unseen.reciprocity_timeout) {
+    std::snprintf(text, sizeof text,
+                  "a neighbour of robot %s unseen for %.1f s: avoided where it could have gone",
+                  robot.c_str(), age.oldest_neighbor);
+    error = text;
   }
   if (!error.empty() && error != last_error_) {
     last_error_ = error;
@@ -156,16 +203,18 @@ void AgentNode::run(const std::atomic<bool>& stop) {
       std::chrono::duration<double>(settings_.health_period));
   auto next_command = Clock::now();
   auto next_health = Clock::now();
-  std::deque<ObservedState> states;
+  std::map<int, std::optional<ObservedState>> inbox;
+  std::vector<ObservedState> states;
   while (!stop.load()) {
     std::optional<GoalInput> goal;
     std::optional<bool> emergency_stop;
     {
       std::unique_lock lock(mutex_);
       wake_.wait_until(lock, std::min(next_command, next_health), [&] {
-        return !states_.empty() || goal_ || emergency_stop_ || stop.load();
+        return pending_states_ > 0 || goal_ || emergency_stop_ || stop.load();
       });
-      states.swap(states_);
+      inbox.swap(states_);
+      pending_states_ = 0;
       goal.swap(goal_);
       emergency_stop.swap(emergency_stop_);
     }
@@ -174,9 +223,14 @@ void AgentNode::run(const std::atomic<bool>& stop) {
     if (emergency_stop) core_.onEmergencyStop(*emergency_stop);
     // Within one batch the other robots' states go first, so that the own state of a frame is
     // planned against the same frame's neighbours when they arrived together.
-    std::stable_partition(states.begin(), states.end(), [&](const ObservedState& state) {
-      return state.robot_id != settings_.core.robot_id;
-    });
+    states.clear();
+    for (auto& [robot_id, state] : inbox) {
+      if (state && robot_id != settings_.core.robot_id) states.push_back(std::move(*state));
+    }
+    if (const auto own = inbox.find(settings_.core.robot_id); own != inbox.end() && own->second) {
+      states.push_back(std::move(*own->second));
+    }
+    for (auto& entry : inbox) entry.second.reset();
     for (const ObservedState& state : states) {
       if (const auto output = core_.onState(state, now)) {
         publish(*output, now);

@@ -3,7 +3,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
-#include <deque>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -37,7 +37,13 @@ class AgentNode {
 
   std::mutex mutex_;
   std::condition_variable wake_;
-  std::deque<ObservedState> states_;
+  // The newest unprocessed state of each robot (slots are kept, emptied, so no allocation per
+  // sample once every robot has been seen).
+  std::map<int, std::optional<ObservedState>> states_;
+  std::size_t pending_states_ = 0;
+  std::uint64_t superseded_ = 0;  // states replaced by a newer one before the agent took them
+  std::uint64_t inbox_refused_ = 0;  // states of new ids beyond kMaxInboxRobots
+  static constexpr std::size_t kMaxInboxRobots = 2 * AgentCore::kMaxTrackedRobots;
   std::optional<GoalInput> goal_;
   std::optional<bool> emergency_stop_;
   std::uint64_t samples_lost_ = 0;

@@ -79,8 +79,14 @@ void RobotLink::tick(Time now) {
     case Phase::kPassiveHold:
       break;
   }
+  // Until its first frame a robot is given the handshake's time to answer: a busy host or a
+  // slow radio may take longer than one link timeout to bring the stream up, and closing the
+  // port again before then only restarts the wait (under load a link never came up that way).
   const Time since = last_frame_time_.value_or(opened_at_);
-  if (now - since > timing_.link_timeout) {
+  const Duration allowed = last_frame_time_
+                               ? timing_.link_timeout
+                               : std::max(timing_.link_timeout, timing_.handshake_timeout);
+  if (now - since > allowed) {
     fail(now, LinkState::kStale, "no valid sensor frame within the link timeout");
     return;
   }

@@ -143,8 +143,10 @@ FrameResult LocalizationCore::processFrame(const FrameView& frame, double captur
   const std::vector<vision::TagDetection> detections = detectTags(image, capture_time);
   FrameResult processed = advance(detections, capture_time);
   // A tracked tag not found where it was predicted may be anywhere: look everywhere next time.
-  detect_whole_next_ = std::any_of(processed.states.begin(), processed.states.end(),
-                                   [](const RobotStateOut& state) { return !state.measured; });
+  // A held track (lost inside the view) is looked for in its window and by the bands.
+  detect_whole_next_ = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& track) {
+    return track.filter.initialized() && !track.held && track.last_seen < capture_time;
+  });
   return processed;
 }
 
@@ -164,6 +166,24 @@ std::vector<vision::TagDetection> LocalizationCore::detectTags(const cv::Mat& im
   ++counters_.frames_detected_windowed;
   const std::vector<cv::Rect> areas = planner_->plan(predicted);
   return detectInAreas(*detector_, image, areas);
+}
+
+bool LocalizationCore::atEdgeOfView(const Track& track) const {
+  // [px] a tag closer than this to the border is not wholly visible to the detector
+  constexpr double kBorder = 2.0;
+  const double half = 0.5 * outerSize(track.spec.size);
+  const Eigen::Vector2d p_W = track.filter.position();
+  for (const double dx : {-half, half}) {
+    for (const double dy : {-half, half}) {
+      const auto pixel =
+          camera_.project(Eigen::Vector3d(p_W.x() + dx, p_W.y() + dy, track.spec.height));
+      if (!pixel || !pixel->allFinite() || pixel->x() < kBorder || pixel->y() < kBorder ||
+          pixel->x() > camera_.width() - 1 - kBorder || pixel->y() > camera_.height() - 1 - kBorder) {
+        return true;
+      }
+    }
+  }
+  return false;
 }
 
 double LocalizationCore::outerSize(double size) const {
@@ -241,14 +261,11 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     Track& track = tracks_[i];
     const std::optional<FloorPose>& pose = measured[i];
     // Unseen for longer than lost_after, frames in between or not (the camera may pause, a stamp
-    // may leap ahead): lost, and never predicted across the gap, which for a leap would overflow
-    // the covariance. Seen again, it starts a new track.
+    // may leap ahead): lost. Seen again, it starts a new track: its old velocity means nothing.
     const bool gap =
         track.filter.initialized() && capture_time - track.last_seen > filter.lost_after;
-    if (gap && pose) {
-      ++counters_.tracks_lost;
-      track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
-    }
+    if (gap && pose) track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
+    TrackStatus status = TrackStatus::kMeasured;
     if (pose) {
       if (!track.filter.initialized()) {
         track.filter.initialize(pose->p_W, capture_time);
@@ -260,15 +277,29 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       }
       track.last_seen = capture_time;
       track.heading = pose->heading;
+      track.held = false;
       ++counters_.detections_used;
       ++result.used;
-    } else if (gap) {
-      // Reported lost below with its last estimate.
-    } else if (track.filter.initialized()) {
-      // Every track is predicted to every frame, seen or not.
-      track.filter.predict(capture_time);
-    } else {
+    } else if (!track.filter.initialized()) {
       continue;
+    } else if (track.held) {
+      status = TrackStatus::kPredicted;
+    } else if (!gap) {
+      // Every track is predicted to every frame, seen or not, for lost_after.
+      track.filter.predict(capture_time);
+      status = TrackStatus::kPredicted;
+    } else {
+      // Lost now. Never predicted across a longer gap (a leap of the stamps would overflow the
+      // covariance, and a robot whose agent stopped it does not keep its velocity): held. A
+      // robot is never forgotten because it was not seen, only because it left the view.
+      ++counters_.tracks_lost;
+      if (atEdgeOfView(track)) {
+        status = TrackStatus::kLeftView;
+        ++counters_.tracks_left_view;
+      } else {
+        track.held = true;
+        status = TrackStatus::kPredicted;
+      }
     }
     RobotStateOut out;
     out.robot_id = track.spec.robot_id;
@@ -278,16 +309,18 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     out.covariance = track.filter.covariance();
     out.heading = track.heading;
     const double unseen = capture_time - track.last_seen;
-    out.heading_variance = filter.heading_sigma * filter.heading_sigma +
-                           (filter.heading_rate_sigma * unseen) * (filter.heading_rate_sigma * unseen);
+    // Capped at a heading uniform over the circle (pi^2 / 3): a held track stays finite whatever
+    // the stamps do.
+    const double drift = std::min(filter.heading_rate_sigma * unseen, std::numbers::pi);
+    out.heading_variance = std::min(filter.heading_sigma * filter.heading_sigma + drift * drift,
+                                    std::numbers::pi * std::numbers::pi / 3.0);
     out.radius = track.spec.radius;
     out.cooperative = track.spec.cooperative;
-    out.measured = pose.has_value();
-    if (unseen > filter.lost_after) {
-      // Never extrapolated for ever: reported lost once, then forgotten until seen again.
-      out.lost = true;
-      ++counters_.tracks_lost;
+    out.status = status;
+    out.last_seen = track.last_seen;
+    if (status == TrackStatus::kLeftView) {
       track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
+      track.held = false;
     }
     result.states.push_back(out);
   }

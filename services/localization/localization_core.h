@@ -64,7 +64,11 @@ struct FilterConfig {
   double position_sigma = 0.0004;
   double accel_noise_density = 2e-3;  ///< [m^2/s^3] white-noise acceleration
   double initial_velocity_sigma = 0.5;  ///< [m/s] std-dev of the unknown first velocity
-  double lost_after = 0.5;            ///< [s] unseen this long: lost, no longer published
+  /// [s] Unseen this long: lost. A track lost at the edge of the view has left it and is
+  /// reported once as TrackStatus::kLeftView, then forgotten; one lost inside the view is still
+  /// there (hidden, glare, a missed frame): it stays published, held at its last prediction, as
+  /// kPredicted with its last_seen, until the tag is seen again.
+  double lost_after = 0.5;
   double heading_sigma = 0.003;       ///< [rad] std-dev of one heading measurement
   double heading_rate_sigma = 1.0;    ///< [rad/s] heading uncertainty growth while unseen
 };
@@ -94,6 +98,13 @@ struct FloorPose {
   double residual = 0.0;  ///< [m] RMS distance of the floor corners from the fitted square
 };
 
+/// What a published state says of the tag (RobotState.track_status).
+enum class TrackStatus {
+  kMeasured,   ///< the tag was measured in this frame
+  kPredicted,  ///< unseen since last_seen: predicted (for lost_after), then held
+  kLeftView,   ///< lost at the edge of the view: gone; reported once, then the track is dropped
+};
+
 /// The state of one robot at a frame's capture time.
 struct RobotStateOut {
   int robot_id = 0;
@@ -105,10 +116,10 @@ struct RobotStateOut {
   double heading_variance = 0.0;                  ///< [rad^2]
   double radius = 0.0;
   bool cooperative = true;
-  bool measured = false;  ///< the tag was seen in this frame
-  /// The robot became lost in this frame (unseen for lost_after): reported once, then the track is
-  /// dropped until the tag is seen again. Not to be published as a state.
-  bool lost = false;
+  TrackStatus status = TrackStatus::kMeasured;
+  /// [s] capture time of the last frame in which the tag was measured (= capture_time when
+  /// measured in this one)
+  double last_seen = 0.0;
 };
 
 /// What happened to frames and detections since start.
@@ -128,7 +139,8 @@ struct LocalizationCounters {
   std::uint64_t dropped_duplicate = 0;     ///< the same id more than once in one frame
   std::uint64_t dropped_bad_pose = 0;      ///< no floor intersection, not finite, bad fit
   std::uint64_t tracks_started = 0;
-  std::uint64_t tracks_lost = 0;
+  std::uint64_t tracks_lost = 0;       ///< unseen for lost_after (inside the view or at its edge)
+  std::uint64_t tracks_left_view = 0;  ///< of those, lost at the edge of the view and dropped
 };
 
 /// Why a frame was not processed.
@@ -136,7 +148,8 @@ enum class FrameStatus { kProcessed, kBadImage, kBadStamp, kStale };
 
 struct FrameResult {
   FrameStatus status = FrameStatus::kProcessed;
-  /// One per tracked robot (not lost), in robot id order, plus the robots lost in this frame.
+  /// One per tracked robot, in robot id order: measured, predicted or held, and the robots that
+  /// left the view in this frame.
   std::vector<RobotStateOut> states;
   int detections = 0;  ///< tags found in this frame
   int used = 0;        ///< of those, fused
@@ -175,7 +188,7 @@ class LocalizationCore {
   [[nodiscard]] const LocalizationCounters& counters() const { return counters_; }
   [[nodiscard]] const vision::CameraModel& camera() const { return camera_; }
   [[nodiscard]] const LocalizationConfig& config() const { return config_; }
-  /// Robots tracked now (seen within lost_after).
+  /// Robots tracked now: seen, and not known to have left the view.
   [[nodiscard]] int trackedCount() const;
 
  private:
@@ -184,6 +197,7 @@ class LocalizationCore {
     estimation::ConstantVelocityKalmanFilter filter;
     double last_seen = 0.0;
     double heading = 0.0;
+    bool held = false;  // lost inside the view: no longer predicted, published as it was
   };
 
   FrameResult advance(const std::vector<vision::TagDetection>& detections, double capture_time);
@@ -194,6 +208,9 @@ class LocalizationCore {
   std::optional<FrameStatus> rejectStamp(double capture_time);
   // [m] edge of a tag's whole printed square (white ring included) from its detected edge.
   [[nodiscard]] double outerSize(double size) const;
+  // True when the tag's printed square at the track's estimate is not wholly inside the image:
+  // a track lost there has left the view.
+  [[nodiscard]] bool atEdgeOfView(const Track& track) const;
 
   LocalizationConfig config_;
   vision::CameraModel camera_;

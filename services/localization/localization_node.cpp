@@ -38,6 +38,21 @@ std::unique_ptr<cv::VideoCapture> openSource(const SourceConfig& source) {
   return capture;
 }
 
+std::uint8_t trackStatusOnWire(TrackStatus status) {
+  using hrvo_msgs::msg::RobotState_Constants::TRACK_LEFT_VIEW;
+  using hrvo_msgs::msg::RobotState_Constants::TRACK_MEASURED;
+  using hrvo_msgs::msg::RobotState_Constants::TRACK_PREDICTED;
+  switch (status) {
+    case TrackStatus::kMeasured:
+      return TRACK_MEASURED;
+    case TrackStatus::kPredicted:
+      return TRACK_PREDICTED;
+    case TrackStatus::kLeftView:
+      return TRACK_LEFT_VIEW;
+  }
+  return TRACK_PREDICTED;
+}
+
 }  // namespace
 
 LocalizationNode::LocalizationNode(const LocalizationSettings& settings, FrameHook hook)
@@ -233,11 +248,15 @@ void LocalizationNode::process(const Frame& frame) {
   std::uint64_t written = 0;
   std::uint64_t failures = 0;
   for (const RobotStateOut& state : result.states) {
-    if (state.lost) {
+    const double unseen = state.capture_time - state.last_seen;
+    if (state.status == TrackStatus::kLeftView) {
       const std::lock_guard lock(mutex_);
-      noteError("robot " + std::to_string(state.robot_id) + " lost: unseen for more than " +
-                std::to_string(settings_.core.filter.lost_after) + " s");
-      continue;
+      noteError("robot " + std::to_string(state.robot_id) + " left the camera's view");
+    } else if (state.status == TrackStatus::kPredicted &&
+               unseen > settings_.core.filter.lost_after) {
+      const std::lock_guard lock(mutex_);
+      noteError("robot " + std::to_string(state.robot_id) + " unseen for " +
+                std::to_string(unseen) + " s inside the view: still published, held");
     }
     hrvo_msgs::msg::RobotState sample;
     sample.robot_id(state.robot_id);
@@ -256,6 +275,11 @@ void LocalizationNode::process(const Frame& frame) {
     sample.heading_variance(state.heading_variance);
     sample.radius(state.radius);
     sample.cooperative(state.cooperative);
+    // The exact stamp of the frame that last measured it (the core's times are relative).
+    builtin_interfaces::msg::Time& last_seen = last_seen_stamp_[state.robot_id];
+    if (state.status == TrackStatus::kMeasured) last_seen = frame.stamp;
+    sample.last_seen_stamp(last_seen);
+    sample.track_status(trackStatusOnWire(state.status));
     if (state_writer_->write(sample)) {
       ++written;
     } else {

@@ -87,6 +87,7 @@ class LocalizationNode {
   LocalizationCore core_;
   FrameHook hook_;
   std::map<int, std::uint32_t> sequence_;  // per robot id
+  std::map<int, builtin_interfaces::msg::Time> last_seen_stamp_;  // per robot id
   std::int64_t epoch_sec_ = 0;             // capture times are seconds after this
   bool epoch_set_ = false;
 

@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
       real_time_factor = parseNumber(flag, value, 0.0, 100.0);
     } else if (flag == "--fault") {
       const auto fault = sim::parseFault(value);
-      if (!fault) fail("--fault: expected " + std::string("link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, latency:ROBOT:START:DURATION:LATENCY or wheel_drop:ROBOT:START:DURATION (got '") + value + "')");
+      if (!fault) fail("--fault: expected " + std::string("link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or tag_hidden:ROBOT:START:DURATION (got '") + value + "')");
       faults.push_back(*fault);
     } else {
       fail("unknown option '" + std::string(flag) + "'\n" + kUsage);

@@ -98,10 +98,11 @@ LinkConfig readLink(const YamlMap& map) {
 FaultSpec readFault(const YamlMap& map) {
   FaultSpec fault;
   const std::string kind =
-      map.oneOf("kind", {"link_drop", "camera_stall", "latency", "wheel_drop"});
+      map.oneOf("kind", {"link_drop", "camera_stall", "latency", "wheel_drop", "tag_hidden"});
   fault.kind = kind == "link_drop"      ? FaultSpec::Kind::kLinkDrop
                : kind == "camera_stall" ? FaultSpec::Kind::kCameraStall
                : kind == "latency"      ? FaultSpec::Kind::kLatency
+               : kind == "tag_hidden"   ? FaultSpec::Kind::kTagHidden
                                         : FaultSpec::Kind::kWheelDrop;
   if (fault.kind == FaultSpec::Kind::kCameraStall) {
     if (map.has("robot")) map.fail("robot", "not allowed for camera_stall");
@@ -176,8 +177,11 @@ std::optional<FaultSpec> parseFault(const std::string& text) {
   const std::string& kind = parts[0];
   if (kind == "camera_stall" && parts.size() == 3) {
     fault.kind = FaultSpec::Kind::kCameraStall;
-  } else if ((kind == "link_drop" || kind == "wheel_drop") && parts.size() == 4) {
-    fault.kind = kind == "link_drop" ? FaultSpec::Kind::kLinkDrop : FaultSpec::Kind::kWheelDrop;
+  } else if ((kind == "link_drop" || kind == "wheel_drop" || kind == "tag_hidden") &&
+             parts.size() == 4) {
+    fault.kind = kind == "link_drop"    ? FaultSpec::Kind::kLinkDrop
+                 : kind == "tag_hidden" ? FaultSpec::Kind::kTagHidden
+                                        : FaultSpec::Kind::kWheelDrop;
     times = 2;
   } else if (kind == "latency" && parts.size() == 5) {
     fault.kind = FaultSpec::Kind::kLatency;

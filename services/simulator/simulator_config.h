@@ -64,9 +64,12 @@ struct LinkConfig {
 
 /// A fault injected for tests.
 struct FaultSpec {
-  enum class Kind { kLinkDrop, kCameraStall, kLatency, kWheelDrop };
+  enum class Kind { kLinkDrop, kCameraStall, kLatency, kWheelDrop, kTagHidden };
   Kind kind = Kind::kLinkDrop;
-  int robot_id = -1;      ///< link_drop, latency, wheel_drop: the robot; camera_stall: unused
+  /// link_drop, latency, wheel_drop: the robot; tag_hidden: the robot or moving obstacle whose
+  /// tag the camera does not see (covered: a person's arm, glare), while the body still shows and
+  /// the robot goes on as it was commanded; camera_stall: unused
+  int robot_id = -1;
   double start = 0.0;     ///< [s] simulator time, >= 0
   double duration = 0.0;  ///< [s] > 0
   double latency = 0.0;   ///< [s] latency fault only: the latency while it lasts
@@ -102,8 +105,9 @@ SimulatorConfig parseSimulatorConfig(const std::string& yaml_text, const std::st
                                      const std::filesystem::path& base_dir = {});
 
 /// A fault from the command line: "link_drop:ROBOT:START:DURATION",
-/// "camera_stall:START:DURATION", "latency:ROBOT:START:DURATION:LATENCY" or
-/// "wheel_drop:ROBOT:START:DURATION". Times in seconds. nullopt if malformed.
+/// "camera_stall:START:DURATION", "latency:ROBOT:START:DURATION:LATENCY",
+/// "wheel_drop:ROBOT:START:DURATION" or "tag_hidden:ROBOT:START:DURATION". Times in seconds
+/// (mission time). nullopt if malformed.
 std::optional<FaultSpec> parseFault(const std::string& text);
 
 }  // namespace hrvo::simulator

@@ -119,6 +119,8 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
   }
   for (const FaultSpec& fault : config.faults) {
     if (fault.kind == FaultSpec::Kind::kCameraStall) continue;
+    // A tag can be hidden on any body the camera sees; the other faults act on a robot's link.
+    if (fault.kind == FaultSpec::Kind::kTagHidden && ids.count(fault.robot_id) != 0) continue;
     if (std::find(robot_ids_.begin(), robot_ids_.end(), fault.robot_id) == robot_ids_.end()) {
       throw ScenarioMismatchError("faults: robot " + std::to_string(fault.robot_id) +
                                   " is not a robot of the scenario (got '" +
@@ -152,6 +154,13 @@ void SimulatorCore::applyFaults() {
       wheel_dropped_[i] = dropped;
     }
   }
+}
+
+bool SimulatorCore::tagHidden(int robot_id) const {
+  return std::any_of(config_.faults.begin(), config_.faults.end(), [&](const FaultSpec& fault) {
+    return fault.kind == FaultSpec::Kind::kTagHidden && fault.robot_id == robot_id &&
+           mission_started_ && active(fault);
+  });
 }
 
 bool SimulatorCore::linkUp(std::size_t link) const {
@@ -216,7 +225,7 @@ std::uint32_t SimulatorCore::renderFrame(cv::Mat& frame) {
   for (std::size_t i = 0; i < world_.robots().size(); ++i) {
     const world::RobotTruth& robot = world_.robots()[i];
     vision::RobotAppearance appearance;
-    appearance.tag_id = tag_ids_[i];
+    appearance.tag_id = tagHidden(robot.spec.id) ? -1 : tag_ids_[i];
     appearance.x = robot.pose.x;
     appearance.y = robot.pose.y;
     appearance.heading = robot.pose.theta;

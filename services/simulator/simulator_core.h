@@ -85,6 +85,11 @@ class SimulatorCore {
   [[nodiscard]] bool frameDue();
   /// Renders the current world and consumes the due frame. Returns its sequence number.
   std::uint32_t renderFrame(cv::Mat& frame);
+  /// Consumes the due frame without rendering it: a camera that cannot keep up drops a frame
+  /// rather than deliver it late (receivers see the gap in the sequence numbers).
+  void dropFrame() { ++next_frame_index_; }
+  /// [s] one camera period
+  [[nodiscard]] double framePeriod() const { return frame_period_; }
   /// [s] clock at the capture of the last rendered frame.
   [[nodiscard]] double lastFrameTime() const { return last_frame_time_; }
   /// What the camera sees, in the localization service's schema (services/localization/
@@ -97,6 +102,8 @@ class SimulatorCore {
   [[nodiscard]] int robotId(std::size_t link) const { return robot_ids_.at(link); }
   /// False while a link_drop fault holds the link down.
   [[nodiscard]] bool linkUp(std::size_t link) const;
+  /// True while a tag_hidden fault keeps robot `robot_id`'s tag out of the frames.
+  [[nodiscard]] bool tagHidden(int robot_id) const;
   /// Bytes the host wrote on link `link`, read at the current time.
   void fromHost(std::size_t link, std::span<const std::uint8_t> bytes);
   /// Bytes the robot's side of link `link` delivers to the host by the current time.

@@ -228,19 +228,31 @@ void SimulatorNode::run() {
         }
       }
     }
-    // Catch up with wall time, one physics step at a time.
+    // Catch up with wall time, one physics step at a time. A starved host makes the world late:
+    // frames whose moment passed more than a period ago are dropped, not rendered in a burst
+    // (which made the host later still and delivered pictures seconds old).
     while (!core_.finished() && wallAt(core_.nextStepTime()) <= SteadyClock::now()) {
       core_.step();
       serviceLinks();
-      if (core_.frameDue()) publishFrame();
+      const SteadyClock::time_point now = SteadyClock::now();
+      max_lag_ = std::max(max_lag_, std::chrono::duration<double>(now - wallAt(core_.time())).count());
+      if (!core_.frameDue()) continue;
+      if (wallAt(core_.time() + core_.framePeriod()) <= now) {
+        core_.dropFrame();
+        ++frames_dropped_late_;
+      } else {
+        publishFrame();
+      }
     }
   }
   if (!options_.quiet) {
-    std::printf("hrvo-simulator: mission t = %.3f s, %llu frames published, %llu refused, %llu bytes "
-                "to hosts dropped\n",
+    std::printf("hrvo-simulator: mission t = %.3f s, %llu frames published, %llu refused, %llu "
+                "dropped late; %llu bytes to hosts dropped; fell behind the wall clock by up to "
+                "%.3f s\n",
                 core_.missionTime(), static_cast<unsigned long long>(frames_published_),
                 static_cast<unsigned long long>(frames_refused_),
-                static_cast<unsigned long long>(bytes_dropped_));
+                static_cast<unsigned long long>(frames_dropped_late_),
+                static_cast<unsigned long long>(bytes_dropped_), max_lag_);
   }
   std::fflush(stdout);
 }

@@ -80,6 +80,8 @@ class SimulatorNode {
   std::uint64_t frames_published_ = 0;
   std::uint64_t frames_refused_ = 0;
   std::uint64_t bytes_dropped_ = 0;
+  std::uint64_t frames_dropped_late_ = 0;  // due while the world was a frame period behind
+  double max_lag_ = 0.0;                   // [s] furthest the world fell behind the wall clock
 };
 
 }  // namespace hrvo::simulator

@@ -188,12 +188,10 @@ TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
 }
 
 // Hostile random ids cannot grow the agent without bound: at most kMaxTrackedRobots others are
-// kept (the rest dropped and counted), and others silent for 2 * stale_after are forgotten when
-// a new robot shows up.
-TEST(AgentCore, TrackedRobotsAreBoundedAndStaleOnesForgotten) {
-  AgentConfig config = configFor(1);
-  config.stale_after = 0.5;
-  AgentCore core(config);
+// kept (the rest dropped and counted). Silence alone frees no slot (a silent robot may be hidden,
+// still there); a robot that left the view does.
+TEST(AgentCore, TrackedRobotsAreBoundedAndOnlyThoseThatLeftTheViewForgotten) {
+  AgentCore core(configFor(1));
   constexpr int kFlood = 5000;
   for (int i = 0; i < kFlood; ++i) {
     core.onState(stateOf(1000 + i, kT0, {0, 0}, 0, {0, 0}), kT0);
@@ -203,33 +201,133 @@ TEST(AgentCore, TrackedRobotsAreBoundedAndStaleOnesForgotten) {
   // A tracked robot keeps its slot while it is full.
   core.onState(stateOf(1000, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1);
   EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots);
-
-  // 1.05 s later every flood state but robot 1000's (0.95 s old) is useless: a new robot makes
-  // room.
-  core.onState(stateOf(2, kT0 + 1.05, {1, 0}, 0, {0, 0}), kT0 + 1.05);
-  EXPECT_EQ(core.trackedRobots(), 2u);
-  core.onState(stateOf(3, kT0 + 1.2, {2, 0}, 0, {0, 0}), kT0 + 1.2);
-  EXPECT_EQ(core.trackedRobots(), 2u);  // 1000 is 1.1 s old: forgotten; 2 and 3 kept
-  core.onState(stateOf(4, kT0 + 2.1, {2, 0}, 0, {0, 0}), kT0 + 2.1);
-  EXPECT_EQ(core.trackedRobots(), 2u);  // 2 is 1.05 s old: forgotten; 3 and 4 kept
+  // An hour of silence later the flood is still kept: nothing says those robots are gone.
+  core.onState(stateOf(2, kT0 + 3600, {1, 0}, 0, {0, 0}), kT0 + 3600);
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
+  EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots + 1);
+  // Robot 1000 leaves the view: its slot is free for robot 2.
+  ObservedState left = stateOf(1000, kT0 + 3600, {0, 0}, 0, {0, 0});
+  left.status = TrackStatus::kLeftView;
+  left.last_seen_time = kT0 + 0.1;
+  core.onState(left, kT0 + 3600);
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots - 1);
+  EXPECT_EQ(core.counters().neighbors_left_view, 1u);
+  core.onState(stateOf(2, kT0 + 3600.1, {1, 0}, 0, {0, 0}), kT0 + 3600.1);
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
 }
 
-// Forgetting never drops a neighbour the plan would still use: robot 2's state 0.9 s old at `now`
-// is within stale_after of an own state 0.4 s old, and it is avoided.
-TEST(AgentCore, ANeighbourStillUsableIsKept) {
-  auto turnWith = [](bool with_neighbour) {
-    AgentConfig config = configFor(1);
-    config.stale_after = 0.5;
-    AgentCore core(config);
-    core.onGoal({1, {3.0, 0.0}, 0.25});
-    if (with_neighbour) core.onState(stateOf(2, kT0, {0.6, 0.0}, 0.0, {0, 0}), kT0);
-    core.onState(stateOf(3, kT0 + 0.9, {-3.0, 3.0}, 0.0, {0, 0}), kT0 + 0.9);  // new: prunes
-    const auto output = core.onState(stateOf(1, kT0 + 0.5, {0, 0}, 0, {0.25, 0}), kT0 + 0.9);
-    EXPECT_TRUE(output);
-    EXPECT_EQ(output->stop, StopReason::kNone);
-    return std::abs(output->right - output->left);
-  };
-  EXPECT_GT(turnWith(true), turnWith(false) + 1e-3);
+// A neighbour whose states stop arriving (hidden tag, lost samples) is still avoided 1, 2 and 5 s
+// later: predicted, its disc grown by (max speed + its speed) * age, as a non-cooperative obstacle
+// once unseen past reciprocity_timeout; the chosen velocity stays outside its obstacle.
+TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
+  AgentConfig config = configFor(1);
+  config.stale_after = 0.5;
+  config.unseen.neighbor_max_speed = 0.5;
+  AgentCore core(config);
+  core.onGoal({1, {20.0, 0.0}, 0.25});
+  // Robot 2 stands 2.5 m ahead, a little to the left, last measured at kT0.
+  core.onState(stateOf(2, kT0, {2.5, 0.3}, 0.0, {0, 0}), kT0);
+  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0));
+  ASSERT_EQ(core.lastNeighbors().size(), 1u);
+  EXPECT_DOUBLE_EQ(core.lastNeighbors()[0].state.radius, 0.17);
+  EXPECT_TRUE(core.lastNeighbors()[0].cooperative);
+
+  double previous_radius = 0.17;
+  for (const double age : {1.0, 2.0, 5.0}) {
+    const double t = kT0 + age;
+    // The own robot is measured every frame and stands where it is (the scene frozen at t).
+    const auto output = core.onState(stateOf(1, t, {0, 0}, 0, {0.25, 0}), t);
+    ASSERT_TRUE(output) << age;
+    EXPECT_EQ(output->stop, StopReason::kNone) << age;
+    ASSERT_EQ(core.lastNeighbors().size(), 1u) << age;
+    const NeighborDisc& avoided = core.lastNeighbors()[0];
+    // Standing still (v = 0): reach 0.5 m/s * age.
+    EXPECT_NEAR(avoided.state.radius, 0.17 + 0.5 * age, 1e-6) << age;
+    EXPECT_GT(avoided.state.radius, previous_radius) << age;
+    previous_radius = avoided.state.radius;
+    EXPECT_FALSE(avoided.cooperative) << age;
+    EXPECT_NEAR(core.dataAge(t).oldest_neighbor, age, 1e-6);
+    // The chosen velocity does not enter the grown obstacle.
+    const auto obstacles = core.planner().lastObstacles();
+    ASSERT_EQ(obstacles.size(), 1u);
+    const Vector2 v = core.lastChoice().velocity;
+    EXPECT_TRUE(core.lastChoice().feasible) << age;
+    EXPECT_FALSE(obstacles[0].contains(v, 1e-6)) << age << ": v " << v.transpose();
+  }
+  // At 5 s the grown disc (2.67 m) covers the robot: it does not drive towards the neighbour.
+  const auto output = core.onState(stateOf(1, kT0 + 5.1, {0, 0}, 0, {0.0, 0}), kT0 + 5.1);
+  ASSERT_TRUE(output);
+  EXPECT_LE(output->left + output->right, 1e-9);
+}
+
+TEST(AgentCore, ANeighbourThatLeftTheViewIsForgotten) {
+  AgentCore core(configFor(1));
+  core.onGoal({1, {3.0, 0.0}, 0.25});
+  core.onState(stateOf(2, kT0, {1.0, 0.0}, 0.0, {0, 0}), kT0);
+  core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0);
+  EXPECT_EQ(core.lastNeighbors().size(), 1u);
+  ObservedState left = stateOf(2, kT0 + 0.6, {1.0, 0.0}, 0.0, {0, 0});
+  left.status = TrackStatus::kLeftView;
+  left.last_seen_time = kT0;
+  core.onState(left, kT0 + 0.6);
+  core.onState(stateOf(1, kT0 + 0.6, {0, 0}, 0, {0.25, 0}), kT0 + 0.6);
+  EXPECT_EQ(core.lastNeighbors().size(), 0u);
+  EXPECT_EQ(core.trackedRobots(), 0u);
+}
+
+// Late own data: the speed limit falls from full at one frame period + slow_after to zero at
+// stale_after; held commands keep their arc and slow down as the data ages.
+TEST(AgentCore, LateOwnDataSlowsThenStops) {
+  AgentConfig config = configFor(1);
+  config.stale_after = 0.5;
+  config.slow_after = 0.1;
+  config.default_cycle = 0.1;  // slowing starts at 0.2 s
+  AgentCore core(config);
+  core.onGoal({1, {3.0, 0.0}, 0.25});
+  const auto fresh = core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0 + 0.01);
+  ASSERT_TRUE(fresh);
+  EXPECT_NEAR(fresh->left, 0.25, 1e-9);
+  EXPECT_EQ(core.dataAge(kT0 + 0.01).speed_scale, 1.0);
+  // Held at 0.35 s: scale (0.5 - 0.35) / (0.5 - 0.2) = 0.5.
+  const WheelOutput held = core.hold(kT0 + 0.35);
+  EXPECT_EQ(held.stop, StopReason::kNone);
+  // Tolerances: a 1.7e9 s stamp carries ~2e-7 s of rounding into the ages.
+  EXPECT_NEAR(held.left, 0.125, 1e-6);
+  EXPECT_NEAR(held.right, 0.125, 1e-6);
+  EXPECT_NEAR(core.dataAge(kT0 + 0.35).speed_scale, 0.5, 1e-6);
+  EXPECT_EQ(core.hold(kT0 + 0.51).stop, StopReason::kStaleState);
+  // A state that arrives 0.35 s after its capture: planned with half the speed limit.
+  const auto late = core.onState(stateOf(1, kT0 + 1.0, {0, 0}, 0, {0.25, 0}), kT0 + 1.35);
+  ASSERT_TRUE(late);
+  EXPECT_EQ(late->stop, StopReason::kNone);
+  EXPECT_NEAR(late->left, 0.125, 1e-6);
+  EXPECT_NEAR(late->right, 0.125, 1e-6);
+  EXPECT_EQ(core.counters().slowed_commands, 1u);
+}
+
+// The own robot predicted by the localization (its tag unseen) counts as old as its last
+// measurement: the agent does not steer blind on a prediction.
+TEST(AgentCore, OwnStateAgesFromItsLastMeasurementNotItsCaptureTime) {
+  AgentConfig config = configFor(1);
+  config.stale_after = 0.5;
+  AgentCore core(config);
+  core.onGoal({1, {3.0, 0.0}, 0.25});
+  ObservedState predicted = stateOf(1, kT0 + 0.6, {0, 0}, 0, {0.25, 0});
+  predicted.status = TrackStatus::kPredicted;
+  predicted.last_seen_time = kT0;
+  const auto output = core.onState(predicted, kT0 + 0.6);
+  ASSERT_TRUE(output);
+  EXPECT_EQ(output->stop, StopReason::kStaleState);
+  EXPECT_EQ(output->left, 0.0);
+  // Its own robot left the view: stopped too.
+  ObservedState left = stateOf(1, kT0 + 0.7, {0, 0}, 0, {0.25, 0});
+  left.status = TrackStatus::kLeftView;
+  EXPECT_EQ(core.onState(left, kT0 + 0.7)->stop, StopReason::kStaleState);
+  // A last-seen stamp after the capture stamp is impossible: dropped.
+  ObservedState bad = stateOf(2, kT0 + 0.8, {1, 0}, 0, {0, 0});
+  bad.last_seen_time = kT0 + 0.9;
+  EXPECT_FALSE(core.onState(bad, kT0 + 0.8));
+  EXPECT_EQ(core.counters().dropped_out_of_range, 1u);
 }
 
 }  // namespace

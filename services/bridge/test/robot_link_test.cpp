@@ -302,6 +302,34 @@ TEST(RobotLink, NoValidFrameForTheLinkTimeoutClosesReportsAndReopensWithBackoff)
   EXPECT_EQ(link.currentBackoff(), timing.reconnect_backoff_min);
 }
 
+// A robot that has not answered yet gets the handshake timeout, not the link timeout: on a
+// loaded host the first frame came later than 200 ms after every open, and closing the port then
+// only started the wait again (16 links never came up in 60 s).
+TEST(RobotLink, TheFirstFrameMayTakeTheHandshakeTimeout) {
+  LinkTiming timing;
+  RobotLink link(testRobot(), timing);
+  link.tick(kT0);
+  ASSERT_EQ(link.takeActions(), std::vector<LinkAction>{LinkAction::kOpen});
+  link.onOpened(kT0);
+  link.tick(kT0 + 600ms);
+  EXPECT_TRUE(link.takeActions().empty());
+  link.onBytes(kT0 + 700ms, frame(1));
+  EXPECT_EQ(link.linkState(), LinkState::kUp);
+  // Once it streams, the link timeout holds again.
+  link.tick(kT0 + 700ms + 210ms);
+  EXPECT_EQ(link.takeActions(), std::vector<LinkAction>{LinkAction::kClose});
+
+  // Silent past the handshake timeout: closed and reopened later.
+  RobotLink silent(testRobot(), timing);
+  silent.tick(kT0);
+  silent.takeActions();
+  silent.onOpened(kT0);
+  silent.tick(kT0 + 1000ms);
+  EXPECT_TRUE(silent.takeActions().empty());
+  silent.tick(kT0 + 1010ms);
+  EXPECT_EQ(silent.takeActions(), std::vector<LinkAction>{LinkAction::kClose});
+}
+
 TEST(RobotLink, HangUpClosesAndTheReconnectStartsWithAStop) {
   RobotLink link(testRobot(), LinkTiming{});
   oi::CommandParser robot;

@@ -104,7 +104,12 @@ std::uint64_t accounted(const LocalizationCounters& c) {
 Problem checkState(const RobotStateOut& s, double capture_time) {
   if (s.capture_time != capture_time)
     return problem("a state not at the frame's time", robot(s.robot_id));
-  if (s.lost) return std::nullopt;  // not published
+  if (!(s.last_seen <= s.capture_time)) {
+    return problem("a state last seen after its frame", robot(s.robot_id));
+  }
+  if ((s.status == TrackStatus::kMeasured) != (s.last_seen == s.capture_time)) {
+    return problem("a state whose status and last-seen time disagree", robot(s.robot_id));
+  }
   const Eigen::Matrix4d& P = s.covariance;
   if (!s.p_W.allFinite() || !s.v_W.allFinite() || !std::isfinite(s.heading) || !P.allFinite() ||
       !std::isfinite(s.heading_variance)) {
@@ -181,7 +186,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
     if (spec == config.tags.end()) return problem("a state of an unknown robot", robot(s.robot_id));
     if (!(s.robot_id > previous_id)) return problem("states not in robot id order");
     previous_id = s.robot_id;
-    if (!s.measured) continue;
+    if (s.status != TrackStatus::kMeasured) continue;
     // Measured: its tag was seen exactly once in this frame, by a valid detection.
     int seen = 0;
     const vision::TagDetection* fused = nullptr;

@@ -91,7 +91,8 @@ TEST(LocalizationAccuracy, SixteenTagsRenderedWithNoiseAndBlur) {
     found += result.used;
     for (const RobotStateOut& state : result.states) {
       const auto& truth = robots[static_cast<std::size_t>(state.robot_id)];
-      EXPECT_TRUE(state.measured);
+      EXPECT_EQ(state.status, TrackStatus::kMeasured);
+      EXPECT_EQ(state.last_seen, 1.0);
       position_errors.push_back((state.p_W - Eigen::Vector2d(truth.x, truth.y)).norm());
       heading_errors.push_back(angleError(state.heading, truth.heading));
     }
@@ -181,9 +182,10 @@ TEST(LocalizationFilter, VelocityOfARobotAtQuarterMetrePerSecond) {
   EXPECT_GT(within_bound, static_cast<int>(0.85 * static_cast<double>(nees.size())));
 }
 
-// Predicted every frame whether seen or not; lost after lost_after, reported once, then not at
-// all; a new track when the tag comes back.
-TEST(LocalizationFilter, UnseenRobotIsPredictedThenLost) {
+// Predicted every frame whether seen or not; lost after lost_after inside the view: still
+// published, held at its last prediction, with its last-seen time; a new track when the tag comes
+// back.
+TEST(LocalizationFilter, UnseenRobotIsPredictedThenHeldNeverForgotten) {
   LocalizationConfig config = configWithTags(2);
   config.filter.lost_after = 0.35;
   LocalizationCore core(config);
@@ -195,44 +197,77 @@ TEST(LocalizationFilter, UnseenRobotIsPredictedThenLost) {
         k * dt);
     ASSERT_EQ(result.states.size(), 2U);
   }
-  // Tag 0 disappears: predicted along its velocity (0.2 m/s), heading kept, variance growing.
+  // Tag 0 disappears: predicted along its velocity (0.2 m/s) for lost_after, heading kept,
+  // variance growing; then held where the prediction ended, for as long as it stays unseen.
   std::vector<double> xs;
   std::vector<double> heading_variances;
-  int lost_reports = 0;
-  for (int k = 5; k < 12; ++k) {
+  for (int k = 5; k < 40; ++k) {
     const auto result = core.processDetections({projectedDetection(camera, 1, 1.0, 1.0, 1.0)}, k * dt);
-    for (const RobotStateOut& state : result.states) {
-      if (state.robot_id != 0) continue;
-      EXPECT_FALSE(state.measured);
-      if (state.lost) {
-        ++lost_reports;
-        EXPECT_GT((k - 4) * dt, 0.35);
-      } else {
-        xs.push_back(state.p_W.x());
-        heading_variances.push_back(state.heading_variance);
-      }
-    }
-    if (k >= 9) {
-      EXPECT_EQ(std::count_if(result.states.begin(), result.states.end(),
-                              [](const RobotStateOut& s) { return s.robot_id == 0 && !s.lost; }),
-                0)
-          << "frame " << k;
-    }
+    ASSERT_EQ(result.states.size(), 2U) << "frame " << k;
+    const RobotStateOut& state = result.states[0];
+    ASSERT_EQ(state.robot_id, 0);
+    EXPECT_EQ(state.status, TrackStatus::kPredicted);
+    EXPECT_DOUBLE_EQ(state.last_seen, 0.4);
+    EXPECT_DOUBLE_EQ(state.capture_time, k * dt);
+    xs.push_back(state.p_W.x());
+    heading_variances.push_back(state.heading_variance);
   }
-  EXPECT_EQ(lost_reports, 1);
   EXPECT_EQ(core.counters().tracks_lost, 1U);
-  ASSERT_EQ(xs.size(), 3U);
+  EXPECT_EQ(core.counters().tracks_left_view, 0U);
+  EXPECT_EQ(core.trackedCount(), 2);
   EXPECT_GT(xs[0], 0.08);
   EXPECT_GT(xs[1], xs[0]);
+  EXPECT_GT(xs[2], xs[1]);           // 0.7 s: 0.3 s unseen, still predicted
+  EXPECT_EQ(xs.back(), xs[3]);       // 0.8 s on: lost, held
+  EXPECT_LT(xs.back(), 0.08 + 0.2 * 0.4 + 0.02);
   EXPECT_GT(heading_variances[1], heading_variances[0]);
   // It comes back somewhere else: a new track starts there, without a jump velocity.
   const auto result = core.processDetections(
       {projectedDetection(camera, 0, -1.0, 0.5, 0.0), projectedDetection(camera, 1, 1.0, 1.0, 1.0)},
-      1.3);
+      4.0);
   ASSERT_EQ(result.states.size(), 2U);
+  EXPECT_EQ(result.states[0].status, TrackStatus::kMeasured);
   EXPECT_NEAR(result.states[0].p_W.x(), -1.0, 1e-6);
   EXPECT_EQ(result.states[0].v_W.norm(), 0.0);
   EXPECT_EQ(core.counters().tracks_started, 3U);
+}
+
+// A robot lost where its tag is not wholly inside the image has left the view: reported once as
+// kLeftView, then no longer published; seen again, it is a new track.
+TEST(LocalizationFilter, ARobotLostAtTheEdgeOfTheViewLeftIt) {
+  LocalizationConfig config = configWithTags(2);
+  config.filter.lost_after = 0.35;
+  LocalizationCore core(config);
+  const vision::CameraModel& camera = core.camera();
+  // The floor point at the image's right edge, on the tag plane: the tag drives out through it.
+  const auto edge = camera.floorPoint(Eigen::Vector2d(camera.width() - 1.0, camera.height() / 2.0),
+                                      config.tags[0].height);
+  ASSERT_TRUE(edge);
+  const double step = 0.03;  // [m] per 0.1 s frame
+  int k = 0;
+  for (; k < 10; ++k) {
+    const double x = edge->x() - 0.3 + step * k;
+    core.processDetections({projectedDetection(camera, 0, x, edge->y(), 0.0),
+                            projectedDetection(camera, 1, 0.0, 0.0, 0.0)},
+                           k * 0.1);
+  }
+  int left_reports = 0;
+  for (; k < 30; ++k) {
+    const auto result = core.processDetections({projectedDetection(camera, 1, 0.0, 0.0, 0.0)}, k * 0.1);
+    for (const RobotStateOut& state : result.states) {
+      if (state.robot_id != 0) continue;
+      if (state.status == TrackStatus::kLeftView) {
+        ++left_reports;
+        EXPECT_GT(k * 0.1 - state.last_seen, 0.35);
+      } else {
+        EXPECT_EQ(state.status, TrackStatus::kPredicted);
+        EXPECT_EQ(left_reports, 0) << "published after it left, frame " << k;
+      }
+    }
+  }
+  EXPECT_EQ(left_reports, 1);
+  EXPECT_EQ(core.counters().tracks_left_view, 1U);
+  EXPECT_EQ(core.trackedCount(), 1);
 }
 
 TEST(LocalizationBadInput, EmptyAndWrongSizedFramesAreCountedAndChangeNothing) {
@@ -365,17 +400,18 @@ TEST(LocalizationBadInput, AStampLeapingAheadStartsANewFiniteTrack) {
   ASSERT_EQ(result.status, FrameStatus::kProcessed);
   ASSERT_EQ(result.states.size(), 2U);
   const RobotStateOut& seen = result.states[0];
-  EXPECT_TRUE(seen.measured);
-  EXPECT_FALSE(seen.lost);
+  EXPECT_EQ(seen.status, TrackStatus::kMeasured);
   EXPECT_TRUE(seen.p_W.allFinite() && seen.v_W.allFinite() && seen.covariance.allFinite());
   EXPECT_NEAR(seen.p_W.x(), 0.5, 1e-3);
   EXPECT_EQ(seen.v_W, Eigen::Vector2d::Zero());  // a new track, no jump velocity
   const RobotStateOut& unseen = result.states[1];
-  EXPECT_TRUE(unseen.lost);
+  EXPECT_EQ(unseen.status, TrackStatus::kPredicted);  // lost inside the view: held
+  EXPECT_DOUBLE_EQ(unseen.last_seen, 1.2);
   EXPECT_TRUE(unseen.covariance.allFinite());  // its last estimate, not extrapolated to 1e300
-  EXPECT_EQ(core.counters().tracks_lost, 2U);
+  EXPECT_TRUE(unseen.p_W.allFinite());
+  EXPECT_EQ(core.counters().tracks_lost, 1U);
   EXPECT_EQ(core.counters().tracks_started, 3U);
-  EXPECT_EQ(core.trackedCount(), 1);
+  EXPECT_EQ(core.trackedCount(), 2);
 }
 
 }  // namespace

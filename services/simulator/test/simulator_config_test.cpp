@@ -224,7 +224,7 @@ TEST(SimulatorConfig, FaultsNeedWhatTheirKindNeeds) {
             "sim.yaml: faults[0].kind: missing required key");
   EXPECT_EQ(errorOf("faults: [{kind: explode, start: 1, duration: 1}]"),
             "sim.yaml: faults[0].kind: must be one of link_drop, camera_stall, latency, "
-            "wheel_drop (got 'explode')");
+            "wheel_drop, tag_hidden (got 'explode')");
   EXPECT_EQ(errorOf("faults: [{kind: camera_stall, robot: 1, start: 1, duration: 1}]"),
             "sim.yaml: faults[0].robot: not allowed for camera_stall (got '1')");
   EXPECT_EQ(errorOf("faults: [{kind: latency, robot: 1, start: 1, duration: 1}]"),
@@ -294,6 +294,14 @@ TEST(SimulatorConfig, FaultsFromTheCommandLine) {
   const auto latency = parseFault("latency:1:0:5:0.2");
   ASSERT_TRUE(latency);
   EXPECT_DOUBLE_EQ(latency->latency, 0.2);
+  const auto hidden = parseFault("tag_hidden:9:4:2.5");
+  ASSERT_TRUE(hidden);
+  EXPECT_EQ(hidden->kind, FaultSpec::Kind::kTagHidden);
+  EXPECT_EQ(hidden->robot_id, 9);
+  EXPECT_DOUBLE_EQ(hidden->start, 4.0);
+  EXPECT_DOUBLE_EQ(hidden->duration, 2.5);
+  EXPECT_FALSE(parseFault("tag_hidden:9:4"));
+  EXPECT_FALSE(parseFault("tag_hidden:9:4:0"));
   EXPECT_FALSE(parseFault("link_drop:3:2.5"));
   EXPECT_FALSE(parseFault("camera_stall:1:0"));
   EXPECT_FALSE(parseFault("explode:1:1:1"));

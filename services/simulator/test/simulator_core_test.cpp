@@ -1,5 +1,6 @@
 #include "simulator_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 
@@ -63,6 +64,34 @@ TEST(SimulatorCore, FramesAtTheFrameRateAndStallsLeaveSequenceGaps) {
   for (std::size_t i = 0; i < times.size(); ++i) {
     EXPECT_NEAR(times[i], sequence[i] / 15.0, 0.005 + 1e-9);
   }
+}
+
+// A hidden tag: the body is still drawn, the tag is not; robots and moving obstacles alike, only
+// while the fault lasts (mission time) and only once the mission runs.
+TEST(SimulatorCore, AHiddenTagIsNotInTheFramesWhileTheFaultLasts) {
+  SimulatorConfig config;
+  config.faults.push_back(FaultSpec{FaultSpec::Kind::kTagHidden, 9, 0.2, 0.3, 0.0});
+  config.faults.push_back(FaultSpec{FaultSpec::Kind::kTagHidden, 2, 0.2, 0.3, 0.0});
+  SimulatorCore core(fourCorners(), config, SimulatorCore::Start::kOnRequest);
+  vision::TagDetector detector;
+  const auto idsSeen = [&] {
+    cv::Mat frame;
+    core.renderFrame(frame);
+    std::vector<int> ids;
+    for (const vision::TagDetection& detection : detector.detect(frame)) ids.push_back(detection.id);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+  };
+  while (core.time() < 0.3) core.step();  // before the mission: fault times are mission times
+  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 2, 3, 4, 9}));
+  core.startMission();
+  while (core.missionTime() < 0.25) core.step();
+  EXPECT_TRUE(core.tagHidden(9));
+  EXPECT_FALSE(core.tagHidden(1));
+  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 3, 4}));
+  while (core.missionTime() < 0.55) core.step();
+  EXPECT_FALSE(core.tagHidden(9));
+  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 2, 3, 4, 9}));
 }
 
 TEST(SimulatorCore, FaultsDropLinksChangeLatencyAndDropWheels) {

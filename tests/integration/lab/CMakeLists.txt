@@ -15,7 +15,7 @@ hrvo_target_warnings(lab_integration_test)
 add_dependencies(lab_integration_test hrvo-lab)
 gtest_discover_tests(lab_integration_test
   TEST_PREFIX "lab_integration."
-  TEST_FILTER "-*WithDdsSecurity*"
+  TEST_FILTER "-*WithDdsSecurity*:Starved/*"
   PROPERTIES LABELS lab
              TIMEOUT 240
              FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
@@ -27,6 +27,17 @@ gtest_discover_tests(lab_integration_test
   TEST_FILTER "*WithDdsSecurity*"
   PROPERTIES LABELS lab
              TIMEOUT 240
+             RUN_SERIAL TRUE
+             FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
+  DISCOVERY_TIMEOUT 60)
+
+# The starved lab (busy loops beside the lab at nice 10): alone, so that it starves itself and
+# not the other tests, and for long, since it may start and arrive late.
+gtest_discover_tests(lab_integration_test
+  TEST_PREFIX "lab_integration."
+  TEST_FILTER "Starved/*"
+  PROPERTIES LABELS lab
+             TIMEOUT 600
              RUN_SERIAL TRUE
              FAIL_REGULAR_EXPRESSION "${HRVO_SANITIZER_FAIL_REGEX}"
   DISCOVERY_TIMEOUT 60)

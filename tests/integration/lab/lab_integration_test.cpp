@@ -76,14 +76,17 @@ class LabRunTest : public ::testing::Test {
   }
   void TearDown() override { pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr); }
 
-  // Runs hrvo-lab to the end; returns its exit status.
-  int runLab(const fs::path& scenario, int domain, const std::vector<std::string>& extra = {}) {
-    std::vector<std::string> argv = {HRVO_LAB_PATH, "run", scenario.string(), "--out",
-                                     out_.string(), "--domain", std::to_string(domain)};
+  // Runs hrvo-lab to the end (as `prefix`... hrvo-lab ..., e.g. under nice); returns its exit
+  // status.
+  int runLab(const fs::path& scenario, int domain, const std::vector<std::string>& extra = {},
+             const std::vector<std::string>& prefix = {}, double timeout = 220.0) {
+    std::vector<std::string> argv = prefix;
+    argv.insert(argv.end(), {HRVO_LAB_PATH, "run", scenario.string(), "--out", out_.string(),
+                             "--domain", std::to_string(domain)});
     argv.insert(argv.end(), extra.begin(), extra.end());
     ProcessGroup group;
     ChildProcess& lab = group.start({"hrvo-lab", argv, out_ / "hrvo-lab.log", {}});
-    EXPECT_TRUE(group.waitAll(220.0)) << "hrvo-lab did not finish";
+    EXPECT_TRUE(group.waitAll(timeout)) << "hrvo-lab did not finish";
     group.stopAll({}, 5.0);
     log_ = readText(out_ / "hrvo-lab.log");
     const int status = *lab.waitStatus();
@@ -118,6 +121,8 @@ class LabRunTest : public ::testing::Test {
   std::string log_;
   sigset_t old_mask_{};
 };
+
+double speedOf(const TraceRow& row) { return std::hypot(row.vx, row.vy); }
 
 struct LabCase {
   const char* scenario;
@@ -181,6 +186,92 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, LabScenarioTest,
                                            LabCase{"circle_16", 9, HRVO_LAB_HD_CONFIG, 80.0, 1.3}),
                          [](const auto& test) { return std::string(test.param.scenario); });
 
+// The lab starved of CPU: hrvo-lab and every process it starts at nice 10 beside busy loops at
+// nice 0 (three loops on the two cores: ~7 % of a core per lab process while they all run). It
+// may start late and arrive late; it must start, never collide, and stop cleanly.
+struct OverloadCase {
+  const char* scenario;
+  int domain_offset;
+  const char* lab_config;
+  int spinners = 3;
+  int nice = 10;
+};
+
+void PrintTo(const OverloadCase& overload, std::ostream* out) { *out << overload.scenario; }
+
+class LabOverloadTest : public LabRunTest, public ::testing::WithParamInterface<OverloadCase> {};
+
+TEST_P(LabOverloadTest, AStarvedLabStartsLateAndSlowsButNeverCollides) {
+  const OverloadCase& overload = GetParam();
+  ProcessGroup spinners;
+  for (int i = 0; i < overload.spinners; ++i) {
+    spinners.start({cat("spinner_", i), {"/bin/sh", "-c", "while :; do :; done"},
+                    out_ / cat("spinner_", i, ".log"), {}});
+  }
+  const fs::path scenario = fs::path(HRVO_SCENARIO_DIR) / (std::string(overload.scenario) + ".yaml");
+  const int status =
+      runLab(scenario, domainFor(overload.domain_offset), {"--config", overload.lab_config},
+             {"nice", "-n", std::to_string(overload.nice)}, 560.0);
+  spinners.stopAll({}, 2.0);
+  ASSERT_TRUE(fs::exists(out_ / "metrics.json")) << "the mission never ran:\n" << log_;
+  // 0: all arrived; 1: some did not within max_time (late is allowed, a collision is not).
+  EXPECT_TRUE(status == 0 || status == 1) << log_;
+  const YAML::Node m = metrics();
+  EXPECT_EQ(m["collisions"].as<int>(), 0) << log_;
+  EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
+  for (const auto& process : m["processes"]) {
+    EXPECT_EQ(process.second.as<std::string>(), "exit status 0") << process.first.as<std::string>();
+  }
+  const std::string ready = log_.substr(0, log_.find("mission starts"));
+  RecordProperty("ready_line", ready.substr(ready.rfind("ready after")));
+  RecordProperty("all_reached", m["all_reached"].as<bool>() ? "true" : "false");
+  RecordProperty("makespan_s", m["makespan_s"].as<std::string>());
+  RecordProperty("e2e_p50_p99_ms", cat(m["e2e_latency_p50_ms"].as<double>(), " / ",
+                                       m["e2e_latency_p99_ms"].as<double>()));
+  RecordProperty("min_clearance_m", m["min_clearance_m"].as<std::string>());
+  expectNothingLeft();
+}
+
+INSTANTIATE_TEST_SUITE_P(Starved, LabOverloadTest,
+                         ::testing::Values(OverloadCase{"circle_8", 14, HRVO_LAB_CONFIG},
+                                           OverloadCase{"circle_16", 15, HRVO_LAB_HD_CONFIG}),
+                         [](const auto& test) { return std::string(test.param.scenario); });
+
+// A robot's tag hidden from the camera (a person's arm, glare) while the others cross where it
+// stands: its agent stops it (its own state goes stale), the localization keeps publishing it
+// where it was last seen, and every agent avoids the disc it could have reached since.
+TEST_F(LabRunTest, AHiddenRobotIsStillAvoided) {
+  ASSERT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(16),
+                   {"--fault", "tag_hidden:1:5:4"}),
+            0)
+      << log_;
+  const YAML::Node m = metrics();
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
+  EXPECT_TRUE(m["all_reached"].as<bool>());
+  // Robot 1 stood still while hidden, from its agent's stale_after (0.5 s) and the radio's 50 ms.
+  double moving_hidden = 0.0;
+  for (const TraceRow& row : rows()) {
+    if (row.id == 1 && row.t > 5.75 && row.t < 9.0) moving_hidden = std::max(moving_hidden, speedOf(row));
+  }
+  EXPECT_LT(moving_hidden, 1e-9);
+  EXPECT_NE(readText(out_ / "logs" / "localization.log").find("robot 1 unseen for"),
+            std::string::npos);
+  expectNothingLeft();
+}
+
+// The moving obstacle (it does not react and keeps its velocity) hidden for 4 s while it crosses
+// the robots' paths: predicted, and grown by how far it could have gone, it is still avoided.
+TEST_F(LabRunTest, AHiddenMovingObstacleIsStillAvoided) {
+  const int status = runLab(fs::path(HRVO_SCENARIO_DIR) / "moving_obstacle.yaml", domainFor(17),
+                            {"--fault", "tag_hidden:4:3.5:4"});
+  EXPECT_EQ(status, 0) << log_;
+  const YAML::Node m = metrics();
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
+  expectNothingLeft();
+}
+
 TEST_F(LabRunTest, WithDdsSecurityEveryProcessHasItsIdentityAndAllArrive) {
   ASSERT_EQ(runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(13), {"--secure"}),
             0)
@@ -216,8 +307,6 @@ fs::path shortFourCorners(const fs::path& dir) {
   std::ofstream(path) << text;
   return path;
 }
-
-double speedOf(const TraceRow& row) { return std::hypot(row.vx, row.vy); }
 
 TEST_F(LabRunTest, AKilledAgentsRobotIsStoppedAndTheOthersStillArrive) {
   constexpr double kKillAt = 4.0;

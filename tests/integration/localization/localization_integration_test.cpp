@@ -190,8 +190,8 @@ TEST(LocalizationProcess, RobotStatesCarryFrameStampsAndTruePoses) {
 
 // Bad frames (wrong size, wrong encoding, data of the wrong length, another camera, a stamp
 // going backwards) give no states, are counted on Health, and the process keeps working; a robot
-// that disappears is no longer published after lost_after.
-TEST(LocalizationProcess, BadFramesAreCountedAndLostRobotsStop) {
+// whose tag disappears inside the view is still published, predicted, then held.
+TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
   const int domain = localizationDomain(1);
   Lab lab(domain);
   auto process = startLocalization(domain, writeConfig("localization_bad.yaml"));
@@ -230,25 +230,30 @@ TEST(LocalizationProcess, BadFramesAreCountedAndLostRobotsStop) {
   unset.capture_stamp(builtin_interfaces::msg::Time{});
   sendBad(unset);                                          // unset stamp
 
-  // Still working; robot 12's tag disappears: after lost_after (0.4 s) it is not published.
+  // Still working; robot 12's tag disappears: it stays published, predicted, with the stamp of
+  // the frame that last measured it; past lost_after (0.4 s) held where the prediction ended.
   robots[1].tag_id = -1;
-  std::vector<bool> has_12;
+  std::vector<double> xs_12;
   for (int k = 0; k < 12; ++k) {
     renderer.render(robots, image);
     const WallTime capture = t1 + 100ms + k * 67ms;
     lab.frames.write(frameOf(image, sequence++, capture));
-    const auto states = lab.statesFor(toStamp(capture), 3, 2s);
-    ASSERT_GE(states.size(), 3U) << "frame " << k;
-    has_12.push_back(std::any_of(states.begin(), states.end(),
-                                 [](const RobotState& s) { return s.robot_id() == 12; }));
+    const auto states = lab.statesFor(toStamp(capture), 4, 2s);
+    ASSERT_EQ(states.size(), 4U) << "frame " << k;
+    const auto state_12 = std::find_if(states.begin(), states.end(),
+                                       [](const RobotState& s) { return s.robot_id() == 12; });
+    ASSERT_NE(state_12, states.end()) << "frame " << k;
+    EXPECT_EQ(state_12->track_status(), hrvo_msgs::msg::RobotState_Constants::TRACK_PREDICTED);
+    EXPECT_TRUE(sameStamp(state_12->last_seen_stamp(), toStamp(t0))) << "frame " << k;
+    for (const RobotState& s : states) {
+      if (s.robot_id() == 12) continue;
+      EXPECT_EQ(s.track_status(), hrvo_msgs::msg::RobotState_Constants::TRACK_MEASURED);
+      EXPECT_TRUE(sameStamp(s.last_seen_stamp(), toStamp(capture)));
+    }
+    xs_12.push_back(state_12->x());
     std::this_thread::sleep_for(60ms);
   }
-  // Predicted while unseen (0.1 + k * 0.067 s since last seen <= 0.4), then gone for good.
-  EXPECT_TRUE(has_12.front());
-  EXPECT_FALSE(has_12.back());
-  for (std::size_t k = 1; k < has_12.size(); ++k) {
-    EXPECT_FALSE(has_12[k] && !has_12[k - 1]) << "published again after lost, frame " << k;
-  }
+  EXPECT_EQ(xs_12.back(), xs_12[xs_12.size() - 2]);  // held
 
   const auto states = lab.states.entries();
   for (const auto& entry : states) {
