@@ -16,8 +16,10 @@ set(HRVO_TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${HRVO_TEST_OUT})
 
 # Every shipped scenario, in hrvo mode, with both kinematics: hrvo-sim exits 0 only when all
-# robots arrived and nothing collided.
-set(_scenarios four_corners moving_obstacle four_corners_5hz headon circle_16 circle_128)
+# robots arrived and nothing collided. The *_dropouts ones see through the sensing model with
+# dropouts (seed 1).
+set(_scenarios four_corners moving_obstacle four_corners_5hz headon circle_16 circle_128
+               four_corners_dropouts circle_16_dropouts)
 foreach(scenario IN LISTS _scenarios)
   foreach(kinematics holonomic differential_drive)
     add_test(NAME scenario.${scenario}.${kinematics}

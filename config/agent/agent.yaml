@@ -23,4 +23,5 @@ timing:
 unseen:                   # neighbours the camera has not measured lately are never ignored
   neighbor_max_speed: 0.5 # m/s, their disc grows by (this + their speed) * time unseen
   reciprocity_timeout: 0.5 # s, unseen longer: avoided as non-cooperative (their agent stopped them)
+  cooperative_stop_within: 1.0 # s, a robot the camera lost stands still by then (its agent stops it)
 ownership_strength: 10

@@ -50,6 +50,8 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
         unseen->positive("neighbor_max_speed", core.unseen.neighbor_max_speed);
     core.unseen.reciprocity_timeout =
         unseen->nonNegative("reciprocity_timeout", core.unseen.reciprocity_timeout);
+    core.unseen.cooperative_stop_within =
+        unseen->nonNegative("cooperative_stop_within", core.unseen.cooperative_stop_within);
     unseen->finish();
   }
   settings.ownership_strength = static_cast<std::uint32_t>(

@@ -201,19 +201,28 @@ WheelOutput AgentCore::plan(double now) {
   last_oldest_neighbor_ = 0.0;
   if (output.stop != StopReason::kNone) return output;
 
-  // Neighbours: the others' latest states predicted to this frame's capture time, each grown by
-  // how far it could have gone since it was last measured (none are dropped for their age).
+  // Neighbours: each other robot's latest state, which is its estimate at its last measurement
+  // when the camera has not seen it since, predicted to this frame's capture time and grown by
+  // how far it could have gone meanwhile (none are dropped for their age).
   const double t = own.capture_time;
-  const double max_speed = config_.unseen.neighbor_max_speed;
-  const auto discOfOther = [&](const ObservedState& other) {
-    const Eigen::Vector2d p_W = other.p_W + (t - other.capture_time) * other.v_W;
-    return widenUnseen(discOf(other, p_W), t - lastSeen(other), max_speed);
+  UnseenPolicy unseen_policy = config_.unseen;
+  unseen_policy.frame_allowance = config_.default_cycle;
+  const auto predicted = [&](const ObservedState& other) {
+    const UnseenTime unseen{other.capture_time - lastSeen(other), t - other.capture_time};
+    UnseenNeighbor neighbor = predictUnseen(discOf(other, other.p_W), other.cooperative, unseen,
+                                            unseen_policy);
+    if (t < other.capture_time) {
+      // A neighbour's state newer than the own one (frames arrive in any order): back to t.
+      neighbor.disc.p_W += (t - other.capture_time) * other.v_W;
+    }
+    return neighbor;
   };
   candidates_.clear();
   for (int slot = 0; slot < static_cast<int>(others_.size()); ++slot) {
-    const DiscState disc = discOfOther(others_[slot]);
+    const ObservedState& other = others_[slot];
+    const DiscState disc = predicted(other).disc;
     // Surface distance: a grown disc counts from its edge.
-    const double gap = (disc.p_W - own.p_W).norm() - (disc.radius - others_[slot].radius);
+    const double gap = (disc.p_W - own.p_W).norm() - disc.position_sigma;
     if (gap > config_.neighbor_dist) continue;
     candidates_.emplace_back(gap, slot);
   }
@@ -225,11 +234,11 @@ WheelOutput AgentCore::plan(double now) {
   for (std::size_t k = 0; k < keep; ++k) {
     const ObservedState& other = others_[candidates_[k].second];
     const double unseen = t - lastSeen(other);
-    any_unseen = any_unseen || unseen > 0.0;
+    any_unseen = any_unseen || other.status != TrackStatus::kMeasured ||
+                 t - other.capture_time > config_.default_cycle;
     last_oldest_neighbor_ = std::max(last_oldest_neighbor_, unseen);
-    // Unseen for long, its own agent has stopped it: it no longer reciprocates.
-    const bool reciprocates = other.cooperative && unseen <= config_.unseen.reciprocity_timeout;
-    neighbors_.push_back({discOfOther(other), reciprocates});
+    const UnseenNeighbor neighbor = predicted(other);
+    neighbors_.push_back({neighbor.disc, neighbor.reciprocates});
   }
   if (any_unseen) ++counters_.unseen_neighbor_plans;
 

@@ -110,7 +110,7 @@ struct DataAge {
 /// stop go in with the current time, wheel speeds come out.
 ///
 /// On each new own state it predicts the other robots' latest states to its capture time, grows
-/// those not measured in that frame by how far they could have moved since (widenUnseen), keeps
+/// those not measured in that frame by how far they could have moved since (predictUnseen), keeps
 /// the max_neighbors nearest within neighbor_dist, gives cooperative ones an HRVO* and
 /// non-cooperative ones (and those unseen past unseen.reciprocity_timeout) a VO* (sigmas from the
 /// covariances), chooses v_new and converts it with Section IV-B (tau = tau_cycles * dt, dt from

@@ -56,6 +56,12 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           ++robot->second.states;
           robot->second.x = state.x();
           robot->second.y = state.y();
+          // Localization error and latency are measured on what the camera measured; an unseen
+          // robot's state is its estimate as of its last measurement.
+          if (state.track_status() != msg::RobotState_Constants::TRACK_MEASURED) {
+            ++robot->second.unseen_states;
+            return;
+          }
           states_.push_back(StateSample{state.robot_id(),
                                         dds::nanosSinceEpoch(dds::fromStamp(state.capture_stamp())),
                                         state.x(), state.y(),

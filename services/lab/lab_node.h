@@ -18,6 +18,7 @@ namespace hrvo::lab {
 /// What the launcher knows of one robot from the topics.
 struct RobotView {
   std::uint64_t states = 0;     ///< RobotState samples received
+  std::uint64_t unseen_states = 0;  ///< of those, of the robot unseen by the camera (not measured)
   double x = 0.0, y = 0.0;      ///< [m] last estimate
   std::uint64_t commands = 0;   ///< WheelCommand samples seen by the launcher
   std::uint64_t bridge_commands = 0;  ///< RobotTelemetry.commands_received: taken by the bridge

@@ -278,6 +278,9 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       track.last_seen = capture_time;
       track.heading = pose->heading;
       track.held = false;
+      track.seen_p_W = track.filter.position();
+      track.seen_v_W = track.filter.velocity();
+      track.seen_covariance = track.filter.covariance();
       ++counters_.detections_used;
       ++result.used;
     } else if (!track.filter.initialized()) {
@@ -285,13 +288,13 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     } else if (track.held) {
       status = TrackStatus::kPredicted;
     } else if (!gap) {
-      // Every track is predicted to every frame, seen or not, for lost_after.
+      // Every track is predicted to every frame, seen or not, for lost_after (where to look).
       track.filter.predict(capture_time);
       status = TrackStatus::kPredicted;
     } else {
       // Lost now. Never predicted across a longer gap (a leap of the stamps would overflow the
-      // covariance, and a robot whose agent stopped it does not keep its velocity): held. A
-      // robot is never forgotten because it was not seen, only because it left the view.
+      // covariance): held. A robot is never forgotten because it was not seen, only because it
+      // left the view.
       ++counters_.tracks_lost;
       if (atEdgeOfView(track)) {
         status = TrackStatus::kLeftView;
@@ -304,9 +307,9 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     RobotStateOut out;
     out.robot_id = track.spec.robot_id;
     out.capture_time = capture_time;
-    out.p_W = track.filter.position();
-    out.v_W = track.filter.velocity();
-    out.covariance = track.filter.covariance();
+    out.p_W = track.seen_p_W;
+    out.v_W = track.seen_v_W;
+    out.covariance = track.seen_covariance;
     out.heading = track.heading;
     const double unseen = capture_time - track.last_seen;
     // Capped at a heading uniform over the circle (pi^2 / 3): a held track stays finite whatever

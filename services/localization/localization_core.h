@@ -66,8 +66,9 @@ struct FilterConfig {
   double initial_velocity_sigma = 0.5;  ///< [m/s] std-dev of the unknown first velocity
   /// [s] Unseen this long: lost. A track lost at the edge of the view has left it and is
   /// reported once as TrackStatus::kLeftView, then forgotten; one lost inside the view is still
-  /// there (hidden, glare, a missed frame): it stays published, held at its last prediction, as
-  /// kPredicted with its last_seen, until the tag is seen again.
+  /// there (hidden, glare, a missed frame): it stays published as kPredicted, until the tag is
+  /// seen again. An unseen robot (lost or not) is published as estimated at its last measurement,
+  /// with that time in last_seen: consumers predict and grow it (hrvo::predictUnseen).
   double lost_after = 0.5;
   double heading_sigma = 0.003;       ///< [rad] std-dev of one heading measurement
   double heading_rate_sigma = 1.0;    ///< [rad/s] heading uncertainty growth while unseen
@@ -101,7 +102,7 @@ struct FloorPose {
 /// What a published state says of the tag (RobotState.track_status).
 enum class TrackStatus {
   kMeasured,   ///< the tag was measured in this frame
-  kPredicted,  ///< unseen since last_seen: predicted (for lost_after), then held
+  kPredicted,  ///< unseen since last_seen: the estimate as of then, not predicted (consumers do)
   kLeftView,   ///< lost at the edge of the view: gone; reported once, then the track is dropped
 };
 
@@ -197,7 +198,11 @@ class LocalizationCore {
     estimation::ConstantVelocityKalmanFilter filter;
     double last_seen = 0.0;
     double heading = 0.0;
-    bool held = false;  // lost inside the view: no longer predicted, published as it was
+    bool held = false;  // lost inside the view: no longer predicted
+    // The estimate just after the last measurement: what an unseen robot is published as.
+    Eigen::Vector2d seen_p_W = Eigen::Vector2d::Zero();
+    Eigen::Vector2d seen_v_W = Eigen::Vector2d::Zero();
+    Eigen::Matrix4d seen_covariance = Eigen::Matrix4d::Zero();
   };
 
   FrameResult advance(const std::vector<vision::TagDetection>& detections, double capture_time);

@@ -30,8 +30,12 @@ constexpr std::array<std::string_view, 8> kSharedRobotKeys = {
     "wheel_base",  "goal_radius", "neighbor_dist", "max_neighbors"};
 /// Keys that only make sense per robot, never in `defaults`.
 constexpr std::array<std::string_view, 4> kPerRobotKeys = {"id", "start", "goal", "velocity"};
-constexpr std::array<std::string_view, 4> kSensingKeys = {"position_sigma", "velocity_sigma",
-                                                          "latency", "rate_hz"};
+constexpr std::array<std::string_view, 6> kSensingKeys = {
+    "position_sigma", "velocity_sigma", "latency", "rate_hz", "dropout_rate", "dropout_duration"};
+/// [1/s] Largest dropout_rate: 100 dropouts per robot-second is already a dead camera.
+constexpr double kMaxDropoutRate = 100.0;
+/// [s] Longest dropout_duration.
+constexpr double kMaxDropoutDuration = 60.0;
 
 bool contains(const auto& keys, std::string_view key) {
   return std::ranges::find(keys, key) != std::ranges::end(keys);
@@ -247,6 +251,20 @@ SensingSpec ScenarioReader::readSensing(const YAML::Node& node, double time_step
     sensing.rate_hz = reader_.positive(*n, childPath(path, "rate_hz"));
   } else {
     sensing.rate_hz = 1.0 / time_step;
+  }
+  if (const YAML::Node* n = find(entries, "dropout_rate")) {
+    const std::string key_path = childPath(path, "dropout_rate");
+    sensing.dropout_rate = reader_.nonNegative(*n, key_path);
+    if (sensing.dropout_rate > kMaxDropoutRate) {
+      reader_.fail(key_path, "must be <= " + formatNumber(kMaxDropoutRate), *n);
+    }
+  }
+  if (const YAML::Node* n = find(entries, "dropout_duration")) {
+    const std::string key_path = childPath(path, "dropout_duration");
+    sensing.dropout_duration = reader_.positive(*n, key_path);
+    if (sensing.dropout_duration > kMaxDropoutDuration) {
+      reader_.fail(key_path, "must be <= " + formatNumber(kMaxDropoutDuration), *n);
+    }
   }
   return sensing;
 }

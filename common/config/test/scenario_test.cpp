@@ -163,6 +163,22 @@ sensing: {position_sigma: 0.01}
   EXPECT_DOUBLE_EQ(scenario.sensing->latency, 0.0);
 }
 
+TEST(ParseScenario, SensingDropoutsParse) {
+  const Scenario scenario = parseScenario(
+      withHeader(kTwoRobots + "sensing: {dropout_rate: 0.05, dropout_duration: 1.5}\n"), kOrigin);
+  ASSERT_TRUE(scenario.sensing.has_value());
+  EXPECT_DOUBLE_EQ(scenario.sensing->dropout_rate, 0.05);
+  EXPECT_DOUBLE_EQ(scenario.sensing->dropout_duration, 1.5);
+}
+
+TEST(ParseScenario, SensingWithoutDropoutKeysHasNoDropouts) {
+  const Scenario scenario =
+      parseScenario(withHeader(kTwoRobots + "sensing: {position_sigma: 0.01}\n"), kOrigin);
+  ASSERT_TRUE(scenario.sensing.has_value());
+  EXPECT_DOUBLE_EQ(scenario.sensing->dropout_rate, 0.0);
+  EXPECT_DOUBLE_EQ(scenario.sensing->dropout_duration, 1.0);
+}
+
 TEST(ParseScenario, EmptySensingMappingUsesZeroNoiseAndTheStepRate) {
   const Scenario scenario = parseScenario(withHeader(kTwoRobots + "sensing: {}\n"), kOrigin);
   ASSERT_TRUE(scenario.sensing.has_value());
@@ -426,6 +442,28 @@ TEST(ScenarioErrors, SensingOutOfRange) {
             "four.yaml: sensing.latency: must be >= 0 (got '-0.01')");
   EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {rate_hz: 0}\n")),
             "four.yaml: sensing.rate_hz: must be > 0 (got '0')");
+}
+
+TEST(ScenarioErrors, SensingDropoutsOutOfRange) {
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_rate: -0.1}\n")),
+            "four.yaml: sensing.dropout_rate: must be >= 0 (got '-0.1')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_rate: 101}\n")),
+            "four.yaml: sensing.dropout_rate: must be <= 100 (got '101')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_rate: 0.1, dropout_duration: 0}\n")),
+            "four.yaml: sensing.dropout_duration: must be > 0 (got '0')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_duration: -1}\n")),
+            "four.yaml: sensing.dropout_duration: must be > 0 (got '-1')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_duration: 60.5}\n")),
+            "four.yaml: sensing.dropout_duration: must be <= 60 (got '60.5')");
+}
+
+TEST(ScenarioErrors, SensingDropoutsMustBeNumbers) {
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_rate: often}\n")),
+            "four.yaml: sensing.dropout_rate: expected a number (got 'often')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_duration: '1.0'}\n")),
+            "four.yaml: sensing.dropout_duration: expected a number (got '\"1.0\"')");
+  EXPECT_EQ(errorOf(withHeader(kTwoRobots + "sensing: {dropout_rate: .nan}\n")),
+            "four.yaml: sensing.dropout_rate: must be finite (got '.nan')");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -4,11 +4,34 @@
 #include <cmath>
 
 namespace hrvo {
+namespace {
 
-DiscState widenUnseen(DiscState state, double unseen_for, double max_speed) {
-  if (!(unseen_for > 0.0) || !std::isfinite(unseen_for)) return state;
-  state.radius += (std::max(max_speed, 0.0) + state.v_W.norm()) * unseen_for;
-  return state;
+double nonNegative(double seconds) { return std::isfinite(seconds) ? std::max(seconds, 0.0) : 0.0; }
+
+}  // namespace
+
+UnseenNeighbor predictUnseen(const DiscState& last_measured, bool cooperative, UnseenTime unseen,
+                             const UnseenPolicy& policy) {
+  const double by_camera = nonNegative(unseen.by_camera);
+  const double silent = nonNegative(unseen.silent);
+  // The camera's part: a cooperative robot's own agent stops it (it sees its state age alike).
+  const bool stopped = cooperative && by_camera > policy.cooperative_stop_within;
+  const double camera_moving =
+      cooperative ? std::min(by_camera, policy.cooperative_stop_within) : by_camera;
+  // A stopped robot stays stopped through any silence; otherwise the silence counts in full.
+  const double moving = camera_moving + (stopped ? 0.0 : silent);
+  // Growth: all the camera's part, and the silence beyond one frame's arrival order.
+  const double growing = camera_moving + (stopped ? 0.0 : std::max(silent - policy.frame_allowance, 0.0));
+
+  UnseenNeighbor neighbor;
+  neighbor.disc = last_measured;
+  neighbor.disc.p_W += moving * last_measured.v_W;
+  if (stopped) neighbor.disc.v_W.setZero();
+  // An uncertainty, not a body: it grows the cones as a position sigma does (Section IV-C), and an
+  // agent inside it is asked not to approach rather than to flee (makeVelocityObstacle).
+  neighbor.disc.position_sigma += std::max(policy.neighbor_max_speed, 0.0) * growing;
+  neighbor.reciprocates = cooperative && by_camera + silent <= policy.reciprocity_timeout;
+  return neighbor;
 }
 
 }  // namespace hrvo

@@ -63,10 +63,13 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
   const Vector2& base_apex = kind == ObstacleKind::kVo ? vo_apex : rvo_apex;
 
   if (!(distance > combined_radius)) {
-    // Already overlapping (or exactly coincident): push apart along the line of centres.
+    // Already overlapping (or exactly coincident): push apart along the line of centres, as fast
+    // as the bodies (radii and margin) overlap; an overlap of the uncertainty alone (a neighbour
+    // unseen for a while: it is probably not here) only forbids approaching it.
     const Vector2 direction_to_b = distance > 0.0 ? Vector2(p_AB / distance) : Vector2::UnitX();
+    const double bodies = a.radius + b.radius + std::max(options.safety_margin, 0.0);
     VelocityObstacle obstacle = makeOverlapHalfPlane(
-        base_apex, direction_to_b, combined_radius - distance, options, p_AB, combined_radius);
+        base_apex, direction_to_b, std::max(bodies - distance, 0.0), options, p_AB, combined_radius);
     obstacle.agent_velocity = a.v_W;
     obstacle.neighbor_velocity = b.v_W;
     obstacle.responsibility = kind == ObstacleKind::kVo ? 1.0 : 0.5;

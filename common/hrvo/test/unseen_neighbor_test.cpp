@@ -18,41 +18,90 @@ DiscState movingDisc() {
   return disc;
 }
 
-TEST(WidenUnseen, MeasuredNowIsUnchanged) {
-  const DiscState widened = widenUnseen(movingDisc(), 0.0, 0.5);
-  EXPECT_EQ(widened.radius, 0.17);
-  EXPECT_EQ(widened.p_W, movingDisc().p_W);
-  EXPECT_EQ(widened.position_sigma, 0.001);
+UnseenPolicy policy() {
+  UnseenPolicy p;
+  p.neighbor_max_speed = 0.5;
+  p.reciprocity_timeout = 0.5;
+  p.cooperative_stop_within = 1.0;
+  p.frame_allowance = 0.1;
+  return p;
 }
 
-TEST(WidenUnseen, RadiusGrowsByMaxSpeedPlusOwnSpeedTimesAge) {
-  // 2 s unseen at max speed 0.5 m/s and |v| = 0.5 m/s: reach (0.5 + 0.5) * 2 = 2 m.
-  const DiscState widened = widenUnseen(movingDisc(), 2.0, 0.5);
-  EXPECT_DOUBLE_EQ(widened.radius, 0.17 + 2.0);
-  EXPECT_EQ(widened.p_W, movingDisc().p_W);
-  EXPECT_EQ(widened.v_W, movingDisc().v_W);
-  EXPECT_EQ(widened.velocity_sigma, 0.01);
+TEST(PredictUnseen, MeasuredNowIsUnchanged) {
+  const UnseenNeighbor n = predictUnseen(movingDisc(), true, {0.0, 0.0}, policy());
+  EXPECT_EQ(n.disc.radius, 0.17);
+  EXPECT_EQ(n.disc.p_W, movingDisc().p_W);
+  EXPECT_EQ(n.disc.v_W, movingDisc().v_W);
+  EXPECT_EQ(n.disc.position_sigma, 0.001);
+  EXPECT_TRUE(n.reciprocates);
 }
 
-TEST(WidenUnseen, EveryReachablePositionStaysInside) {
-  // Last measured at p0 with v; the prediction is p0 + v * age. Any path at <= max_speed ends
-  // within max_speed * age of p0: check the farthest points in 16 directions.
-  const double age = 1.5;
-  const double max_speed = 0.5;
-  DiscState predicted = movingDisc();
-  const Vector2 p0 = predicted.p_W - age * predicted.v_W;
-  const DiscState widened = widenUnseen(predicted, age, max_speed);
-  for (int k = 0; k < 16; ++k) {
-    const double angle = k * 2.0 * M_PI / 16.0;
-    const Vector2 reached = p0 + max_speed * age * Vector2(std::cos(angle), std::sin(angle));
-    EXPECT_LE((reached - widened.p_W).norm() + predicted.radius, widened.radius + 1e-12) << k;
+// Within one frame's arrival order the prediction bridges the gap, nothing grows.
+TEST(PredictUnseen, ASampleOneFrameOldIsPredictedNotGrown) {
+  const UnseenNeighbor n = predictUnseen(movingDisc(), true, {0.0, 0.08}, policy());
+  EXPECT_EQ(n.disc.position_sigma, 0.001);
+  EXPECT_TRUE(n.disc.p_W.isApprox(Vector2(2.0 + 0.3 * 0.08, 0.4 * 0.08)));
+  EXPECT_TRUE(n.reciprocates);
+}
+
+// A non-cooperative neighbour unseen 2 s: predicted 2 s ahead, reach 0.5 m/s * 2 s = 1 m, and it
+// keeps growing.
+TEST(PredictUnseen, ANonCooperativeNeighbourKeepsMovingAndGrowing) {
+  const UnseenNeighbor two = predictUnseen(movingDisc(), false, {2.0, 0.0}, policy());
+  EXPECT_TRUE(two.disc.p_W.isApprox(Vector2(2.6, 0.8)));
+  EXPECT_DOUBLE_EQ(two.disc.position_sigma, 0.001 + 1.0);
+  EXPECT_EQ(two.disc.radius, 0.17);
+  EXPECT_EQ(two.disc.v_W, movingDisc().v_W);
+  EXPECT_FALSE(two.reciprocates);
+  const UnseenNeighbor five = predictUnseen(movingDisc(), false, {5.0, 0.0}, policy());
+  EXPECT_DOUBLE_EQ(five.disc.position_sigma, 0.001 + 2.5);
+}
+
+// A cooperative neighbour unseen by the camera: it reciprocates up to reciprocity_timeout, moves
+// and grows for at most cooperative_stop_within (1 s: reach 0.5 m), then stands where that
+// prediction ended, velocity 0.
+TEST(PredictUnseen, ACooperativeNeighbourUnseenByTheCameraStopsWithinTheBound) {
+  const UnseenNeighbor early = predictUnseen(movingDisc(), true, {0.4, 0.0}, policy());
+  EXPECT_TRUE(early.reciprocates);
+  EXPECT_DOUBLE_EQ(early.disc.position_sigma, 0.001 + 0.2);
+  const UnseenNeighbor later = predictUnseen(movingDisc(), true, {0.6, 0.0}, policy());
+  EXPECT_FALSE(later.reciprocates);
+  for (const double age : {1.5, 5.0, 3600.0}) {
+    const UnseenNeighbor n = predictUnseen(movingDisc(), true, {age, 0.05}, policy());
+    EXPECT_TRUE(n.disc.p_W.isApprox(Vector2(2.3, 0.4))) << age;
+    EXPECT_EQ(n.disc.v_W, Vector2::Zero()) << age;
+    EXPECT_DOUBLE_EQ(n.disc.position_sigma, 0.001 + 0.5) << age;
+    EXPECT_FALSE(n.reciprocates) << age;
   }
 }
 
-TEST(WidenUnseen, BadAgesLeaveTheDiscAlone) {
-  EXPECT_EQ(widenUnseen(movingDisc(), -1.0, 0.5).radius, 0.17);
-  EXPECT_EQ(widenUnseen(movingDisc(), std::numeric_limits<double>::quiet_NaN(), 0.5).radius, 0.17);
-  EXPECT_EQ(widenUnseen(movingDisc(), std::numeric_limits<double>::infinity(), 0.5).radius, 0.17);
+// States that stop arriving promise nothing: even a cooperative neighbour keeps moving and growing
+// (its agent may still hear them).
+TEST(PredictUnseen, SilenceIsNeverCapped) {
+  const UnseenNeighbor n = predictUnseen(movingDisc(), true, {0.0, 5.0}, policy());
+  EXPECT_TRUE(n.disc.p_W.isApprox(Vector2(3.5, 2.0)));
+  EXPECT_DOUBLE_EQ(n.disc.position_sigma, 0.001 + 0.5 * (5.0 - 0.1));
+  EXPECT_FALSE(n.reciprocates);
+}
+
+// Every position a neighbour going straight on, slowing or stopping could have reached stays
+// inside the grown disc.
+TEST(PredictUnseen, StraightOnSlowingOrStoppingStaysInside) {
+  const double age = 1.5;
+  const DiscState last = movingDisc();
+  const UnseenNeighbor n = predictUnseen(last, false, {age, 0.0}, policy());
+  for (const double fraction : {0.0, 0.25, 0.5, 1.0}) {
+    const Vector2 reached = last.p_W + fraction * age * last.v_W;
+    EXPECT_LE((reached - n.disc.p_W).norm() + last.radius,
+              n.disc.radius + n.disc.position_sigma - last.position_sigma + 1e-12)
+        << fraction;
+  }
+}
+
+TEST(PredictUnseen, BadTimesCountAsNone) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(predictUnseen(movingDisc(), false, {-1.0, nan}, policy()).disc.position_sigma, 0.001);
+  EXPECT_EQ(predictUnseen(movingDisc(), false, {nan, -3.0}, policy()).disc.p_W, movingDisc().p_W);
 }
 
 }  // namespace

@@ -127,6 +127,23 @@ TEST(VelocityObstacle, OverlapBecomesSeparatingHalfPlane) {
   EXPECT_FALSE(vo.contains({-0.3, -4.0}));
 }
 
+// Only the uncertainty overlaps: radii 0.5 + 0.5 at distance 1.2, position sigma 0.5 (combined
+// 1.5). The half-plane forbids approaching B but asks for no separation speed: standing still is
+// allowed, moving towards B is not.
+TEST(VelocityObstacle, AnOverlapOfTheUncertaintyAloneOnlyForbidsApproaching) {
+  ObstacleOptions options;
+  options.overlap_recovery_time = 0.5;
+  options.max_separation_speed = 0.2;
+  DiscState b = disc(1.2, 0, 0, 0);
+  b.position_sigma = 0.5;
+  const auto vo = makeVelocityObstacle(disc(0, 0, 0, 0), b, ObstacleKind::kVo, options);
+  EXPECT_DOUBLE_EQ(vo.combined_radius, 1.5);
+  expectNear(vo.apex, {0.0, 0.0});
+  EXPECT_FALSE(vo.contains({0.0, 0.0}));
+  EXPECT_FALSE(vo.contains({0.0, 0.3}));
+  EXPECT_TRUE(vo.contains({0.1, 0.0}));
+}
+
 TEST(VelocityObstacle, DegenerateInputsGiveFiniteObstacles) {
   for (const auto kind : {ObstacleKind::kVo, ObstacleKind::kRvo, ObstacleKind::kHrvo}) {
     // Coincident centres, exactly touching, and barely apart.

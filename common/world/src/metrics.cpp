@@ -164,6 +164,9 @@ void writeMetricsJson(const Metrics& m, std::ostream& out) {
   out << "  \"oscillations_per_robot\": " << jsonNumber(m.oscillations_per_robot) << ",\n";
   out << "  \"solver_ns_per_agent_step\": " << jsonNumber(m.solver_ns_per_agent_step) << ",\n";
   out << "  \"infeasible_agent_steps\": " << m.infeasible_agent_steps << ",\n";
+  out << "  \"unseen_neighbor_agent_steps\": " << m.unseen_neighbor_agent_steps << ",\n";
+  out << "  \"stale_stop_agent_steps\": " << m.stale_stop_agent_steps << ",\n";
+  out << "  \"dropouts\": " << m.dropouts << ",\n";
   out << "  \"agent_steps\": " << m.agent_steps << ",\n";
   out << "  \"steps\": " << m.steps << ",\n";
   out << "  \"sim_time_s\": " << jsonNumber(m.sim_time_s) << "\n";

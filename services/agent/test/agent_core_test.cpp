@@ -230,9 +230,10 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
   ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0));
   ASSERT_EQ(core.lastNeighbors().size(), 1u);
   EXPECT_DOUBLE_EQ(core.lastNeighbors()[0].state.radius, 0.17);
+  EXPECT_LT(core.lastNeighbors()[0].state.position_sigma, 1e-2);
   EXPECT_TRUE(core.lastNeighbors()[0].cooperative);
 
-  double previous_radius = 0.17;
+  double previous_sigma = 0.0;
   for (const double age : {1.0, 2.0, 5.0}) {
     const double t = kT0 + age;
     // The own robot is measured every frame and stands where it is (the scene frozen at t).
@@ -241,10 +242,12 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
     EXPECT_EQ(output->stop, StopReason::kNone) << age;
     ASSERT_EQ(core.lastNeighbors().size(), 1u) << age;
     const NeighborDisc& avoided = core.lastNeighbors()[0];
-    // Standing still (v = 0): reach 0.5 m/s * age.
-    EXPECT_NEAR(avoided.state.radius, 0.17 + 0.5 * age, 1e-6) << age;
-    EXPECT_GT(avoided.state.radius, previous_radius) << age;
-    previous_radius = avoided.state.radius;
+    // Silence (no state came), so no cap: reach 0.5 m/s * (age - one frame of arrival order), on
+    // top of the state's own 1 mm.
+    EXPECT_NEAR(avoided.state.position_sigma, 0.001 + 0.5 * (age - config.default_cycle), 1e-6)
+        << age;
+    EXPECT_GT(avoided.state.position_sigma, previous_sigma) << age;
+    previous_sigma = avoided.state.position_sigma;
     EXPECT_FALSE(avoided.cooperative) << age;
     EXPECT_NEAR(core.dataAge(t).oldest_neighbor, age, 1e-6);
     // The chosen velocity does not enter the grown obstacle.
@@ -254,10 +257,34 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
     EXPECT_TRUE(core.lastChoice().feasible) << age;
     EXPECT_FALSE(obstacles[0].contains(v, 1e-6)) << age << ": v " << v.transpose();
   }
-  // At 5 s the grown disc (2.67 m) covers the robot: it does not drive towards the neighbour.
+  // At 5 s the grown disc (0.17 + 2.47 m) covers the robot: it does not drive towards the
+  // neighbour.
   const auto output = core.onState(stateOf(1, kT0 + 5.1, {0, 0}, 0, {0.0, 0}), kT0 + 5.1);
   ASSERT_TRUE(output);
   EXPECT_LE(output->left + output->right, 1e-9);
+}
+
+// A cooperative neighbour the camera lost (its states keep coming, predicted): its own agent stops
+// it, so its reach grows for cooperative_stop_within (1 s: 0.5 m) and no further; a moving
+// obstacle lost alike keeps growing.
+TEST(AgentCore, ANeighbourTheCameraLostGrowsUntilItsAgentHasStoppedIt) {
+  const auto radiusAfter = [](bool cooperative, double age) {
+    AgentConfig config = configFor(1);
+    AgentCore core(config);
+    core.onGoal({1, {20.0, 0.0}, 0.25});
+    ObservedState other = stateOf(2, kT0 + age, {3.0, 2.0}, 0.0, {0, 0}, cooperative);
+    other.status = TrackStatus::kPredicted;
+    other.last_seen_time = kT0;
+    core.onState(other, kT0 + age);
+    core.onState(stateOf(1, kT0 + age, {0, 0}, 0, {0.25, 0}), kT0 + age);
+    EXPECT_EQ(core.lastNeighbors().size(), 1u);
+    EXPECT_FALSE(core.lastNeighbors()[0].cooperative);
+    return core.lastNeighbors()[0].state.position_sigma;  // the state's own is 1e-3
+  };
+  EXPECT_NEAR(radiusAfter(true, 0.8), 0.4, 2e-3);
+  EXPECT_NEAR(radiusAfter(true, 2.0), 0.5, 2e-3);
+  EXPECT_NEAR(radiusAfter(true, 5.0), 0.5, 2e-3);
+  EXPECT_NEAR(radiusAfter(false, 5.0), 2.5, 2e-3);
 }
 
 TEST(AgentCore, ANeighbourThatLeftTheViewIsForgotten) {

@@ -182,24 +182,27 @@ TEST(LocalizationFilter, VelocityOfARobotAtQuarterMetrePerSecond) {
   EXPECT_GT(within_bound, static_cast<int>(0.85 * static_cast<double>(nees.size())));
 }
 
-// Predicted every frame whether seen or not; lost after lost_after inside the view: still
-// published, held at its last prediction, with its last-seen time; a new track when the tag comes
-// back.
-TEST(LocalizationFilter, UnseenRobotIsPredictedThenHeldNeverForgotten) {
+// Unseen, a robot is published every frame as estimated at its last measurement (consumers
+// predict it), with that time; lost after lost_after inside the view it is still published, held;
+// a new track when the tag comes back.
+TEST(LocalizationFilter, UnseenRobotIsPublishedAsLastMeasuredNeverForgotten) {
   LocalizationConfig config = configWithTags(2);
   config.filter.lost_after = 0.35;
   LocalizationCore core(config);
   const vision::CameraModel& camera = core.camera();
   const double dt = 0.1;
+  Eigen::Vector2d last_p_W, last_v_W;
   for (int k = 0; k < 5; ++k) {
     const auto result = core.processDetections(
         {projectedDetection(camera, 0, 0.02 * k, 0.0, 0.0), projectedDetection(camera, 1, 1.0, 1.0, 1.0)},
         k * dt);
     ASSERT_EQ(result.states.size(), 2U);
+    last_p_W = result.states[0].p_W;
+    last_v_W = result.states[0].v_W;
   }
-  // Tag 0 disappears: predicted along its velocity (0.2 m/s) for lost_after, heading kept,
-  // variance growing; then held where the prediction ended, for as long as it stays unseen.
-  std::vector<double> xs;
+  EXPECT_GT(last_v_W.x(), 0.1);
+  // Tag 0 disappears: the same estimate every frame, its heading kept, the heading variance
+  // growing, and still there long after it was lost.
   std::vector<double> heading_variances;
   for (int k = 5; k < 40; ++k) {
     const auto result = core.processDetections({projectedDetection(camera, 1, 1.0, 1.0, 1.0)}, k * dt);
@@ -209,17 +212,14 @@ TEST(LocalizationFilter, UnseenRobotIsPredictedThenHeldNeverForgotten) {
     EXPECT_EQ(state.status, TrackStatus::kPredicted);
     EXPECT_DOUBLE_EQ(state.last_seen, 0.4);
     EXPECT_DOUBLE_EQ(state.capture_time, k * dt);
-    xs.push_back(state.p_W.x());
+    EXPECT_EQ(state.p_W, last_p_W) << "frame " << k;
+    EXPECT_EQ(state.v_W, last_v_W) << "frame " << k;
+    EXPECT_DOUBLE_EQ(state.heading, 0.0);
     heading_variances.push_back(state.heading_variance);
   }
   EXPECT_EQ(core.counters().tracks_lost, 1U);
   EXPECT_EQ(core.counters().tracks_left_view, 0U);
   EXPECT_EQ(core.trackedCount(), 2);
-  EXPECT_GT(xs[0], 0.08);
-  EXPECT_GT(xs[1], xs[0]);
-  EXPECT_GT(xs[2], xs[1]);           // 0.7 s: 0.3 s unseen, still predicted
-  EXPECT_EQ(xs.back(), xs[3]);       // 0.8 s on: lost, held
-  EXPECT_LT(xs.back(), 0.08 + 0.2 * 0.4 + 0.02);
   EXPECT_GT(heading_variances[1], heading_variances[0]);
   // It comes back somewhere else: a new track starts there, without a jump velocity.
   const auto result = core.processDetections(

@@ -190,7 +190,7 @@ TEST(LocalizationProcess, RobotStatesCarryFrameStampsAndTruePoses) {
 
 // Bad frames (wrong size, wrong encoding, data of the wrong length, another camera, a stamp
 // going backwards) give no states, are counted on Health, and the process keeps working; a robot
-// whose tag disappears inside the view is still published, predicted, then held.
+// whose tag disappears inside the view is still published.
 TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
   const int domain = localizationDomain(1);
   Lab lab(domain);
@@ -230,8 +230,8 @@ TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
   unset.capture_stamp(builtin_interfaces::msg::Time{});
   sendBad(unset);                                          // unset stamp
 
-  // Still working; robot 12's tag disappears: it stays published, predicted, with the stamp of
-  // the frame that last measured it; past lost_after (0.4 s) held where the prediction ended.
+  // Still working; robot 12's tag disappears: it stays published as estimated when last
+  // measured, with the stamp of that frame, also past lost_after (0.4 s).
   robots[1].tag_id = -1;
   std::vector<double> xs_12;
   for (int k = 0; k < 12; ++k) {
@@ -253,7 +253,7 @@ TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
     xs_12.push_back(state_12->x());
     std::this_thread::sleep_for(60ms);
   }
-  EXPECT_EQ(xs_12.back(), xs_12[xs_12.size() - 2]);  // held
+  EXPECT_EQ(xs_12.back(), xs_12.front());  // not predicted: the agents do that
 
   const auto states = lab.states.entries();
   for (const auto& entry : states) {

@@ -40,6 +40,11 @@ struct SensingSpec {
   double velocity_sigma = 0.0;
   double latency = 0.0;         ///< [s] from capture to the agent seeing it, >= 0
   double rate_hz = 0.0;         ///< [Hz] measurement rate, > 0; absent in the file: 1 / time_step
+  /// [1/s] Mean number of dropouts that start per robot per second of simulated time (a Poisson
+  /// process per robot), in [0, 100]; 0: none. During a dropout the robot's captures are not
+  /// measured (the camera loses its tag).
+  double dropout_rate = 0.0;
+  double dropout_duration = 1.0;  ///< [s] how long each dropout lasts, in (0, 60]
 };
 
 struct Scenario {

@@ -6,27 +6,50 @@ namespace hrvo {
 
 /// How a neighbour that the sensors have not measured for a while is avoided.
 struct UnseenPolicy {
-  /// [m/s] The fastest any neighbour can move (the Create's top wheel speed). The reach of an
-  /// unseen neighbour grows at this rate plus its last estimated speed.
+  /// [m/s] The fastest any neighbour can move (the Create's top wheel speed): an unseen
+  /// neighbour's radius grows at this rate.
   double neighbor_max_speed = 0.5;
-  /// [s] Unseen longer than this, a cooperative neighbour is avoided as a non-cooperative one:
-  /// its own agent has stopped it (its state is as old to it), so it no longer reciprocates.
+  /// [s] Unseen by the camera longer than this, a cooperative neighbour is avoided as a
+  /// non-cooperative one: its own agent, whose own state is as old, has stopped it.
   double reciprocity_timeout = 0.5;
+  /// [s] A cooperative neighbour unseen by the camera stands still at the latest this long after
+  /// its last measurement: its agent stops it once its own state is stale_after old (0.5 s), plus
+  /// the command's way to the wheels and braking. Its reach stops growing then. Not applied to
+  /// non-cooperative neighbours, nor to a neighbour whose states stop arriving (its agent may
+  /// still hear them).
+  double cooperative_stop_within = 1.0;
+  /// [s] Silence up to this long (one frame: states of one frame arrive in any order) is bridged
+  /// by the constant-velocity prediction alone.
+  double frame_allowance = 1.0 / 15.0;
 };
 
-/// A neighbour's disc grown for the time it has gone unmeasured (the sensing extension of
-/// Section IV-C: HRVO* covers what the filter knows, this covers what it cannot know).
+/// How long a neighbour's estimate has gone without a measurement, in two parts.
+struct UnseenTime {
+  /// [s] capture time of its latest state - capture time of the last frame that measured it: the
+  /// localization saw the frames and not the tag (0 when measured in its latest state).
+  double by_camera = 0.0;
+  /// [s] the agent's time - capture time of its latest state: no state has come since.
+  double silent = 0.0;
+};
+
+/// Where a neighbour may be now, from its estimate at its last measurement (the sensing extension
+/// of Section IV-C: HRVO* covers what the filter knows, this covers what it cannot know).
+struct UnseenNeighbor {
+  DiscState disc;          ///< predicted, its position_sigma grown
+  bool reciprocates = true;  ///< still to be given a reciprocal obstacle
+};
+
+/// Predicts `last_measured` (its estimate at its last measurement) forward at constant velocity
+/// for as long as it may have kept moving, and grows its position uncertainty (position_sigma,
+/// which grows the cones like a radius) by neighbor_max_speed times that:
+/// the issue's rule "predicted forward, uncertainty growing at least by the distance it could have
+/// moved at its max speed". A cooperative neighbour unseen by the camera moves for at most
+/// cooperative_stop_within and is then taken to stand still (velocity 0); a non-cooperative one
+/// keeps its velocity and its reach keeps growing. Nothing is ever dropped for its age.
 ///
-/// `state` is the neighbour's estimate predicted to the agent's time at constant velocity (its
-/// last measured position p0 plus v * unseen_for). Whatever it did since, at speeds up to
-/// `max_speed` it is within max_speed * unseen_for of p0, so within
-/// (max_speed + |v|) * unseen_for of the prediction: the radius grows by that reach. Every
-/// position it could have reached stays inside the disc; nothing about it is forgotten.
-///
-/// @param unseen_for [s] time since the neighbour was last measured, counted against the agent's
-///   own newest measurement (0 when both come from the same camera frame); <= 0 or not finite
-///   leaves the disc as it is.
-/// @param max_speed [m/s] >= 0
-DiscState widenUnseen(DiscState state, double unseen_for, double max_speed);
+/// Assumes a neighbour does not turn back at speed while unseen (its reach is counted around the
+/// prediction). Non-finite or negative times count as 0.
+UnseenNeighbor predictUnseen(const DiscState& last_measured, bool cooperative, UnseenTime unseen,
+                             const UnseenPolicy& policy);
 
 }  // namespace hrvo

@@ -70,7 +70,9 @@ struct ObstacleOptions {
 ///
 /// Overlap: when |p_B - p_A| <= the combined radius the cone degenerates to the half-plane of
 /// velocities approaching b: {v : (v - apex) . n > -s}, n the unit direction to b, apex as above
-/// for the kind, s = min(penetration / overlap_recovery_time, max_separation_speed). Choosing
+/// for the kind, s = min(penetration / overlap_recovery_time, max_separation_speed), penetration
+/// counted between the bodies (radii and safety margin, not the position sigmas: where only the
+/// uncertainty overlaps, s = 0 and standing still is allowed). Choosing
 /// outside it separates the discs (each robot takes half for kRvo/kHrvo). Exactly coincident
 /// centres use n = +x. The result is always finite.
 VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, ObstacleKind kind,

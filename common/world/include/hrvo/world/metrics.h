@@ -27,6 +27,10 @@ struct Metrics {
   double oscillations_per_robot = 0.0;
   double solver_ns_per_agent_step = 0.0;
   int infeasible_agent_steps = 0;    ///< agent-steps where no free velocity existed
+  /// agent-steps that avoided at least one neighbour grown for going unmeasured (sensing dropouts)
+  long unseen_neighbor_agent_steps = 0;
+  long stale_stop_agent_steps = 0;   ///< agent-steps stopped because the own state was stale
+  int dropouts = 0;                  ///< sensing dropouts started (all robots)
   long agent_steps = 0;
   int steps = 0;
   double sim_time_s = 0.0;
