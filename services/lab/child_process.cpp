@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/prctl.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -64,6 +65,9 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
     throw std::runtime_error(spec.name + ": pipe: " + std::strerror(errno));
   }
   const pid_t parent = ::getpid();
+  errno = 0;
+  const int launcher_nice = ::getpriority(PRIO_PROCESS, 0);
+  const int child_nice = errno == 0 ? launcher_nice + spec.nice_change : launcher_nice;
   const pid_t pid = ::fork();
   if (pid < 0) {
     const int error = errno;
@@ -82,6 +86,8 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     ::signal(SIGPIPE, SIG_DFL);
+    // Failing (no CAP_SYS_NICE for a lower value) leaves the launcher's: the caller checks.
+    if (spec.nice_change != 0) ::setpriority(PRIO_PROCESS, 0, child_nice);
     const int null_fd = ::open("/dev/null", O_RDONLY);
     if (null_fd >= 0) ::dup2(null_fd, STDIN_FILENO);
     ::dup2(log_fd, STDOUT_FILENO);
@@ -115,6 +121,14 @@ void ChildProcess::signal(int signal) const {
 
 bool ChildProcess::succeeded() const {
   return wait_status_ && WIFEXITED(*wait_status_) && WEXITSTATUS(*wait_status_) == 0;
+}
+
+std::optional<int> ChildProcess::niceness() const {
+  if (!running()) return std::nullopt;
+  errno = 0;
+  const int value = ::getpriority(PRIO_PROCESS, static_cast<id_t>(pid_));
+  if (errno != 0) return std::nullopt;
+  return value;
 }
 
 std::string ChildProcess::describe() const {

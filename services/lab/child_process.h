@@ -17,6 +17,9 @@ struct ProcessSpec {
   std::vector<std::string> argv;
   std::filesystem::path log_file;  ///< stdout and stderr (truncated); stdin is /dev/null
   std::vector<std::pair<std::string, std::string>> environment;  ///< added to the launcher's
+  /// Added to the launcher's nice value for the child (negative: more CPU; needs CAP_SYS_NICE,
+  /// without it the child keeps the launcher's: see ChildProcess::niceness).
+  int nice_change = 0;
 };
 
 /// One child of the launcher. The child gets SIGTERM if the launcher dies (PR_SET_PDEATHSIG), an
@@ -42,6 +45,8 @@ class ChildProcess {
   [[nodiscard]] bool succeeded() const;
   /// "running", "exit status 2", "killed by SIGKILL".
   [[nodiscard]] std::string describe() const;
+  /// The child's nice value now (nullopt once it has exited).
+  [[nodiscard]] std::optional<int> niceness() const;
 
  private:
   ChildProcess(std::string name, pid_t pid) : name_(std::move(name)), pid_(pid) {}

@@ -2,6 +2,7 @@
 
 #include <poll.h>
 #include <sys/inotify.h>
+#include <sys/resource.h>
 #include <sys/signalfd.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -143,6 +144,8 @@ class NotReady : public RunFailed {
 
 // LabRun::run(): a secured start that never became ready, to be tried again from scratch.
 constexpr int kExitStartAgain = -1;
+// Nice values the simulator (the world) runs below the launcher and the services.
+constexpr int kWorldPriority = 10;
 // Starts of a secured run at most: Fast DDS 2.9 with DDS Security now and then leaves one pair
 // of endpoints unmatched for good (a bridge that never hears an agent, an agent that never hears
 // the localization); measured on this machine: 5 of 24 back-to-back runs on one domain, 0 of 10
@@ -333,9 +336,21 @@ void LabRun::startSimulator() {
   const serial::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
   if (!inotify) throw std::runtime_error("inotify_init1 failed");
   ::inotify_add_watch(inotify.get(), run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
-  processes_.start(
-      {"simulator", wrapped("simulator", "simulator", "", argv), log_dir_ / "simulator.log", {}});
+  // The simulator is the world: in a real lab the world keeps time however busy the computers
+  // are, so it gets CPU before the services under test where the launcher may give it.
+  ProcessSpec world{"simulator", wrapped("simulator", "simulator", "", argv),
+                    log_dir_ / "simulator.log", {}};
+  world.nice_change = -kWorldPriority;
+  errno = 0;
+  const int launcher_nice = ::getpriority(PRIO_PROCESS, 0);
+  const bool known = errno == 0;
+  const ChildProcess& simulator = processes_.start(world);
   progress("started the simulator (log " + (log_dir_ / "simulator.log").string() + ")");
+  if (const auto nice = simulator.niceness();
+      known && nice && *nice > launcher_nice - kWorldPriority) {
+    progress("the simulator runs at the launcher's CPU priority (raising it needs CAP_SYS_NICE): "
+             "on a busy host the world stands still while starved");
+  }
   const Clock::time_point start = Clock::now();
   while (!fs::exists(run_dir_ / "ports.yaml")) {
     if (secondsSince(start) > lab_.startup_timeout) {

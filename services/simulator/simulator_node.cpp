@@ -156,8 +156,9 @@ void SimulatorNode::serviceLinks() {
 void SimulatorNode::publishFrame() {
   const std::uint32_t sequence = core_.renderFrame(dds_->frame);
   hrvo_msgs::msg::CameraFrame& msg = dds_->frame_msg;
+  // The wall time of the capture: the world's clock, plus the time it stood still (run()).
   const std::chrono::duration<double> since_start(core_.lastFrameTime() /
-                                                  config_.real_time_factor);
+                                                  config_.real_time_factor + paused_);
   const dds::WallTime captured =
       dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start);
   msg.capture_stamp(dds::toStamp(captured));
@@ -190,8 +191,13 @@ void SimulatorNode::run() {
   const double rtf = config_.real_time_factor;
   const auto wallAt = [&](double sim_time) {
     return start + std::chrono::duration_cast<SteadyClock::duration>(
-                       std::chrono::duration<double>(sim_time / rtf));
+                       std::chrono::duration<double>(sim_time / rtf + paused_));
   };
+  // The world catches up with the wall clock by at most one frame period. When the host starves
+  // it for longer, the world stands still for the rest instead (nothing in it moves, as if time
+  // stood still) rather than run a burst of physics on commands given before the gap: a robot
+  // would drive that far blind. The stamps then still tell the services the true capture time.
+  const double catch_up = core_.framePeriod() / rtf;
   std::vector<pollfd> fds;
   std::vector<std::size_t> fd_links;
   if (core_.frameDue()) publishFrame();
@@ -228,9 +234,14 @@ void SimulatorNode::run() {
         }
       }
     }
-    // Catch up with wall time, one physics step at a time. A starved host makes the world late:
-    // frames whose moment passed more than a period ago are dropped, not rendered in a burst
-    // (which made the host later still and delivered pictures seconds old).
+    const double behind =
+        std::chrono::duration<double>(SteadyClock::now() - wallAt(core_.nextStepTime())).count();
+    if (behind > catch_up) {
+      paused_ += behind - catch_up;
+      ++pauses_;
+    }
+    // Catch up with wall time, one physics step at a time. Frames whose moment passed more than a
+    // period ago are dropped, not rendered in a burst (which made the host later still).
     while (!core_.finished() && wallAt(core_.nextStepTime()) <= SteadyClock::now()) {
       core_.step();
       serviceLinks();
@@ -248,11 +259,12 @@ void SimulatorNode::run() {
   if (!options_.quiet) {
     std::printf("hrvo-simulator: mission t = %.3f s, %llu frames published, %llu refused, %llu "
                 "dropped late; %llu bytes to hosts dropped; fell behind the wall clock by up to "
-                "%.3f s\n",
+                "%.3f s; stood still %.3f s in %llu pauses (host too busy)\n",
                 core_.missionTime(), static_cast<unsigned long long>(frames_published_),
                 static_cast<unsigned long long>(frames_refused_),
                 static_cast<unsigned long long>(frames_dropped_late_),
-                static_cast<unsigned long long>(bytes_dropped_), max_lag_);
+                static_cast<unsigned long long>(bytes_dropped_), max_lag_, paused_,
+                static_cast<unsigned long long>(pauses_));
   }
   std::fflush(stdout);
 }

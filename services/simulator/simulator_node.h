@@ -82,6 +82,8 @@ class SimulatorNode {
   std::uint64_t bytes_dropped_ = 0;
   std::uint64_t frames_dropped_late_ = 0;  // due while the world was a frame period behind
   double max_lag_ = 0.0;                   // [s] furthest the world fell behind the wall clock
+  double paused_ = 0.0;                    // [s] wall time the world stood still, starved
+  std::uint64_t pauses_ = 0;
 };
 
 }  // namespace hrvo::simulator
