@@ -26,7 +26,12 @@ UnseenNeighbor predictUnseen(const DiscState& last_measured, bool cooperative, U
   UnseenNeighbor neighbor;
   neighbor.disc = last_measured;
   neighbor.disc.p_W += moving * last_measured.v_W;
-  if (stopped) neighbor.disc.v_W.setZero();
+  if (stopped) {
+    neighbor.disc.v_W.setZero();
+  } else if (cooperative && by_camera > policy.reciprocity_timeout) {
+    // Its agent is stopping it: its velocity is anywhere between the last one and zero.
+    neighbor.disc.velocity_sigma += last_measured.v_W.norm();
+  }
   // An uncertainty, not a body: it grows the cones as a position sigma does (Section IV-C), and an
   // agent inside it is asked not to approach rather than to flee (makeVelocityObstacle).
   neighbor.disc.position_sigma += std::max(policy.neighbor_max_speed, 0.0) * growing;

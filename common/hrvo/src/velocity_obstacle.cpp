@@ -61,6 +61,9 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
   const Vector2 vo_apex = b.v_W;
   const Vector2 rvo_apex = 0.5 * (a.v_W + b.v_W);
   const Vector2& base_apex = kind == ObstacleKind::kVo ? vo_apex : rvo_apex;
+  // Section IV-C: VO* sides move out by sigma(V_B), RVO* sides by the mean of both sigmas.
+  const double vo_offset = b.velocity_sigma;
+  const double rvo_offset = 0.5 * (a.velocity_sigma + b.velocity_sigma);
 
   if (!(distance > combined_radius)) {
     // Already overlapping (or exactly coincident): push apart along the line of centres, as fast
@@ -68,8 +71,11 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
     // unseen for a while: it is probably not here) only forbids approaching it.
     const Vector2 direction_to_b = distance > 0.0 ? Vector2(p_AB / distance) : Vector2::UnitX();
     const double bodies = a.radius + b.radius + std::max(options.safety_margin, 0.0);
-    VelocityObstacle obstacle = makeOverlapHalfPlane(
-        base_apex, direction_to_b, std::max(bodies - distance, 0.0), options, p_AB, combined_radius);
+    // Its one side moves out by the velocity uncertainty, as a cone's sides do (IV-C).
+    const double offset = kind == ObstacleKind::kVo ? vo_offset : rvo_offset;
+    VelocityObstacle obstacle =
+        makeOverlapHalfPlane(base_apex - offset * direction_to_b, direction_to_b,
+                             std::max(bodies - distance, 0.0), options, p_AB, combined_radius);
     obstacle.agent_velocity = a.v_W;
     obstacle.neighbor_velocity = b.v_W;
     obstacle.responsibility = kind == ObstacleKind::kVo ? 1.0 : 0.5;
@@ -84,10 +90,6 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
                      sin_alpha * centre.x() + cos_alpha * centre.y());
   const Vector2 right(cos_alpha * centre.x() + sin_alpha * centre.y(),
                       -sin_alpha * centre.x() + cos_alpha * centre.y());
-
-  // Section IV-C: VO* sides move out by sigma(V_B), RVO* sides by the mean of both sigmas.
-  const double vo_offset = b.velocity_sigma;
-  const double rvo_offset = 0.5 * (a.velocity_sigma + b.velocity_sigma);
 
   SideLine left_side;
   SideLine right_side;

@@ -64,8 +64,10 @@ TEST(PredictUnseen, ACooperativeNeighbourUnseenByTheCameraStopsWithinTheBound) {
   const UnseenNeighbor early = predictUnseen(movingDisc(), true, {0.4, 0.0}, policy());
   EXPECT_TRUE(early.reciprocates);
   EXPECT_DOUBLE_EQ(early.disc.position_sigma, 0.001 + 0.2);
+  EXPECT_EQ(early.disc.velocity_sigma, 0.01);
   const UnseenNeighbor later = predictUnseen(movingDisc(), true, {0.6, 0.0}, policy());
   EXPECT_FALSE(later.reciprocates);
+  EXPECT_DOUBLE_EQ(later.disc.velocity_sigma, 0.01 + 0.5);  // stopping: between v and 0
   for (const double age : {1.5, 5.0, 3600.0}) {
     const UnseenNeighbor n = predictUnseen(movingDisc(), true, {age, 0.05}, policy());
     EXPECT_TRUE(n.disc.p_W.isApprox(Vector2(2.3, 0.4))) << age;

@@ -144,6 +144,24 @@ TEST(VelocityObstacle, AnOverlapOfTheUncertaintyAloneOnlyForbidsApproaching) {
   EXPECT_TRUE(vo.contains({0.1, 0.0}));
 }
 
+// Overlapping with an uncertain velocity: the half-plane's side moves out by sigma(V_B) = 0.1 as a
+// cone's sides do. B is said to move away at 0.3 m/s; separation 0.2 (capped): the apex is
+// 0.3 - 0.2 - 0.1 = 0.0 along n, so following B at 0.05 m/s is no longer allowed.
+TEST(VelocityObstacle, AnOverlapHalfPlaneMovesOutByTheVelocitySigma) {
+  ObstacleOptions options;
+  options.overlap_recovery_time = 0.5;
+  options.max_separation_speed = 0.2;
+  DiscState b = disc(0.5, 0, 0.3, 0);
+  const auto sure = makeVelocityObstacle(disc(0, 0, 0, 0), b, ObstacleKind::kVo, options);
+  expectNear(sure.apex, {0.1, 0.0});
+  EXPECT_FALSE(sure.contains({0.05, 0.0}));
+  b.velocity_sigma = 0.1;
+  const auto unsure = makeVelocityObstacle(disc(0, 0, 0, 0), b, ObstacleKind::kVo, options);
+  expectNear(unsure.apex, {0.0, 0.0});
+  EXPECT_TRUE(unsure.contains({0.05, 0.0}));
+  EXPECT_FALSE(unsure.contains({-0.05, 0.0}));
+}
+
 TEST(VelocityObstacle, DegenerateInputsGiveFiniteObstacles) {
   for (const auto kind : {ObstacleKind::kVo, ObstacleKind::kRvo, ObstacleKind::kHrvo}) {
     // Coincident centres, exactly touching, and barely apart.

@@ -90,6 +90,19 @@ ObservedState randomState(FuzzInput& in, double now) {
   if (in.flag()) s.covariance(0, 1) = s.covariance(1, 0) = number(-1e-4, 1e-4);
   s.radius = number(0.05, 0.3);
   s.cooperative = in.flag();
+  // The camera may have lost it: measured, predicted since some earlier frame, or gone.
+  switch (in.index(3)) {
+    case 0:
+      break;
+    case 1:
+      s.status = TrackStatus::kPredicted;
+      s.last_seen_time = hostile ? in.number(0.0, now + 1.0) : s.capture_time - in.uniform(0.0, 5.0);
+      break;
+    default:
+      s.status = TrackStatus::kLeftView;
+      s.last_seen_time = s.capture_time - in.uniform(0.0, 2.0);
+      break;
+  }
   return s;
 }
 
@@ -97,8 +110,10 @@ bool invalid(const ObservedState& s) {
   const bool finite = std::isfinite(s.capture_time) && s.p_W.allFinite() && s.v_W.allFinite() &&
                       std::isfinite(s.heading) && s.covariance.allFinite() &&
                       std::isfinite(s.radius);
-  return !finite || s.robot_id < 0 || !(s.radius > 0.0) ||
-         (s.covariance.diagonal().array() < 0.0).any() || !(s.capture_time > 0.0);
+  const double last_seen = s.last_seen_time.value_or(s.capture_time);
+  return !finite || !std::isfinite(last_seen) || s.robot_id < 0 || !(s.radius > 0.0) ||
+         (s.covariance.diagonal().array() < 0.0).any() || !(s.capture_time > 0.0) ||
+         !(last_seen > 0.0) || last_seen > s.capture_time;
 }
 
 std::uint64_t dropped(const AgentCounters& c) {

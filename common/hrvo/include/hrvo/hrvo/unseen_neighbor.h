@@ -44,8 +44,10 @@ struct UnseenNeighbor {
 /// which grows the cones like a radius) by neighbor_max_speed times that:
 /// the issue's rule "predicted forward, uncertainty growing at least by the distance it could have
 /// moved at its max speed". A cooperative neighbour unseen by the camera moves for at most
-/// cooperative_stop_within and is then taken to stand still (velocity 0); a non-cooperative one
-/// keeps its velocity and its reach keeps growing. Nothing is ever dropped for its age.
+/// cooperative_stop_within and is then taken to stand still (velocity 0); between
+/// reciprocity_timeout and then its agent is stopping it, so its velocity sigma grows by its last
+/// speed. A non-cooperative one keeps its velocity and its reach keeps growing. Nothing is ever
+/// dropped for its age.
 ///
 /// Assumes a neighbour does not turn back at speed while unseen (its reach is counted around the
 /// prediction). Non-finite or negative times count as 0.

@@ -72,7 +72,8 @@ struct ObstacleOptions {
 /// velocities approaching b: {v : (v - apex) . n > -s}, n the unit direction to b, apex as above
 /// for the kind, s = min(penetration / overlap_recovery_time, max_separation_speed), penetration
 /// counted between the bodies (radii and safety margin, not the position sigmas: where only the
-/// uncertainty overlaps, s = 0 and standing still is allowed). Choosing
+/// uncertainty overlaps, s = 0), and the apex moved back along n by the same velocity offset as
+/// the cone's sides (sigma(V_B) for kVo, the mean of both for kRvo/kHrvo). Choosing
 /// outside it separates the discs (each robot takes half for kRvo/kHrvo). Exactly coincident
 /// centres use n = +x. The result is always finite.
 VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, ObstacleKind kind,
