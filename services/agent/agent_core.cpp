@@ -218,9 +218,10 @@ WheelOutput AgentCore::plan(double now) {
     return neighbor;
   };
   candidates_.clear();
+  predicted_.resize(others_.size());
   for (int slot = 0; slot < static_cast<int>(others_.size()); ++slot) {
-    const ObservedState& other = others_[slot];
-    const DiscState disc = predicted(other).disc;
+    predicted_[slot] = predicted(others_[slot]);
+    const DiscState& disc = predicted_[slot].disc;
     // Surface distance: a grown disc counts from its edge.
     const double gap = (disc.p_W - own.p_W).norm() - disc.position_sigma;
     if (gap > config_.neighbor_dist) continue;
@@ -237,7 +238,7 @@ WheelOutput AgentCore::plan(double now) {
     any_unseen = any_unseen || other.status != TrackStatus::kMeasured ||
                  t - other.capture_time > config_.default_cycle;
     last_oldest_neighbor_ = std::max(last_oldest_neighbor_, unseen);
-    const UnseenNeighbor neighbor = predicted(other);
+    const UnseenNeighbor& neighbor = predicted_[candidates_[k].second];
     neighbors_.push_back({neighbor.disc, neighbor.reciprocates});
   }
   if (any_unseen) ++counters_.unseen_neighbor_plans;

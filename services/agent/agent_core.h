@@ -177,6 +177,7 @@ class AgentCore {
   VelocityChoice last_choice_;
   AgentCounters counters_;
   std::vector<std::pair<double, int>> candidates_;
+  std::vector<UnseenNeighbor> predicted_;  // per others_ slot, this plan's prediction
   std::vector<NeighborDisc> neighbors_;
 };
 
