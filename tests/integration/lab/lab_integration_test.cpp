@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <sstream>
 #include <string>
@@ -199,7 +200,21 @@ struct OverloadCase {
 
 void PrintTo(const OverloadCase& overload, std::ostream* out) { *out << overload.scenario; }
 
-class LabOverloadTest : public LabRunTest, public ::testing::WithParamInterface<OverloadCase> {};
+class LabOverloadTest : public LabRunTest, public ::testing::WithParamInterface<OverloadCase> {
+ protected:
+  // Debian's Fast DDS 2.9 keeps its asserts, and one of them sometimes fires in a starved process
+  // while the other participants leave at shutdown ("PDP.cpp:1140: ...
+  // check_remote_participant_liveliness ...: Assertion `GUID_t::unknown() !=
+  // remote_participant->m_guid' failed": 2 of 18 starved circle_16 runs, once in the bridge, once
+  // in the localization). A library fault after the mission, not the lab's: only that abort, only
+  // while the launcher was stopping the process, is let through (and recorded).
+  bool knownFastDdsShutdownAbort(const std::string& name, const std::string& end) const {
+    return end == "killed by SIGABRT" &&
+           log_.find(cat(name, " did not stop cleanly (killed by SIGABRT)")) != std::string::npos &&
+           readText(out_ / "logs" / cat(name, ".log")).find("check_remote_participant_liveliness") !=
+               std::string::npos;
+  }
+};
 
 TEST_P(LabOverloadTest, AStarvedLabStartsLateAndSlowsButNeverCollides) {
   const OverloadCase& overload = GetParam();
@@ -220,7 +235,14 @@ TEST_P(LabOverloadTest, AStarvedLabStartsLateAndSlowsButNeverCollides) {
   EXPECT_EQ(m["collisions"].as<int>(), 0) << log_;
   EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
   for (const auto& process : m["processes"]) {
-    EXPECT_EQ(process.second.as<std::string>(), "exit status 0") << process.first.as<std::string>();
+    const std::string name = process.first.as<std::string>();
+    const std::string end = process.second.as<std::string>();
+    if (end != "exit status 0" && knownFastDdsShutdownAbort(name, end)) {
+      RecordProperty("fast_dds_shutdown_abort", name);
+      std::cout << name << ": Fast DDS 2.9 assertion at shutdown (known library fault)\n";
+      continue;
+    }
+    EXPECT_EQ(end, "exit status 0") << name;
   }
   const std::string ready = log_.substr(0, log_.find("mission starts"));
   RecordProperty("ready_line", ready.substr(ready.rfind("ready after")));
