@@ -187,7 +187,8 @@ bool BatchSimulation::gatherNeighbors(int slot, const std::vector<int>& seen) {
   // their number keeps every robot of the first kind that can rank among the max_neighbors.
   for (const Neighbor& neighbor : neighbors_) {
     if (is_behind_[neighbor.index]) continue;
-    candidates_.push_back({std::sqrt(neighbor.squared_distance), seen[neighbor.index], 0.0});
+    const int j = seen[neighbor.index];
+    candidates_.push_back({std::sqrt(neighbor.squared_distance), j, 0.0, unseenView(i, j)});
   }
   for (const int behind : behind_slots_) {
     if (behind == slot) continue;
@@ -195,7 +196,7 @@ bool BatchSimulation::gatherNeighbors(int slot, const std::vector<int>& seen) {
     const UnseenNeighbor unseen = unseenView(i, j);
     const double growth = unseen.disc.position_sigma - views_[j].position_sigma;
     const double reach = (unseen.disc.p_W - views_[i].p_W).norm() - growth;
-    if (reach <= spec.neighbor_dist) candidates_.push_back({reach, j, growth});
+    if (reach <= spec.neighbor_dist) candidates_.push_back({reach, j, growth, unseen});
   }
   if (!behind_slots_.empty()) {
     std::ranges::sort(candidates_, [](const Candidate& a, const Candidate& b) {
@@ -209,12 +210,10 @@ bool BatchSimulation::gatherNeighbors(int slot, const std::vector<int>& seen) {
   neighbor_discs_.clear();
   bool widened = false;
   for (const Candidate& candidate : candidates_) {
-    const int j = candidate.index;
     // An arrived robot no longer reacts, so it is avoided with full responsibility; so is one
-    // unseen so long that its own agent has stopped it.
-    const UnseenNeighbor neighbor = unseenView(i, j);
+    // unseen so long that its own agent has stopped it (unseenView).
     widened = widened || candidate.growth > 0.0;
-    neighbor_discs_.push_back({neighbor.disc, neighbor.reciprocates});
+    neighbor_discs_.push_back({candidate.neighbor.disc, candidate.neighbor.reciprocates});
   }
   return widened;
 }

@@ -98,6 +98,7 @@ class BatchSimulation {
     double key;  // [m] centre distance minus growth: its disc's reach, nearest first
     int index;
     double growth;
+    UnseenNeighbor neighbor;  // as it is avoided (predicted and grown when unseen)
   };
 
   void sense();
