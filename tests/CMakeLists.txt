@@ -41,6 +41,20 @@ add_test(NAME cli.hrvo_sim_bad_input
                  $<TARGET_FILE:hrvo-sim> ${HRVO_TEST_OUT}/cli)
 set_tests_properties(cli.hrvo_sim_bad_input PROPERTIES LABELS cli TIMEOUT 60)
 
+# The launcher on bad flags and scenarios: exit code 2, one line naming flag or file, key and
+# value, nothing started and no output directory.
+if(HRVO_WITH_DDS)
+  add_test(NAME cli.hrvo_lab_bad_input
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_lab_bad_input_test.sh
+                   $<TARGET_FILE:hrvo-lab> ${HRVO_TEST_OUT}/cli_lab_input ${PROJECT_SOURCE_DIR}/config)
+  set_tests_properties(cli.hrvo_lab_bad_input PROPERTIES LABELS cli TIMEOUT 120)
+  # --out on a full filesystem: refused before the mission, not lost after it.
+  add_test(NAME cli.hrvo_lab_full_disk
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_lab_full_disk_test.sh
+                   $<TARGET_FILE:hrvo-lab> ${HRVO_SCENARIO_DIR}/four_corners.yaml)
+  set_tests_properties(cli.hrvo_lab_full_disk PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
+endif()
+
 # Every service on a bad settings file: exit code 2 and one line naming file, key and value.
 set(_cli_services sim:hrvo-sim)
 if(HRVO_WITH_DDS)

@@ -3,7 +3,7 @@
 add_library(hrvo_agent_core src/agent_core.cpp)
 add_library(hrvo::agent_core ALIAS hrvo_agent_core)
 target_include_directories(hrvo_agent_core PUBLIC include)
-target_link_libraries(hrvo_agent_core PUBLIC hrvo::hrvo hrvo::kinematics Eigen3::Eigen)
+target_link_libraries(hrvo_agent_core PUBLIC hrvo::base hrvo::hrvo hrvo::kinematics Eigen3::Eigen)
 hrvo_target_warnings(hrvo_agent_core)
 
 if(HRVO_BUILD_TESTS)

@@ -19,6 +19,8 @@ timing:
   command_period: 0.0667  # s, a command at least this often (15 Hz)
   stale_after: 0.5        # s, own robot last measured longer ago than this stops it
   slow_after: 0.1         # s, older than one frame period + this: the speed limit falls, 0 at stale_after
+  max_clock_skew: 0.25    # s, a state stamped further ahead of this machine's clock is refused
+  max_state_age: 2.0      # s, a state captured longer ago is refused
   health_period: 1.0      # s
 unseen:                   # neighbours the camera has not measured lately are never ignored
   neighbor_max_speed: 0.5 # m/s, their disc grows by (this + their speed) * time unseen

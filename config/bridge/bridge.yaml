@@ -12,6 +12,8 @@ handshake_timeout: 1.0      # [s] from open to Safe mode confirmed
 reconnect_backoff_min: 0.1  # [s] first reopen delay, doubled per failure...
 reconnect_backoff_max: 2.0  # [s] ...up to this
 max_command_age: 1.0        # [s] commands stamped further from the bridge's clock are dropped; 0: off
+obey_timeout: 0.3           # [s] the robot's requested wheels must be a command sent within this: else not obeying
+stop_retry: 0.1             # [s] stops to a robot not obeying or in Passive, this often
 robots:
   - id: 1
     device: /dev/rfcomm0    # Bluetooth: rfcomm bind 0 <addr> 1

@@ -5,7 +5,7 @@ target_link_libraries(agent_node PUBLIC hrvo::agent_core hrvo::dds hrvo::config 
 hrvo_target_warnings(agent_node)
 
 add_executable(hrvo-agent main.cpp)
-target_link_libraries(hrvo-agent PRIVATE agent_node)
+target_link_libraries(hrvo-agent PRIVATE agent_node hrvo::base)
 hrvo_target_warnings(hrvo-agent)
 
 hrvo_add_fuzz_checks(agent_fuzz_checks SOURCES fuzz/agent_fuzz_checks.cpp LIBS agent_node)

@@ -43,6 +43,10 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
     core.default_cycle = settings.command_period;
     core.stale_after = timing->positive("stale_after", core.stale_after);
     core.slow_after = timing->nonNegative("slow_after", core.slow_after);
+    core.accepted_stamps.max_ahead =
+        timing->nonNegative("max_clock_skew", core.accepted_stamps.max_ahead);
+    core.accepted_stamps.max_behind =
+        timing->positive("max_state_age", core.accepted_stamps.max_behind);
     settings.health_period = timing->positive("health_period", settings.health_period);
     timing->finish();
   }

@@ -158,6 +158,7 @@ void AgentNode::publishHealth(double now) {
   health.dropped_not_finite(counters.dropped_not_finite);
   health.dropped_out_of_range(counters.dropped_out_of_range + counters.goals_dropped);
   health.dropped_stale(counters.dropped_stale);
+  health.dropped_untimely(counters.dropped_untimely);
   {
     const std::lock_guard lock(mutex_);
     health.samples_lost(samples_lost_ + superseded_);
@@ -181,12 +182,19 @@ void AgentNode::publishHealth(double now) {
                   "robot %s acts on a state %.0f ms old: speed limited to %.0f %%", robot.c_str(),
                   1e3 * age.own, 100.0 * age.speed_scale);
     error = text;
+  } else if (counters.dropped_untimely > untimely_reported_) {
+    const double offset = core_.lastUntimelyOffset().value_or(0.0);
+    std::snprintf(text, sizeof text, "%llu state(s) refused, the last stamped %.3f s %s this clock",
+                  static_cast<unsigned long long>(counters.dropped_untimely - untimely_reported_),
+                  std::abs(offset), offset > 0.0 ? "ahead of" : "behind");
+    error = text;
   } else if (age.oldest_neighbor > settings_.core.unseen.reciprocity_timeout) {
     std::snprintf(text, sizeof text,
                   "a neighbour of robot %s unseen for %.1f s: avoided where it could have gone",
                   robot.c_str(), age.oldest_neighbor);
     error = text;
   }
+  untimely_reported_ = counters.dropped_untimely;
   if (!error.empty() && error != last_error_) {
     last_error_ = error;
     last_error_time_ = now;

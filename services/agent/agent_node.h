@@ -53,6 +53,7 @@ class AgentNode {
   std::uint32_t sequence_ = 0;
   std::string last_error_;
   double last_error_time_ = 0.0;
+  std::uint64_t untimely_reported_ = 0;  // dropped_untimely at the last Health
 
   // Declared last: destroyed first, so no callback runs into a destroyed inbox.
   std::unique_ptr<dds::Participant> participant_;

@@ -11,6 +11,7 @@
 
 #include "agent_config.h"
 #include "agent_node.h"
+#include "hrvo/base/guarded_main.h"
 
 namespace {
 
@@ -20,9 +21,7 @@ void requestStop(int /*signal*/) { g_stop.store(true); }
 
 constexpr const char* kUsage = "usage: hrvo-agent --robot-id N --config agent.yaml\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string config_path;
   std::optional<int> robot_id;
   for (int i = 1; i < argc; ++i) {
@@ -78,4 +77,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-agent", [&] { return run(argc, argv); });
 }

@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "batch_sim_core.h"
+#include "hrvo/base/guarded_main.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/world/output_file.h"
 
@@ -101,10 +102,7 @@ Arguments parseArguments(int argc, char** argv) {
   return args;
 }
 
-
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const Arguments args = parseArguments(argc, argv);
   hrvo::config::Scenario scenario;
   try {
@@ -146,4 +144,10 @@ int main(int argc, char** argv) {
   }
   if (!args.quiet) std::cout << json.str();
   return metrics.all_reached && metrics.collisions == 0 ? 0 : kExitFailedRun;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-sim", [&] { return run(argc, argv); });
 }

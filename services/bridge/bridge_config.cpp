@@ -62,6 +62,8 @@ BridgeConfig readBridgeConfig(const config::YamlMap& root) {
   timing.reconnect_backoff_min = seconds(backoff_min);
   timing.reconnect_backoff_max = seconds(backoff_max);
   timing.max_command_age = seconds(root.numberIn("max_command_age", 0.0, 60.0, 1.0));
+  timing.obey_timeout = seconds(root.numberIn("obey_timeout", 0.05, 5.0, 0.3));
+  timing.stop_retry = seconds(root.numberIn("stop_retry", 0.01, 5.0, 0.1));
 
   std::set<int> ids;
   std::set<std::string> devices;

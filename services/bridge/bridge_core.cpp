@@ -92,9 +92,18 @@ void RobotLink::tick(Time now) {
     return;
   }
   if (phase_ == Phase::kActive && driving_ && !commandFresh(now)) {
-    enqueueStop();
+    enqueueStop(now);
     ++counters_.stale_stops;
     messages_.push_back(robotName(config_) + ": commands stopped coming; sent a stop");
+  }
+  // A robot that does not do what it was sent, or says it is in Passive, may still be driving:
+  // stops until it shows it has stopped (a true Passive robot ignores them).
+  const bool keep_stopping =
+      (phase_ == Phase::kActive && not_obeying_) || phase_ == Phase::kPassiveHold;
+  if (keep_stopping && now - last_stop_retry_ >= timing_.stop_retry) {
+    enqueueStop(now);
+    last_stop_retry_ = now;
+    ++counters_.retried_stops;
   }
 }
 
@@ -110,6 +119,8 @@ void RobotLink::onOpened(Time now) {
   outbox_.clear();
   sent_ = 0;
   drive_offset_.reset();
+  sent_wheels_.clear();
+  not_obeying_ = false;
   // A stop before anything else: completes a stale partial command, then stops the robot.
   enqueue(oi::encodeWakeFlushPreamble());
   ++counters_.drive_commands;
@@ -160,6 +171,8 @@ void RobotLink::fail(Time now, LinkState reported, const std::string& reason) {
   sent_ = 0;
   drive_offset_.reset();
   driving_ = false;
+  sent_wheels_.clear();
+  not_obeying_ = false;
   mode_.reset();
   last_frame_time_.reset();
   reopen_at_ = now + backoff_;
@@ -171,7 +184,7 @@ void RobotLink::fail(Time now, LinkState reported, const std::string& reason) {
 void RobotLink::onFrame(Time now, const oi::SensorData& data) {
   last_frame_time_ = now;
   last_frame_ever_ = now;
-  if (link_state_ != LinkState::kUp) {
+  if (link_state_ != LinkState::kUp && !not_obeying_) {
     link_state_ = LinkState::kUp;
     backoff_ = timing_.reconnect_backoff_min;
   }
@@ -212,11 +225,16 @@ void RobotLink::onFrame(Time now, const oi::SensorData& data) {
     case Phase::kActive:
       if (!drivesAllowed(mode_)) {
         phase_ = Phase::kPassiveHold;
-        driving_ = false;
         ++counters_.passive_drops;
         messages_.push_back(robotName(config_) + ": fell to " +
                             (mode_ ? oi::toString(*mode_) : "unknown") +
-                            " mode (wheel drop, cliff or charger); not forced back to Safe");
+                            " mode (wheel drop, cliff or charger); not forced back to Safe; "
+                            "sending stops");
+        not_obeying_ = false;
+        enqueueStop(now);
+        last_stop_retry_ = now;
+      } else {
+        checkObeying(now, data);
       }
       break;
     case Phase::kPassiveHold:
@@ -240,8 +258,52 @@ void RobotLink::sendSafe(Time now) {
 
 void RobotLink::enterActive(Time now) {
   phase_ = Phase::kActive;
+  // What the robot requested before Safe is not this session's: obedience is judged from here.
+  sent_wheels_.clear();
+  not_obeying_ = false;
   if (!estop_ && !shutting_down_ && setpoint_ && commandFresh(now)) {
-    enqueueDrive(setpoint_->right_speed, setpoint_->left_speed);
+    enqueueDrive(now, setpoint_->right_speed, setpoint_->left_speed);
+  } else {
+    enqueueStop(now);
+  }
+}
+
+void RobotLink::forgetOldWheels(Time now) {
+  // The commands the robot may be reporting: those of the last obey_timeout and the one before.
+  while (sent_wheels_.size() >= 2 && now - sent_wheels_[1].at > timing_.obey_timeout) {
+    sent_wheels_.erase(sent_wheels_.begin());
+  }
+}
+
+void RobotLink::checkObeying(Time now, const oi::SensorData& data) {
+  if (!data.requested_right_velocity_mm_s || !data.requested_left_velocity_mm_s ||
+      sent_wheels_.empty()) {
+    return;
+  }
+  forgetOldWheels(now);
+  // Until the first command has been out for obey_timeout the robot may still report older ones.
+  if (now - sent_wheels_.front().at < timing_.obey_timeout) return;
+  const std::int16_t right = *data.requested_right_velocity_mm_s;
+  const std::int16_t left = *data.requested_left_velocity_mm_s;
+  const bool sent = std::ranges::any_of(sent_wheels_, [&](const SentWheels& wheels) {
+    return wheels.right_mm_s == right && wheels.left_mm_s == left;
+  });
+  if (sent && not_obeying_) {
+    not_obeying_ = false;
+    link_state_ = LinkState::kUp;
+    messages_.push_back(robotName(config_) + ": obeys again (reports the stop)");
+  } else if (!sent && !not_obeying_) {
+    not_obeying_ = true;
+    link_state_ = LinkState::kNotObeying;
+    ++counters_.not_obeying;
+    const SentWheels& last = sent_wheels_.back();
+    messages_.push_back(robotName(config_) + ": not obeying: it requests wheels (" +
+                        std::to_string(right) + ", " + std::to_string(left) +
+                        ") mm/s (right, left), the bridge sent (" +
+                        std::to_string(last.right_mm_s) + ", " + std::to_string(last.left_mm_s) +
+                        "); sending stops");
+    enqueueStop(now);
+    last_stop_retry_ = now;
   }
 }
 
@@ -253,8 +315,8 @@ void RobotLink::onSetpoint(Time now, const Setpoint& setpoint) {
   ++setpoints_received_;
   setpoint_ = setpoint;
   setpoint_time_ = now;
-  if (phase_ == Phase::kActive && !estop_ && !shutting_down_) {
-    enqueueDrive(setpoint.right_speed, setpoint.left_speed);
+  if (phase_ == Phase::kActive && !estop_ && !shutting_down_ && !not_obeying_) {
+    enqueueDrive(now, setpoint.right_speed, setpoint.left_speed);
   }
 }
 
@@ -265,7 +327,7 @@ void RobotLink::setEmergencyStop(Time now, bool engaged) {
   estop_ = engaged;
   if (engaged) {
     if (connected()) {
-      enqueueStop();
+      enqueueStop(now);
     }
     return;
   }
@@ -279,10 +341,10 @@ void RobotLink::setEmergencyStop(Time now, bool engaged) {
   }
 }
 
-void RobotLink::beginShutdown(Time /*now*/) {
+void RobotLink::beginShutdown(Time now) {
   shutting_down_ = true;
   if (connected()) {
-    enqueueStop();
+    enqueueStop(now);
   }
 }
 
@@ -305,19 +367,25 @@ void RobotLink::enqueue(std::span<const std::uint8_t> bytes) {
   outbox_.insert(outbox_.end(), bytes.begin(), bytes.end());
 }
 
-void RobotLink::enqueueDrive(double right_speed, double left_speed) {
+void RobotLink::enqueueDrive(Time now, double right_speed, double left_speed) {
   const auto bytes = oi::encodeDriveDirect(right_speed, left_speed, config_.max_wheel_speed);
   driving_ = bytes != oi::encodeDriveDirectMmS(0, 0);
   ++counters_.drive_commands;
+  const SentWheels wheels{now, oi::wheelSpeedToMmS(right_speed, config_.max_wheel_speed),
+                          oi::wheelSpeedToMmS(left_speed, config_.max_wheel_speed)};
+  forgetOldWheels(now);
   if (drive_offset_) {
-    // Newest only: a queued command that has not begun to go out is replaced in place.
+    // Newest only: a queued command that has not begun to go out is replaced in place (the robot
+    // never sees the replaced one).
     std::copy(bytes.begin(), bytes.end(),
               outbox_.begin() + static_cast<std::ptrdiff_t>(*drive_offset_));
     ++counters_.drives_coalesced;
+    if (!sent_wheels_.empty()) sent_wheels_.back() = wheels;
     return;
   }
   drive_offset_ = outbox_.size();
   enqueue(bytes);
+  sent_wheels_.push_back(wheels);
 }
 
 std::vector<LinkAction> RobotLink::takeActions() { return std::exchange(actions_, {}); }
@@ -367,14 +435,18 @@ CommandVerdict BridgeCore::onCommand(Time now, WallTime wall_now, const CommandS
     ++counters_.dropped_not_finite;
     return CommandVerdict::kNotFinite;
   }
-  const bool check_age = timing_.max_command_age > Duration::zero();
-  if (!sample.stamp || (check_age && *sample.stamp - wall_now > timing_.max_command_age)) {
+  if (!sample.stamp) {
     ++counters_.dropped_out_of_range;
     return CommandVerdict::kOutOfRange;
   }
+  const bool check_age = timing_.max_command_age > Duration::zero();
+  if (check_age && (*sample.stamp - wall_now > timing_.max_command_age ||
+                    wall_now - *sample.stamp > timing_.max_command_age)) {
+    ++counters_.dropped_untimely;
+    return CommandVerdict::kUntimely;
+  }
   std::optional<WallTime>& last = last_stamp_[static_cast<std::size_t>(target - links_.data())];
-  if ((last && *sample.stamp <= *last) ||
-      (check_age && wall_now - *sample.stamp > timing_.max_command_age)) {
+  if (last && *sample.stamp <= *last) {
     ++counters_.dropped_stale;
     return CommandVerdict::kStale;
   }

@@ -53,6 +53,13 @@ struct LinkTiming {
   /// A command whose stamp is further than this from the bridge's wall clock (either way) is
   /// dropped as stale (past) or out of range (future); zero disables the check.
   Duration max_command_age = std::chrono::milliseconds(1000);
+  /// In Safe/Full the robot's requested wheel speeds (packets 41/42) must be one of the Drive
+  /// Directs sent within this long, or the last one before: otherwise it is not obeying (it
+  /// stopped hearing commands, or another writer drives it).
+  Duration obey_timeout = std::chrono::milliseconds(300);
+  /// A robot not obeying, or one that reports Passive, is sent a stop this often, until it
+  /// reports the stop (or Safe/Full again).
+  Duration stop_retry = std::chrono::milliseconds(100);
 };
 
 /// Sensor packets the bridge streams: bumps and wheel drops, OI mode, battery voltage, current,
@@ -71,7 +78,13 @@ inline constexpr Duration kEncodingSettle = std::chrono::milliseconds(250);
 inline constexpr Duration kSafeSettle = std::chrono::milliseconds(150);
 
 /// RobotTelemetry.link_state values.
-enum class LinkState : std::uint8_t { kUnknown = 0, kUp = 1, kStale = 2, kDown = 3 };
+enum class LinkState : std::uint8_t {
+  kUnknown = 0,
+  kUp = 1,
+  kStale = 2,
+  kDown = 3,
+  kNotObeying = 4,  ///< frames arrive, but the robot's requested wheel speeds are not what was sent
+};
 
 /// Where a link's state machine is.
 enum class Phase : std::uint8_t {
@@ -113,6 +126,8 @@ struct LinkCounters {
   std::uint64_t drives_coalesced = 0;   ///< queued commands replaced by a newer one before sending
   std::uint64_t stale_stops = 0;        ///< stops sent because commands stopped coming
   std::uint64_t passive_drops = 0;      ///< times the robot was found in Passive after Safe
+  std::uint64_t not_obeying = 0;        ///< times the robot was found not doing what was sent
+  std::uint64_t retried_stops = 0;      ///< stops resent to a robot not obeying or in Passive
 };
 
 /// A validated wheel command for one robot [m/s] (finite).
@@ -134,6 +149,12 @@ struct Setpoint {
 /// in Safe/Full, not under emergency stop, and only the newest: a Drive Direct that has not
 /// begun to go out is replaced by a newer one. A link with no valid frame for link_timeout, or
 /// that fails, is closed and reopened after a backoff that doubles up to its cap.
+///
+/// The bridge does not trust that what it sent was done: in Safe/Full every frame's requested
+/// wheel speeds must be a Drive Direct sent within obey_timeout (or the last before). A robot
+/// that reports anything else is not obeying (LinkState::kNotObeying): it gets stops every
+/// stop_retry, and no wheel command, until it reports the stop. A robot reporting Passive gets
+/// stops too (ignored by a true Passive robot; they stop one that only says so).
 class RobotLink {
  public:
   RobotLink(RobotConfig config, LinkTiming timing);
@@ -172,8 +193,11 @@ class RobotLink {
   void onFrame(Time now, const oi::SensorData& data);
   void fail(Time now, LinkState reported, const std::string& reason);
   void enqueue(std::span<const std::uint8_t> bytes);
-  void enqueueDrive(double right_speed, double left_speed);
-  void enqueueStop() { enqueueDrive(0.0, 0.0); }
+  void enqueueDrive(Time now, double right_speed, double left_speed);
+  void enqueueStop(Time now) { enqueueDrive(now, 0.0, 0.0); }
+  // Checks a frame's requested wheel speeds against what was sent (Active phase).
+  void checkObeying(Time now, const oi::SensorData& data);
+  void forgetOldWheels(Time now);
   void sendSafe(Time now);
   void enterActive(Time now);
   bool commandFresh(Time now) const;
@@ -205,6 +229,15 @@ class RobotLink {
   std::optional<Setpoint> setpoint_;
   std::optional<Time> setpoint_time_;
   bool driving_ = false;  // the last Drive Direct queued was not a stop
+  struct SentWheels {
+    Time at;
+    std::int16_t right_mm_s;
+    std::int16_t left_mm_s;
+  };
+  // Drive Directs of this connection queued within obey_timeout, and the last one before.
+  std::vector<SentWheels> sent_wheels_;
+  bool not_obeying_ = false;
+  Time last_stop_retry_{};
 
   std::vector<std::uint8_t> outbox_;
   std::size_t sent_ = 0;                     // bytes of outbox_ already written
@@ -231,8 +264,9 @@ enum class CommandVerdict : std::uint8_t {
   kAccepted,
   kUnknownId,
   kNotFinite,
-  kOutOfRange,  ///< unset stamp, or stamped in the future beyond max_command_age
-  kStale,       ///< stamp not after the last accepted one, or older than max_command_age
+  kOutOfRange,  ///< unset stamp
+  kUntimely,    ///< stamped further than max_command_age ahead of or behind the bridge's clock
+  kStale,       ///< stamp not after the last accepted one
 };
 
 /// Input counters, as published on Health.
@@ -242,6 +276,7 @@ struct InputCounters {
   std::uint64_t dropped_out_of_range = 0;
   std::uint64_t dropped_unknown_id = 0;
   std::uint64_t dropped_stale = 0;
+  std::uint64_t dropped_untimely = 0;
 };
 
 /// All links of the bridge, and the checks every command passes before it can move a robot.

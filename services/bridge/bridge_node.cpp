@@ -187,8 +187,9 @@ void BridgeNode::drainEvents(Time now) {
                      << received->received_ns << '\n';
       }
       if (verdict != CommandVerdict::kAccepted) {
-        static constexpr const char* kWhy[] = {"", "unknown robot id", "speed not finite",
-                                               "stamp unset or in the future", "stamp stale"};
+        static constexpr const char* kWhy[] = {
+            "", "unknown robot id", "speed not finite", "stamp unset",
+            "stamp further than max_command_age from this clock", "stamp not moving forward"};
         log("dropped a WheelCommand for robot " + std::to_string(command->robot_id) + ": " +
             kWhy[static_cast<int>(verdict)]);
       }
@@ -303,6 +304,7 @@ void BridgeNode::publishHealth() {
   health.dropped_out_of_range(c.dropped_out_of_range);
   health.dropped_unknown_id(c.dropped_unknown_id + dropped_unknown_id_.load());
   health.dropped_stale(c.dropped_stale + dropped_overflow_.load());
+  health.dropped_untimely(c.dropped_untimely);
   health.samples_lost(samples_lost_.load());
   health.deadline_misses(deadline_misses_.load());
   health.last_error(last_error_);

@@ -10,8 +10,11 @@
 
 #include "bridge_config.h"
 #include "bridge_node.h"
+#include "hrvo/base/guarded_main.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   std::string config_path;
   std::string command_log;
   for (int i = 1; i < argc; ++i) {
@@ -57,4 +60,10 @@ int main(int argc, char** argv) {
     std::cerr << "hrvo-bridge: " << e.what() << '\n';
     return 1;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-bridge", [&] { return run(argc, argv); });
 }

@@ -6,13 +6,16 @@ add_subdirectory(figure)
 add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp child_process.cpp fastdds_shm.cpp)
 add_library(hrvo::lab_core ALIAS lab_core)
 target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers).
-target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world PRIVATE yaml-cpp)
+# hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers);
+# hrvo::simulator_core for the simulator's own reading of its settings, faults and camera, so
+# that the launcher refuses up front what the simulator would.
+target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world hrvo::simulator_core
+                               PRIVATE yaml-cpp hrvo::vision)
 hrvo_target_warnings(lab_core)
 
 add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)
 target_link_libraries(hrvo-lab PRIVATE hrvo::lab_core hrvo::lab_figure hrvo::dds hrvo::world
-                                       hrvo::serial yaml-cpp Threads::Threads)
+                                       hrvo::serial hrvo::base yaml-cpp Threads::Threads)
 target_compile_definitions(hrvo-lab PRIVATE
   HRVO_LAB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
 hrvo_target_warnings(hrvo-lab)
@@ -39,5 +42,7 @@ if(HRVO_BUILD_TESTS)
             test/fastdds_shm_test.cpp
     LIBS hrvo::lab_core yaml-cpp)
   target_compile_definitions(lab_test PRIVATE
-    HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
+    HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml"
+    HRVO_LAB_HD_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab_hd.yaml"
+    HRVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios")
 endif()

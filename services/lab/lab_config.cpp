@@ -52,6 +52,8 @@ LabConfig loadLabConfig(const std::filesystem::path& file) {
   lab.startup_timeout = root.positive("startup_timeout", lab.startup_timeout);
   lab.shutdown_timeout = root.positive("shutdown_timeout", lab.shutdown_timeout);
   lab.progress_period = root.positive("progress_period", lab.progress_period);
+  lab.health_silence = root.positive("health_silence", lab.health_silence);
+  lab.telemetry_stale = root.positive("telemetry_stale", lab.telemetry_stale);
   lab.figure_disc_period = root.positive("figure_disc_period", lab.figure_disc_period);
   root.finish();
   return lab;

@@ -30,6 +30,11 @@ struct LabConfig {
   double startup_timeout = 60.0;   ///< [s] processes started, discovered and locked on
   double shutdown_timeout = 5.0;   ///< [s] from SIGTERM to SIGKILL
   double progress_period = 1.0;    ///< [s] between progress lines
+  /// [s] A service silent on Health this long during the mission is taken for dead (it may be
+  /// hidden behind a --prefix wrapper that keeps running): the run fails. Services publish ~1 Hz.
+  double health_silence = 5.0;
+  /// [s] A robot's telemetry older than this: its link is shown stale, whatever it last said.
+  double telemetry_stale = 0.5;
   double figure_disc_period = 1.25;  ///< [s] between the discs of the trace figure (Fig. 6)
 };
 

@@ -79,6 +79,7 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           robot->second.link_state = telemetry.link_state();
           robot->second.oi_mode = telemetry.oi_mode();
           robot->second.bridge_commands = telemetry.commands_received();
+          robot->second.telemetry_arrival = std::chrono::steady_clock::now();
         }
         ring();
       });
@@ -106,10 +107,12 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           view.service = health.service();
           view.samples_received = health.samples_received();
           view.dropped = health.dropped_not_finite() + health.dropped_out_of_range() +
-                         health.dropped_unknown_id() + health.dropped_stale();
+                         health.dropped_unknown_id() + health.dropped_stale() +
+                         health.dropped_untimely();
           view.samples_lost = health.samples_lost();
           view.deadline_misses = health.deadline_misses();
           view.last_error = health.last_error();
+          view.arrival = std::chrono::steady_clock::now();
         }
         ring();
       });

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -25,6 +27,8 @@ struct RobotView {
   std::uint64_t bridge_commands = 0;  ///< RobotTelemetry.commands_received: taken by the bridge
   std::uint8_t link_state = 0;  ///< RobotTelemetry.link_state (0: none yet)
   std::uint8_t oi_mode = 255;   ///< RobotTelemetry.oi_mode (255: unknown)
+  /// When the last RobotTelemetry arrived (the bridge sends one per sensor frame).
+  std::optional<std::chrono::steady_clock::time_point> telemetry_arrival;
 };
 
 /// The last Health sample of one service instance.
@@ -35,6 +39,7 @@ struct HealthView {
   std::uint64_t samples_lost = 0;
   std::uint64_t deadline_misses = 0;
   std::string last_error;
+  std::chrono::steady_clock::time_point arrival;  ///< when this sample arrived
 };
 
 /// The launcher's DDS side: publishes the scenario's goals, watches states, telemetry and

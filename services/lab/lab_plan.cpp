@@ -2,11 +2,21 @@
 #include "lab_plan.h"
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "hrvo/config/yaml_map.h"
+#include "hrvo/vision/camera_model.h"
+#include "hrvo/vision/tag_detector.h"
+#include "hrvo/vision/tag_family.h"
+#include "simulator_core.h"
 
 namespace hrvo::lab {
 namespace {
@@ -45,6 +55,187 @@ YAML::Node section(YAML::Node& parent, const std::string& key) {
 
 double commandPeriod(const config::Scenario& scenario) { return scenario.time_step; }
 
+/// The parts written one after the other, numbers in the "%g" form the scenario loader writes
+/// values in (a chain of std::string operator+ trips a GCC 12 -Wrestrict false positive).
+template <typename... Parts>
+std::string cat(const Parts&... parts) {
+  std::ostringstream out;
+  (out << ... << parts);
+  return out.str();
+}
+
+/// `value` with two digits after the point (metres in messages: "-2.17").
+std::string metres(double value) {
+  std::array<char, 64> text{};
+  std::snprintf(text.data(), text.size(), "%.2f", value);
+  return text.data();
+}
+
+/// `value` to three significant digits (pixels in messages: "0.0192").
+std::string pixels(double value) {
+  std::array<char, 64> text{};
+  std::snprintf(text.data(), text.size(), "%.3g", value);
+  return text.data();
+}
+
+[[noreturn]] void failAt(const std::filesystem::path& file, const std::string& key,
+                         const std::string& problem, const std::string& value) {
+  throw config::ConfigError(cat(file.string(), ": ", key, ": ", problem, " (got '", value, "')"));
+}
+
+/// One start or goal of a scenario, as the camera must see it.
+struct FloorPoint {
+  std::string key;    ///< e.g. "robots[2].start"
+  std::string value;  ///< as the loader renders it, e.g. "[1.5, -1.5, 0.785]"
+  Eigen::Vector2d p_W;
+};
+
+std::vector<FloorPoint> floorPoints(const config::Scenario& scenario) {
+  std::vector<FloorPoint> points;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const config::RobotSpec& robot = scenario.robots[i];
+    points.push_back(
+        {cat("robots[", i, "].start"),
+         cat("[", robot.start_W.x(), ", ", robot.start_W.y(), ", ", robot.start_heading, "]"),
+         robot.start_W});
+    if (robot.goal_W) {
+      points.push_back({cat("robots[", i, "].goal"),
+                        cat("[", robot.goal_W->x(), ", ", robot.goal_W->y(), "]"), *robot.goal_W});
+    }
+  }
+  return points;
+}
+
+/// The points farthest from the others first: by distance from their coordinate-wise median,
+/// which a few far points do not move (file order among equals).
+void farthestFirst(std::vector<FloorPoint>& points) {
+  const auto median = [&](int axis) {
+    std::vector<double> values;
+    for (const FloorPoint& point : points) values.push_back(point.p_W[axis]);
+    const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), middle, values.end());
+    return *middle;
+  };
+  const Eigen::Vector2d centre_W(median(0), median(1));
+  std::stable_sort(points.begin(), points.end(), [&](const FloorPoint& a, const FloorPoint& b) {
+    return (a.p_W - centre_W).norm() > (b.p_W - centre_W).norm();
+  });
+}
+
+/// "x in [a, b] m, y in [c, d] m of floor": what the camera sees at `height` (through the
+/// corners of its image).
+std::string footprint(const vision::CameraModel& camera, double height) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  Eigen::Vector2d min_W = Eigen::Vector2d::Constant(kInfinity);
+  Eigen::Vector2d max_W = Eigen::Vector2d::Constant(-kInfinity);
+  const double right = camera.width() - 0.5;
+  const double bottom = camera.height() - 0.5;
+  for (const Eigen::Vector2d& corner :
+       {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(right, -0.5), Eigen::Vector2d(right, bottom),
+        Eigen::Vector2d(-0.5, bottom)}) {
+    const std::optional<Eigen::Vector3d> p_W = camera.floorPoint(corner, height);
+    if (!p_W) return "the floor up to the horizon";
+    min_W = min_W.cwiseMin(p_W->head<2>());
+    max_W = max_W.cwiseMax(p_W->head<2>());
+  }
+  return cat("x in [", metres(min_W.x()), ", ", metres(max_W.x()), "] m, y in [", metres(min_W.y()),
+             ", ", metres(max_W.y()), "] m of floor");
+}
+
+/// [px] The edge in the image of a tag of `size` [m] lying at p_W (the shorter of its two
+/// axes), or nothing if it is not in front of the camera.
+std::optional<double> tagPixels(const vision::CameraModel& camera, const Eigen::Vector3d& p_W,
+                                double size) {
+  double edge = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d axis_W : {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()}) {
+    const std::optional<Eigen::Vector2d> from = camera.project(p_W - 0.5 * size * axis_W);
+    const std::optional<Eigen::Vector2d> to = camera.project(p_W + 0.5 * size * axis_W);
+    if (!from || !to) return std::nullopt;
+    edge = std::min(edge, (*to - *from).norm());
+  }
+  return edge;
+}
+
+/// Every robot carries a tag of its own and is large enough to.
+void requireTags(const config::Scenario& scenario, const std::filesystem::path& file,
+                 const LabScene& scene) {
+  const simulator::AppearanceConfig& appearance = scene.simulator.appearance;
+  const std::string template_file = scene.simulator_file.string();
+  const double min_radius = simulator::minRadiusForTag(appearance.tag_size);
+  std::map<int, int> robot_of_tag;
+  for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
+    const config::RobotSpec& robot = scenario.robots[i];
+    const int tag = simulator::tagIdOf(appearance, robot.id);
+    if (tag < 0 || tag > simulator::kMaxTagId) {
+      failAt(file, cat("robots[", i, "].id"),
+             cat("robot ", robot.id, " has no tag36h11 tag for the lab's camera: tags are 0 to ",
+                 simulator::kMaxTagId, ", a robot's tag is its id unless ", template_file,
+                 ": robots.tag_ids gives it one"),
+             cat(robot.id));
+    }
+    const auto [other, inserted] = robot_of_tag.emplace(tag, robot.id);
+    if (!inserted) {
+      failAt(file, cat("robots[", i, "].id"),
+             cat("robot ", robot.id, " would carry tag ", tag, ", as robot ", other->second,
+                 " does (", template_file, ": robots.tag_ids)"),
+             cat(robot.id));
+    }
+    if (robot.radius < min_radius) {
+      failAt(
+          file, cat("robots[", i, "].radius"),
+          cat("robot ", robot.id, " is too small to carry the lab's tag: the printed square of a ",
+              appearance.tag_size, " m tag (", template_file,
+              ": robots.tag_size) needs a radius >= ", min_radius, " m"),
+          cat(robot.radius));
+    }
+  }
+}
+
+/// Every start and goal in the camera's view, its tag large enough there to be found.
+void requireVisible(const config::Scenario& scenario, const std::filesystem::path& file,
+                    const LabScene& scene) {
+  const simulator::CameraConfig& config = scene.simulator.camera;
+  const vision::CameraModel camera = simulator::makeCamera(scenario, config);
+  const double height = scene.simulator.appearance.robot_height;  // the tags lie on top
+  const double tag_size = scene.simulator.appearance.tag_size;
+  const double least = minTagPixels(scene.quad_decimate);
+  // Without a pose and intrinsics the simulator fits its camera to every start and goal.
+  const bool fitted = !config.position && !config.intrinsics;
+  const std::string view = footprint(camera, 0.0);
+  const std::string camera_text =
+      cat(camera.width(), "x", camera.height(), " px, ", scene.simulator_file.string(), ": camera");
+  std::vector<FloorPoint> points = floorPoints(scenario);
+  farthestFirst(points);
+  for (const FloorPoint& point : points) {
+    const Eigen::Vector3d p_W(point.p_W.x(), point.p_W.y(), height);
+    const std::optional<Eigen::Vector2d> pixel = camera.project(p_W);
+    const std::optional<double> edge = tagPixels(camera, p_W, tag_size);
+    if (edge && !(*edge >= least)) {
+      // With tags `least` pixels across at their height, the image spans this much floor.
+      const double camera_z = camera.X_FloorCamera().translation().z();
+      const double to_floor = camera_z > height ? camera_z / (camera_z - height) : 1.0;
+      const double floor_per_pixel = tag_size / least * to_floor;
+      failAt(file, point.key,
+             cat("the lab's camera (", camera_text, ")",
+                 fitted ? ", fitted to every start and goal," : "", " covers ", view, ", and a ",
+                 tag_size, " m tag here is ", pixels(*edge), " px across; the localization needs ",
+                 least, " px, which this camera gives on at most ",
+                 metres(camera.width() * floor_per_pixel), " x ",
+                 metres(camera.height() * floor_per_pixel), " m of floor"),
+             point.value);
+    }
+    // The corners of the detected square, in any rotation, within the image.
+    const double margin = edge ? *edge / std::sqrt(2.0) : 0.0;
+    if (!pixel || !edge || !(pixel->x() >= margin - 0.5) ||
+        !(pixel->x() <= camera.width() - 0.5 - margin) || !(pixel->y() >= margin - 0.5) ||
+        !(pixel->y() <= camera.height() - 0.5 - margin)) {
+      failAt(file, point.key,
+             cat("outside the view of the lab's camera (", camera_text, "), which covers ", view),
+             point.value);
+    }
+  }
+}
+
 }  // namespace
 
 void requireLabScenario(const config::Scenario& scenario, const std::filesystem::path& file) {
@@ -62,6 +253,17 @@ void requireLabScenario(const config::Scenario& scenario, const std::filesystem:
             << "] s (got '" << scenario.time_step << "')";
     throw config::ConfigError(message.str());
   }
+  if (scenario.robots.size() > kMaxLabRobots) {
+    throw config::ConfigError(cat(file.string(), ": robots: the lab runs at most ", kMaxLabRobots,
+                                  " robots and moving obstacles (got '", scenario.robots.size(),
+                                  "')"));
+  }
+  if (std::none_of(scenario.robots.begin(), scenario.robots.end(),
+                   [](const config::RobotSpec& robot) { return robot.goal_W.has_value(); })) {
+    throw config::ConfigError(file.string() +
+                              ": robots: the lab needs a robot with a goal to navigate (got only "
+                              "moving obstacles)");
+  }
   // Found by the lab scenario fuzzer: wheel_base 1.26 gave a bridge.yaml the bridge refused.
   for (std::size_t i = 0; i < scenario.robots.size(); ++i) {
     const config::RobotSpec& robot = scenario.robots[i];
@@ -71,6 +273,46 @@ void requireLabScenario(const config::Scenario& scenario, const std::filesystem:
             << "robots with a wheel base of at most " << kMaxLabWheelBase << " m (got '"
             << robot.wheel_base << "', robot " << robot.id << ")";
     throw config::ConfigError(message.str());
+  }
+}
+
+LabScene loadLabScene(const LabConfig& lab) {
+  LabScene scene;
+  scene.simulator = simulator::loadSimulatorConfig(lab.simulator_template);
+  scene.simulator_file = lab.simulator_template.lexically_normal();
+  // One key of the localization's settings; the localization reads the rest when it starts.
+  const config::YamlMap localization = config::YamlMap::loadFile(lab.localization_template);
+  const double fallback = vision::TagDetectorParams{}.quad_decimate;
+  const std::optional<config::YamlMap> detector = localization.optionalMap("detector");
+  scene.quad_decimate = detector ? detector->positive("quad_decimate", fallback) : fallback;
+  return scene;
+}
+
+double minTagPixels(double quad_decimate) {
+  return vision::TagFamily::tag36h11().widthAtBorder() * std::max(1.0, quad_decimate);
+}
+
+simulator::FaultSpec parseLabFault(const std::string& spec) {
+  const std::optional<simulator::FaultSpec> fault = simulator::parseFault(spec);
+  if (!fault) {
+    throw config::ConfigError(
+        cat("--fault: expected ", simulator::kFaultSyntax, " (got '", spec, "')"));
+  }
+  return *fault;
+}
+
+void requireLabScene(const config::Scenario& scenario, const std::filesystem::path& file,
+                     const LabScene& scene, const std::vector<std::string>& faults) {
+  requireTags(scenario, file, scene);
+  requireVisible(scenario, file, scene);
+  for (const std::string& spec : faults) {
+    const simulator::FaultSpec fault = parseLabFault(spec);
+    if (!simulator::faultActsOn(fault, scenario)) {
+      const bool any_body = fault.kind == simulator::FaultSpec::Kind::kTagHidden;
+      throw config::ConfigError(cat("--fault: ", file.string(), " has no robot ",
+                                    any_body ? "or moving obstacle " : "", fault.robot_id,
+                                    any_body ? "" : " with a serial link", " (got '", spec, "')"));
+    }
   }
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -8,6 +9,7 @@
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
 #include "lab_config.h"
+#include "simulator_config.h"
 
 namespace YAML {
 class Node;
@@ -32,11 +34,50 @@ inline constexpr double kMinLabPeriod = 0.01;
 inline constexpr double kMaxLabPeriod = 1.0;
 /// [m] the widest wheel base the bridge takes (its robots[].wheel_base bound).
 inline constexpr double kMaxLabWheelBase = 1.0;
+/// The most robots and moving obstacles of one lab run. Every robot with a goal is an agent
+/// process with its own DDS participant on this machine, every body a tag the simulator renders
+/// and the localization tracks: a 32-robot run works on this 2-core machine, 200 robots made the
+/// simulator abort in Fast DDS's shared memory (services/lab/README.md).
+inline constexpr std::size_t kMaxLabRobots = 32;
 
 /// @throws config::ConfigError naming `file` if the scenario cannot run in the lab (holonomic
-/// robots, a time_step outside [kMinLabPeriod, kMaxLabPeriod], a robot with a goal whose
-/// wheel_base exceeds kMaxLabWheelBase).
+/// robots, a time_step outside [kMinLabPeriod, kMaxLabPeriod], more than kMaxLabRobots robots
+/// and moving obstacles, no robot with a goal, a robot with a goal whose wheel_base exceeds
+/// kMaxLabWheelBase).
 void requireLabScenario(const config::Scenario& scenario, const std::filesystem::path& file);
+
+/// The lab's camera and tags as its templates make them: the simulator template read as the
+/// simulator reads it, and the localization template's detector decimation.
+struct LabScene {
+  simulator::SimulatorConfig simulator;
+  std::filesystem::path simulator_file;  ///< the simulator template, named in messages
+  double quad_decimate = 2.0;            ///< the localization template's detector.quad_decimate
+};
+
+/// The scene of the lab file's templates. @throws config::ConfigError naming a template
+LabScene loadLabScene(const LabConfig& lab);
+
+/// [px] The smallest tag the localization finds: the detected square of tag36h11 (8 cells)
+/// one pixel per cell in the image it looks for quads in, which is decimated by `quad_decimate`
+/// (16 px at the lab's 2).
+double minTagPixels(double quad_decimate);
+
+/// A --fault spec as the simulator reads it (simulator::parseFault).
+/// @throws config::ConfigError "--fault: expected <simulator::kFaultSyntax> (got '<spec>')"
+simulator::FaultSpec parseLabFault(const std::string& spec);
+
+/// Refuses, before anything starts, a scenario the lab's camera cannot tell apart or see, and
+/// faults that name nothing of it: a robot without a tag36h11 tag of its own (its tag is its id
+/// unless robots.tag_ids maps it; ids 0 to simulator::kMaxTagId), a robot too small to carry the
+/// tag (radius below simulator::minRadiusForTag), a start or goal outside the camera's view or
+/// where its tag is smaller than minTagPixels() (the default camera covers every start and goal,
+/// so a scene too wide makes every tag too small: the farthest start or goal from the others is
+/// named), a --fault spec that is malformed or names no robot the fault can act on
+/// (simulator::faultActsOn). The camera's messages give the floor it covers.
+/// @throws config::ConfigError "<file>: robots[<i>].<key>: <problem> (got '<value>')" or
+/// "--fault: <problem> (got '<spec>')"
+void requireLabScene(const config::Scenario& scenario, const std::filesystem::path& file,
+                     const LabScene& scene, const std::vector<std::string>& faults);
 
 /// The scenario's period drives every rate: camera frame rate 1 / time_step, the agents'
 /// command period time_step, the bridge's staleness 3 x time_step.

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "lab_runner.h"
 
+#include <fcntl.h>
 #include <poll.h>
+#include <sys/file.h>
 #include <sys/inotify.h>
 #include <sys/resource.h>
 #include <sys/signalfd.h>
@@ -20,6 +22,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include <yaml-cpp/yaml.h>
 
@@ -71,6 +74,86 @@ fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& nam
                              error.message());
   }
   return copy;
+}
+
+// [byte] What a run writes at most: per robot and frame (at most 30 Hz) a trace row, a frame-truth
+// row and a command-log row (~60 bytes each, measured: four_corners 1085 trace rows, 56 kB), with
+// room to spare, plus logs and the figure.
+std::uintmax_t resultBytes(const config::Scenario& scenario, std::optional<double> soak_duration) {
+  constexpr double kMaxFrameRate = 30.0;
+  constexpr double kBytesPerRobotFrame = 256.0;
+  constexpr std::uintmax_t kLogsAndFigure = 32u << 20;
+  const double seconds = soak_duration.value_or(scenario.max_time);
+  return kLogsAndFigure + static_cast<std::uintmax_t>(static_cast<double>(scenario.robots.size()) *
+                                                      seconds * kMaxFrameRate *
+                                                      kBytesPerRobotFrame);
+}
+
+// A full disk found at the end would lose the mission's results: refuse before it starts. `dir`
+// need not exist yet (its nearest existing parent is asked).
+void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
+  fs::path existing = dir;
+  while (!fs::exists(existing) && existing.has_parent_path() && existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  std::error_code error;
+  const fs::space_info space = fs::space(existing, error);
+  if (error) throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
+  if (space.available < needed) {
+    throw std::runtime_error(dir.string() + ": " + std::to_string(space.available >> 20) +
+                             " MiB free, the run's results need up to " +
+                             std::to_string((needed + (1u << 20) - 1) >> 20) +
+                             " MiB: free some space or choose another --out");
+  }
+}
+
+// One lab per DDS domain: a second one would hear the first's states and goals and both would
+// collide. On this machine the domain is claimed with a lock file held for the run; across
+// machines, a lab's participants already on the domain are found by discovery.
+serial::UniqueFd claimDomain(int domain) {
+  const fs::path lock_file =
+      fs::temp_directory_path() / ("hrvo-lab-domain-" + std::to_string(domain) + ".lock");
+  serial::UniqueFd fd(::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  if (!fd) throw std::runtime_error(lock_file.string() + ": cannot open the domain's lock file");
+  if (::flock(fd.get(), LOCK_EX | LOCK_NB) != 0) {
+    std::ifstream holder(lock_file);
+    std::string pid;
+    holder >> pid;
+    throw std::runtime_error("domain " + std::to_string(domain) +
+                             " is in use by another hrvo-lab on this machine (pid " +
+                             (pid.empty() ? "?" : pid) + "): choose another --domain");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd.get(), 0) != 0 || ::write(fd.get(), pid.data(), pid.size()) < 0) {
+    // The lock is what counts; the pid is only for the message.
+  }
+  return fd;
+}
+
+// The names the lab's own processes give their participants (agents: agent_<id>).
+bool isLabParticipant(const std::string& name) {
+  return name == "lab_launcher" || name == "simulator" || name == "localization" ||
+         name == "bridge" || name.starts_with("agent_");
+}
+
+// [s] How long the launcher listens for another lab's participants before it starts: discovery
+// on one host or LAN answers within a few hundred ms (SPDP's initial announcements).
+constexpr double kDomainListen = 1.5;
+
+void requireNoOtherLab(dds::ParticipantConfig config, int domain) {
+  config.security.enabled = false;  // discovery announcements are readable without it
+  const dds::Participant listener(config, "lab_preflight");
+  const Clock::time_point start = Clock::now();
+  while (secondsSince(start) < kDomainListen) {
+    for (const std::string& name : listener.remoteParticipants()) {
+      if (isLabParticipant(name)) {
+        throw std::runtime_error("domain " + std::to_string(domain) +
+                                 " is in use: another lab's participant '" + name +
+                                 "' is on it: choose another --domain");
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling the discovery window
+  }
 }
 
 YAML::Node loadYaml(const fs::path& path) {
@@ -157,8 +240,10 @@ class LabRun {
  public:
   /// `may_start_again`: a secured start that never gets ready returns kExitStartAgain (after
   /// stopping every process, without a report) instead of failing.
-  LabRun(const LabOptions& options, bool may_start_again)
-      : options_(options), may_start_again_(may_start_again) {}
+  /// `first_start`: listen for another lab on the domain (a start again would hear its own
+  /// last start's participants until their leases end).
+  LabRun(const LabOptions& options, bool may_start_again, bool first_start)
+      : options_(options), may_start_again_(may_start_again), first_start_(first_start) {}
 
   int run();
 
@@ -170,6 +255,8 @@ class LabRun {
   void runMission();
   void runSoak();
   void printProgress(double t) const;
+  // Throws RunFailed if a service that published Health has gone silent (health_silence).
+  void checkHealthSilence() const;
   void sampleMemory(double t);
   void writeSoakReport(const YAML::Node& metrics) const;
   void shutdown();
@@ -202,8 +289,11 @@ class LabRun {
   bool interrupted_ = false;
   bool not_ready_ = false;
   bool may_start_again_ = false;
+  bool first_start_ = true;
   int shm_files_left_ = 0;
   int shm_files_removed_ = 0;
+  std::set<std::string> shm_groups_before_;  // Fast DDS SHM groups that were there before the run
+  serial::UniqueFd domain_claim_;  // the domain's lock file, held for the run
   std::vector<StateSample> node_states_;
   // Soak run: goals reached per robot, memory samples per process, health at the end.
   std::map<int, int> legs_;
@@ -278,10 +368,14 @@ void LabRun::prepare() {
                                 " has no agent in " + scenario_file_.string());
     }
   }
+  requireLabScene(scenario_, scenario_file_, loadLabScene(lab_), options_.simulator_faults);
+  domain_claim_ = claimDomain(lab_.dds.domain_id);
+  if (first_start_) requireNoOtherLab(lab_.dds, lab_.dds.domain_id);
   out_ = fs::absolute(options_.out_dir);
   run_dir_ = out_ / "run";
   config_dir_ = out_ / "config";
   log_dir_ = out_ / "logs";
+  requireFreeSpace(out_, resultBytes(scenario_, options_.soak_duration));
   for (const fs::path& dir : {out_, run_dir_, config_dir_, log_dir_}) fs::create_directories(dir);
   if (lab_.security.enabled) {
     // Every process its own identity (deploy/security/hrvo-security): made under the output
@@ -297,6 +391,12 @@ void LabRun::prepare() {
     }
     lab_.dds = securedParticipant(lab_.dds, security_dir, kLauncherIdentity);
     progress("DDS Security on: identities in " + security_dir.string());
+  } else {
+    // Said even with --quiet: without Security anything on the domain is obeyed silently.
+    std::fprintf(stderr,
+                 "hrvo-lab: DDS Security off: any participant on domain %d can read this lab, "
+                 "command its robots and stop it (--secure closes it)\n",
+                 lab_.dds.domain_id);
   }
   // The run's inputs go beside its outputs, so that a service needs only the output directory
   // (in a container, in a namespace) and the run can be repeated from it.
@@ -312,6 +412,7 @@ void LabRun::prepare() {
   }
   simulator_template_ = loadYaml(lab_.simulator_template);
   writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
+  for (const std::string& file : fastddsShmFiles()) shm_groups_before_.insert(shmGroupOf(file));
 }
 
 void LabRun::startSimulator() {
@@ -454,6 +555,7 @@ void LabRun::printProgress(double t) const {
   int arrived = 0, with_goal = 0, links_up = 0, legs = 0;
   std::uint64_t states = 0, commands = 0;
   double closest = INFINITY;
+  std::string link_notes;
   for (const config::RobotSpec& a : scenario_.robots) {
     const RobotView& view = robots.at(a.id);
     states += view.states;
@@ -466,7 +568,20 @@ void LabRun::printProgress(double t) const {
     if (!a.goal_W) continue;
     ++with_goal;
     commands += view.commands;
-    links_up += view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP;
+    // A link counts as up only on fresh telemetry: a dead bridge's last word was "up".
+    const double telemetry_age = view.telemetry_arrival
+                                     ? secondsSince(*view.telemetry_arrival)
+                                     : std::numeric_limits<double>::infinity();
+    char note[64];
+    if (telemetry_age > lab_.telemetry_stale) {
+      std::snprintf(note, sizeof note, "  robot %d: telemetry %.1f s old", a.id, telemetry_age);
+      link_notes += note;
+    } else if (view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_NOT_OBEYING) {
+      std::snprintf(note, sizeof note, "  robot %d: NOT OBEYING", a.id);
+      link_notes += note;
+    } else if (view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP) {
+      ++links_up;
+    }
     arrived += estimateReached(view, a, *a.goal_W);
     if (legs_.count(a.id) != 0) legs += legs_.at(a.id);
   }
@@ -486,7 +601,21 @@ void LabRun::printProgress(double t) const {
                   static_cast<unsigned long long>(states),
                   static_cast<unsigned long long>(commands));
   }
-  progress(line);
+  progress(line + link_notes);
+}
+
+void LabRun::checkHealthSilence() const {
+  for (const auto& [instance, view] : node_->health()) {
+    if (expected_exits_.count(instance) != 0) continue;
+    const double silent = secondsSince(view.arrival);
+    if (silent > lab_.health_silence) {
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "%s has published no Health for %.1f s: dead or hung (a --prefix wrapper "
+                    "may hide its exit)", instance.c_str(), silent);
+      throw RunFailed(line);
+    }
+  }
 }
 
 void LabRun::runMission() {
@@ -511,6 +640,7 @@ void LabRun::runMission() {
     if (t > scenario_.max_time + lab_.startup_timeout) {
       throw RunFailed("the simulator did not end the run by max_time");
     }
+    checkHealthSilence();
     if (secondsSince(last_progress) >= lab_.progress_period) {
       last_progress = Clock::now();
       printProgress(t);
@@ -552,6 +682,7 @@ void LabRun::runSoak() {
     const double t = secondsSince(*mission_start_);
     soak_time_ = t;
     if (t >= duration) break;
+    checkHealthSilence();
     const std::map<int, RobotView> robots = node_->robots();
     for (const config::RobotSpec& spec : scenario_.robots) {
       if (!spec.goal_W) continue;
@@ -678,10 +809,18 @@ void LabRun::shutdown() {
                  lab_.shutdown_timeout);
   }
   node_.reset();
+  // Ctrl-C while the services stop: they are let finish stopping (the bridge stops the robots),
+  // and the run still ends as interrupted.
+  if (signals_ && signals_->interrupted()) interrupted_ = true;
   // Files of a process that was killed stay behind; a process that stopped cleanly removed its
-  // own. Every process of the run has exited now, so whatever of theirs is left is unlocked.
-  shm_files_removed_ = removeZombieShmFiles();
-  shm_files_left_ = static_cast<int>(zombieShmFiles().size());
+  // own. Every process of the run has exited now: the run's files (new since it started, or
+  // ports of its domain) that nobody holds are its leftovers.
+  const int domain = lab_.dds.domain_id;
+  const ShmGroupFilter runs_own = [&](const std::string& group) {
+    return shm_groups_before_.count(group) == 0 || shmPortDomain(group) == domain;
+  };
+  shm_files_removed_ = removeZombieShmFiles("/dev/shm", runs_own);
+  shm_files_left_ = static_cast<int>(zombieShmFiles("/dev/shm", runs_own).size());
 }
 
 int LabRun::report() {
@@ -693,6 +832,19 @@ int LabRun::report() {
     }
   }
   const ChildProcess* simulator = processes_.find("simulator");
+  if (!mission_start_) {
+    // Nothing ran: the simulator's trace holds only the start poses, and no result may pass for
+    // a mission's.
+    std::error_code ignored;
+    fs::remove(out_ / "trace.csv", ignored);
+    std::fprintf(stderr, "hrvo-lab: the mission never started: no results written (logs in %s)\n",
+                 log_dir_.c_str());
+    if (shm_files_left_ > 0) {
+      std::fprintf(stderr, "hrvo-lab: %d Fast DDS files of this run could not be removed from "
+                   "/dev/shm\n", shm_files_left_);
+    }
+    return interrupted_ ? kExitInterrupted : kExitRunFailed;
+  }
   const fs::path simulator_metrics = run_dir_ / "simulator_metrics.json";
   if (!fs::exists(simulator_metrics) || !fs::exists(out_ / "trace.csv")) {
     std::fprintf(stderr, "hrvo-lab: %s\n",
@@ -732,6 +884,7 @@ int LabRun::report() {
   fields.emplace_back("latency_samples", std::to_string(latency.samples));
   fields.emplace_back("shm_zombie_files_removed", std::to_string(shm_files_removed_));
   fields.emplace_back("shm_zombie_files_left", std::to_string(shm_files_left_));
+  fields.emplace_back("interrupted", interrupted_ ? "true" : "false");
   std::string processes = "{";
   for (const ChildProcess& child : processes_.children()) {
     processes += (processes.size() > 1 ? ", \"" : "\"") + child.name() + "\": \"" +
@@ -773,8 +926,8 @@ int LabRun::report() {
   std::printf("hrvo-lab: wrote %s, %s, %s\n", (out_ / "trace.csv").c_str(),
               (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());
   if (shm_files_left_ > 0) {
-    std::fprintf(stderr, "hrvo-lab: %d unused Fast DDS files could not be removed from /dev/shm\n",
-                 shm_files_left_);
+    std::fprintf(stderr, "hrvo-lab: %d Fast DDS files of this run could not be removed from "
+                 "/dev/shm\n", shm_files_left_);
   }
   std::fflush(stdout);
   if (interrupted_) return kExitInterrupted;
@@ -827,7 +980,7 @@ int LabRun::run() {
 
 int runLab(const LabOptions& options) {
   for (int attempt = 1;; ++attempt) {
-    const int code = LabRun(options, attempt < kSecuredStartAttempts).run();
+    const int code = LabRun(options, attempt < kSecuredStartAttempts, attempt == 1).run();
     if (code != kExitStartAgain) return code;
     // The failed start's logs are kept beside the next one's.
     const fs::path logs = fs::absolute(options.out_dir) / "logs";

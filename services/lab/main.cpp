@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // hrvo-lab: runs a scenario through the whole simulated lab (services/lab/README.md).
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -8,6 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "hrvo/base/guarded_main.h"
+#include "hrvo/config/yaml_map.h"
+#include "lab_plan.h"
 #include "lab_runner.h"
 
 namespace {
@@ -34,16 +38,15 @@ constexpr const char* kUsage =
     "  every service's Health counters, goals reached, collisions. Exit 0: no collision and\n"
     "  every process stopped cleanly.\n"
     "Exit status: 0 all robots arrived without collision and every process stopped cleanly,\n"
-    "1 the run failed, 2 bad input, 130 interrupted.\n";
+    "1 the run failed, 2 bad input (one line; nothing started), 130 interrupted.\n";
 
+/// Bad input: one line, exit status 2 (`hrvo-lab --help` gives the usage).
 [[noreturn]] void fail(const std::string& message) {
-  std::fprintf(stderr, "hrvo-lab: %s\n%s", message.c_str(), kUsage);
+  std::fprintf(stderr, "hrvo-lab: %s\n", message.c_str());
   std::exit(hrvo::lab::kExitBadInput);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   hrvo::lab::LabOptions options;
   options.config = HRVO_LAB_DEFAULT_CONFIG;
   if (argc < 2 || std::string_view(argv[1]) == "--help" || std::string_view(argv[1]) == "-h") {
@@ -79,12 +82,19 @@ int main(int argc, char** argv) {
     } else if (flag == "--bin-dir") {
       options.bin_dir = value;
     } else if (flag == "--fault") {
+      try {
+        // Its form now; the robot it names once the scenario is read (requireLabScene).
+        (void)hrvo::lab::parseLabFault(value);
+      } catch (const hrvo::config::ConfigError& error) {
+        fail(error.what());
+      }
       options.simulator_faults.push_back(value);
     } else if (flag == "--kill-agent") {
       int robot = 0;
       double at = 0.0;
       char extra = 0;
-      if (std::sscanf(value.c_str(), "%d:%lf%c", &robot, &at, &extra) != 2 || at < 0.0) {
+      if (std::sscanf(value.c_str(), "%d:%lf%c", &robot, &at, &extra) != 2 || !(at >= 0.0) ||
+          !std::isfinite(at)) {
         fail("--kill-agent: expected ROBOT:SECONDS (got '" + value + "')");
       }
       options.kill_agents.emplace_back(robot, at);
@@ -140,4 +150,10 @@ int main(int argc, char** argv) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
   return hrvo::lab::runLab(options);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-lab", [&] { return run(argc, argv); });
 }

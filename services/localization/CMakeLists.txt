@@ -7,7 +7,7 @@ add_library(localization_core localization_core.cpp calibration.cpp scan_plan.cp
 add_library(hrvo::localization_core ALIAS localization_core)
 target_include_directories(localization_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(localization_core
-  PUBLIC hrvo::vision hrvo::estimation Eigen3::Eigen
+  PUBLIC hrvo::base hrvo::vision hrvo::estimation Eigen3::Eigen
   PRIVATE opencv_calib3d)
 hrvo_target_warnings(localization_core)
 
@@ -18,12 +18,12 @@ target_link_libraries(localization_node
 hrvo_target_warnings(localization_node)
 
 add_executable(hrvo-localization main.cpp)
-target_link_libraries(hrvo-localization PRIVATE localization_node)
+target_link_libraries(hrvo-localization PRIVATE localization_node hrvo::base)
 hrvo_target_warnings(hrvo-localization)
 
 add_executable(hrvo-localization-calibrate calibrate_main.cpp)
 target_link_libraries(hrvo-localization-calibrate
-  PRIVATE localization_node opencv_imgcodecs opencv_imgproc)
+  PRIVATE localization_node hrvo::base opencv_imgcodecs opencv_imgproc)
 hrvo_target_warnings(hrvo-localization-calibrate)
 
 hrvo_add_fuzz_checks(localization_fuzz_checks SOURCES fuzz/localization_fuzz_checks.cpp LIBS localization_node)

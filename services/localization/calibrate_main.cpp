@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "calibration.h"
+#include "hrvo/base/guarded_main.h"
 #include "hrvo/config/yaml_map.h"
 #include "localization_config.h"
 
@@ -22,9 +23,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: hrvo-localization-calibrate --target target.yaml [--out camera.yaml] IMAGE...\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   using namespace hrvo::localization;
   std::string target_path;
   std::string out_path;
@@ -112,4 +111,10 @@ int main(int argc, char** argv) {
     std::cout << "wrote " << out_path << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-localization-calibrate", [&] { return run(argc, argv); });
 }

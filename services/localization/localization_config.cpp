@@ -37,6 +37,10 @@ LocalizationSettings parseRoot(const config::YamlMap& root) {
     }
     s.frame_rate = source->positive("frame_rate", s.frame_rate);
     if (s.frame_rate > 1000.0) source->fail("frame_rate", "must be in (0, 1000]");
+    s.accepted_stamps.max_ahead =
+        source->nonNegative("max_clock_skew", s.accepted_stamps.max_ahead);
+    s.accepted_stamps.max_behind =
+        source->positive("max_frame_age", s.accepted_stamps.max_behind);
     source->finish();
   }
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "hrvo/base/stamp_window.h"
 #include "hrvo/dds/participant_config.h"
 #include "localization_core.h"
 
@@ -28,6 +29,8 @@ struct SourceConfig {
   std::string device = "0";     ///< camera: V4L2 index ("0") or path ("/dev/video2")
   std::filesystem::path path;   ///< file: video or image-sequence pattern (relative: to the YAML)
   double frame_rate = 15.0;     ///< [Hz] camera: requested rate; file: replay rate
+  /// dds: a CameraFrame stamped further ahead of this machine's clock, or older, is dropped.
+  StampWindow accepted_stamps{0.25, 1.0};
 };
 
 /// Everything hrvo-localization reads from its YAML.

@@ -99,6 +99,21 @@ void LocalizationNode::onCameraFrame(const hrvo_msgs::msg::CameraFrame& sample) 
       ++counters_.frames_other_camera;
       return;
     }
+    if (dds::isValidStamp(sample.capture_stamp())) {
+      // Bounded by this machine's clock: "newer wins" alone would let one frame stamped an hour
+      // ahead make every true frame after it stale for that hour. (Unset stamps: the core's.)
+      const auto offset = std::chrono::duration<double>(dds::fromStamp(sample.capture_stamp()) -
+                                                        std::chrono::system_clock::now());
+      if (!settings_.source.accepted_stamps.contains(offset.count(), 0.0)) {
+        ++counters_.frames_untimely;
+        char text[160];
+        std::snprintf(text, sizeof text,
+                      "frame %u dropped: capture stamp %.3f s %s this clock", sample.sequence_number(),
+                      std::abs(offset.count()), offset.count() > 0.0 ? "ahead of" : "behind");
+        noteError(text);
+        return;
+      }
+    }
     if (last_sequence_ && sample.sequence_number() > *last_sequence_ + 1) {
       counters_.frames_missed += sample.sequence_number() - *last_sequence_ - 1;
     }
@@ -312,6 +327,7 @@ void LocalizationNode::publishHealth() {
                               core.dropped_duplicate + core.dropped_bad_pose);
   health.dropped_unknown_id(node.frames_other_camera + core.dropped_unknown_id);
   health.dropped_stale(core.frames_stale + node.frames_superseded);
+  health.dropped_untimely(node.frames_untimely);
   health.samples_lost(node.samples_lost + node.frames_missed);
   health.deadline_misses(node.deadline_misses);
   health.last_error(last_error_);

@@ -29,6 +29,7 @@ struct NodeCounters {
   std::uint64_t frames_superseded = 0;  ///< replaced in the depth-1 queue by a newer frame
   std::uint64_t frames_other_camera = 0;  ///< CameraFrame of another camera_id
   std::uint64_t frames_bad_encoding = 0;  ///< not mono8, or data size != step * height
+  std::uint64_t frames_untimely = 0;    ///< CameraFrame stamped outside source.accepted_stamps
   std::uint64_t frames_missed = 0;      ///< gaps in CameraFrame.sequence_number
   std::uint64_t samples_lost = 0;       ///< DDS sample-lost status of the frame reader
   std::uint64_t deadline_misses = 0;    ///< DDS requested-deadline-missed of the frame reader

@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "hrvo/base/guarded_main.h"
 #include "localization_config.h"
 #include "localization_node.h"
 
@@ -19,9 +20,7 @@ void requestStop(int /*signal*/) { g_stop.store(true); }
 
 constexpr const char* kUsage = "usage: hrvo-localization --config localization.yaml\n";
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   std::string config_path;
   for (int i = 1; i < argc; ++i) {
     const std::string_view flag = argv[i];
@@ -64,4 +63,10 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-localization", [&] { return run(argc, argv); });
 }

@@ -19,7 +19,7 @@ target_link_libraries(simulator_node PUBLIC simulator_core hrvo::dds)
 hrvo_target_warnings(simulator_node)
 
 add_executable(hrvo-simulator main.cpp)
-target_link_libraries(hrvo-simulator PRIVATE simulator_node)
+target_link_libraries(hrvo-simulator PRIVATE simulator_node hrvo::base)
 target_compile_definitions(hrvo-simulator PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 hrvo_target_warnings(hrvo-simulator)
 

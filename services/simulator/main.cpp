@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "hrvo/base/guarded_main.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/error.h"
 #include "hrvo/world/metrics.h"
@@ -60,10 +61,7 @@ double parseNumber(std::string_view flag, const std::string& value, double min, 
   return number;
 }
 
-
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   namespace sim = hrvo::simulator;
   std::string config_path;
   std::optional<std::filesystem::path> scenario_path, run_dir, trace, metrics;
@@ -113,7 +111,7 @@ int main(int argc, char** argv) {
       real_time_factor = parseNumber(flag, value, 0.0, 100.0);
     } else if (flag == "--fault") {
       const auto fault = sim::parseFault(value);
-      if (!fault) fail("--fault: expected " + std::string("link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or tag_hidden:ROBOT:START:DURATION (got '") + value + "')");
+      if (!fault) fail(std::string("--fault: expected ") + sim::kFaultSyntax + " (got '" + value + "')");
       faults.push_back(*fault);
     } else {
       fail("unknown option '" + std::string(flag) + "'\n" + kUsage);
@@ -181,4 +179,10 @@ int main(int argc, char** argv) {
                       : "not all arrived or collisions");
   std::fflush(stdout);
   return success ? 0 : kExitFailedRun;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return hrvo::base::guardedMain("hrvo-simulator", [&] { return run(argc, argv); });
 }

@@ -105,10 +105,16 @@ SimulatorConfig loadSimulatorConfig(const std::filesystem::path& file);
 SimulatorConfig parseSimulatorConfig(const std::string& yaml_text, const std::string& origin,
                                      const std::filesystem::path& base_dir = {});
 
+/// The forms parseFault() takes, for messages.
+inline constexpr const char* kFaultSyntax =
+    "link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, "
+    "latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or "
+    "tag_hidden:ROBOT:START:DURATION";
+
 /// A fault from the command line: "link_drop:ROBOT:START:DURATION",
 /// "camera_stall:START:DURATION", "latency:ROBOT:START:DURATION:LATENCY",
-/// "wheel_drop:ROBOT:START:DURATION" or "tag_hidden:ROBOT:START:DURATION". Times in seconds
-/// (mission time). nullopt if malformed.
+/// "wheel_drop:ROBOT:START:DURATION" or "tag_hidden:ROBOT:START:DURATION" (kFaultSyntax). Times in
+/// seconds (mission time). nullopt if malformed.
 std::optional<FaultSpec> parseFault(const std::string& text);
 
 }  // namespace hrvo::simulator

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace hrvo::simulator {
@@ -57,7 +58,9 @@ vision::CameraModel makeCamera(const config::Scenario& scenario, const CameraCon
     const double s = std::abs(std::sin(camera.yaw));
     const double along_u = c * extent.x() + s * extent.y();
     const double along_v = s * extent.x() + c * extent.y();
-    const double f = std::min(camera.width / along_u, camera.height / along_v) * position.z();
+    const double f =
+        std::max(std::min(camera.width / along_u, camera.height / along_v) * position.z(),
+                 std::numeric_limits<double>::min());
     intrinsics = {f, f, 0.5 * (camera.width - 1), 0.5 * (camera.height - 1)};
   }
   return vision::CameraModel(camera.width, camera.height, intrinsics, camera.distortion,
@@ -67,6 +70,19 @@ vision::CameraModel makeCamera(const config::Scenario& scenario, const CameraCon
 int tagIdOf(const AppearanceConfig& appearance, int robot_id) {
   const auto found = appearance.tag_ids.find(robot_id);
   return found != appearance.tag_ids.end() ? found->second : robot_id;
+}
+
+double minRadiusForTag(double tag_size) { return tag_size * 10.0 / 8.0 / std::sqrt(2.0); }
+
+bool faultActsOn(const FaultSpec& fault, const config::Scenario& scenario) {
+  if (fault.kind == FaultSpec::Kind::kCameraStall) return true;
+  return std::any_of(scenario.robots.begin(), scenario.robots.end(),
+                     [&](const config::RobotSpec& robot) {
+                       // A tag can be hidden on any body the camera sees; the other faults act on
+                       // a robot's link, and moving obstacles have none.
+                       return robot.id == fault.robot_id &&
+                              (fault.kind == FaultSpec::Kind::kTagHidden || !robot.velocity_W);
+                     });
 }
 
 SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorConfig& config,
@@ -86,10 +102,8 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
                                 "differential_drive (got 'holonomic')");
   }
   std::set<int> tags;
-  std::set<int> ids;
   for (std::size_t i = 0; i < world_.robots().size(); ++i) {
     const config::RobotSpec& spec = world_.robots()[i].spec;
-    ids.insert(spec.id);
     const int tag = tagIdOf(config.appearance, spec.id);
     if (tag < 0 || tag > kMaxTagId) {
       throw ScenarioMismatchError("robots.tag_ids: robot " + std::to_string(spec.id) +
@@ -100,8 +114,7 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
       throw ScenarioMismatchError("robots.tag_ids: tag " + std::to_string(tag) +
                                   " is used by two robots (robot " + std::to_string(spec.id) + ")");
     }
-    // The printed square (10 of 8 cells) must fit inside the disc: edge <= radius * sqrt(2).
-    if (config.appearance.tag_size * 10.0 / 8.0 > spec.radius * std::sqrt(2.0)) {
+    if (spec.radius < minRadiusForTag(config.appearance.tag_size)) {
       throw ScenarioMismatchError("robots.tag_size: the tag does not fit on robot " +
                                   std::to_string(spec.id) + " (got '" +
                                   std::to_string(config.appearance.tag_size) + "')");
@@ -119,10 +132,7 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
     wheel_dropped_.push_back(false);
   }
   for (const FaultSpec& fault : config.faults) {
-    if (fault.kind == FaultSpec::Kind::kCameraStall) continue;
-    // A tag can be hidden on any body the camera sees; the other faults act on a robot's link.
-    if (fault.kind == FaultSpec::Kind::kTagHidden && ids.count(fault.robot_id) != 0) continue;
-    if (std::find(robot_ids_.begin(), robot_ids_.end(), fault.robot_id) == robot_ids_.end()) {
+    if (!faultActsOn(fault, scenario)) {
       throw ScenarioMismatchError("faults: robot " + std::to_string(fault.robot_id) +
                                   " is not a robot of the scenario (got '" +
                                   std::to_string(fault.robot_id) + "')");

@@ -38,6 +38,16 @@ vision::CameraModel makeCamera(const config::Scenario& scenario, const CameraCon
 /// The tag36h11 id of robot `robot_id`: the configured one, or the robot id itself.
 int tagIdOf(const AppearanceConfig& appearance, int robot_id);
 
+/// [m] The smallest robot that carries a tag of `tag_size` [m]: the printed square (10 of the 8
+/// cells the detected square spans, tag36h11) must fit inside the robot's disc, edge <= radius *
+/// sqrt(2).
+double minRadiusForTag(double tag_size);
+
+/// Whether `fault` acts on something of `scenario`: a camera stall always; a hidden tag on any
+/// robot or moving obstacle; the link, latency and wheel faults on a robot with a serial link
+/// (one with a goal).
+bool faultActsOn(const FaultSpec& fault, const config::Scenario& scenario);
+
 /// The simulator without I/O, threads or clocks: the world of a scenario driven by emulated
 /// Create robots (one RobotLink per robot with a goal; moving obstacles keep their constant
 /// velocity), faults, the camera schedule and the ground-truth trace and metrics. Time is the

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # A service given a bad settings file (bad value, unknown key, wrong type, missing file, malformed
-# YAML): exit code 2 and exactly one line on stderr naming the file, the key and the value. The
-# good file the cases are made from loads (the service starts and runs until stopped), so every
-# failure below is the edit's.
+# YAML, a file without end): exit code 2 and exactly one line on stderr naming the file, the key
+# and the value. The good file the cases are made from loads (the service starts and runs until
+# stopped), so every failure below is the edit's.
 # usage: service_bad_config_test.sh SERVICE BINARY OUT_DIR CONFIG_DIR
 #   SERVICE: agent, bridge, localization, simulator, lab or sim (the batch simulator)
 set -u
@@ -26,16 +26,25 @@ case $service in
 esac
 good=$(sed "s#\.\./#$config/#g" "$shipped")
 
+# [kB] Address space for a run when set: a reader without a size cap then fails at once instead of
+# filling the machine. Not under AddressSanitizer, which reserves terabytes of address space.
+memory_kb=""
+asan=no
+grep -qa __asan_init "$bin" && asan=yes
+
 run() {  # run FILE [SECONDS]: the service on FILE for at most SECONDS (20), its stderr on fd 1
   local file=$1 limit=${2:-20}
-  case $service in
-    agent) timeout "$limit" "$bin" --robot-id 1 --config "$file" 2>&1 >/dev/null ;;
-    bridge | localization) timeout "$limit" "$bin" --config "$file" 2>&1 >/dev/null ;;
-    simulator) timeout "$limit" "$bin" --config "$file" --run-dir "$dir/run" 2>&1 >/dev/null ;;
-    lab) timeout "$limit" "$bin" run "$config/scenarios/four_corners.yaml" --out "$dir/out" \
-           --config "$file" 2>&1 >/dev/null ;;
-    sim) timeout 60 "$bin" --scenario "$file" --quiet 2>&1 >/dev/null ;;
-  esac
+  (
+    if [ -n "$memory_kb" ] && [ "$asan" = no ]; then ulimit -v "$memory_kb"; fi
+    case $service in
+      agent) timeout "$limit" "$bin" --robot-id 1 --config "$file" 2>&1 >/dev/null ;;
+      bridge | localization) timeout "$limit" "$bin" --config "$file" 2>&1 >/dev/null ;;
+      simulator) timeout "$limit" "$bin" --config "$file" --run-dir "$dir/run" 2>&1 >/dev/null ;;
+      lab) timeout "$limit" "$bin" run "$config/scenarios/four_corners.yaml" --out "$dir/out" \
+             --config "$file" 2>&1 >/dev/null ;;
+      sim) timeout 60 "$bin" --scenario "$file" --quiet 2>&1 >/dev/null ;;
+    esac
+  )
 }
 
 check() {  # check NAME FILE EXPECTED [prefix]: exit 2, one line, equal to (or starting with) EXPECTED
@@ -121,6 +130,11 @@ colour: red"
 expect malformed "line $(( $(printf '%s\n' "$good" | wc -l) + 2 )), column 1: YAML syntax error: end of sequence flow not found" "$good
 extra: [1, 2"
 check missing_file "$dir/does_not_exist.yaml" "$lead$dir/does_not_exist.yaml: cannot open file"
+# A file without end: read up to the cap on settings and scenario files (common/config's
+# kMaxConfigFileBytes), not until memory runs out.
+memory_kb=2097152
+check endless_file /dev/zero "$lead/dev/zero: larger than 4194304 bytes, the most a settings or scenario file may hold"
+memory_kb=""
 
 [ "$failures" -eq 0 ] && echo "all passed"
 exit "$failures"

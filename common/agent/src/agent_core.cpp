@@ -87,7 +87,7 @@ const char* toString(StopReason reason) {
 
 AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(config.planner) {}
 
-bool AgentCore::accept(const ObservedState& state) {
+bool AgentCore::accept(const ObservedState& state, double now) {
   if (!finite(state)) {
     ++counters_.dropped_not_finite;
     return false;
@@ -97,6 +97,11 @@ bool AgentCore::accept(const ObservedState& state) {
       state.capture_time <= 0.0 || !(lastSeen(state) > 0.0) ||
       lastSeen(state) > state.capture_time) {
     ++counters_.dropped_out_of_range;
+    return false;
+  }
+  if (!config_.accepted_stamps.contains(state.capture_time, now)) {
+    ++counters_.dropped_untimely;
+    last_untimely_offset_ = state.capture_time - now;
     return false;
   }
   return true;
@@ -118,13 +123,13 @@ std::optional<WheelOutput> AgentCore::planOwn(const ObservedState& state, double
 std::optional<WheelOutput> AgentCore::onOwnState(const ObservedState& state, double now,
                                                  std::span<const ObservedState> others) {
   ++counters_.states_received;
-  if (state.robot_id != config_.robot_id || !accept(state)) return std::nullopt;
+  if (state.robot_id != config_.robot_id || !accept(state, now)) return std::nullopt;
   return planOwn(state, now, others);
 }
 
 std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double now) {
   ++counters_.states_received;
-  if (!accept(state)) return std::nullopt;
+  if (!accept(state, now)) return std::nullopt;
   if (state.robot_id == config_.robot_id) return planOwn(state, now, others_);
 
   const auto known = std::find_if(others_.begin(), others_.end(), [&](const ObservedState& other) {
@@ -168,7 +173,7 @@ void AgentCore::onEmergencyStop(bool engaged) { emergency_stop_ = engaged; }
 
 double AgentCore::ownAge(double now) const {
   if (!own_ || own_->status == TrackStatus::kLeftView) return INFINITY;
-  return now - lastSeen(*own_);
+  return std::max(0.0, now - lastSeen(*own_));  // a stamp a little ahead: fresh
 }
 
 double AgentCore::speedScale(double age) const {

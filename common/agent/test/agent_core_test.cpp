@@ -277,6 +277,47 @@ TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
   EXPECT_EQ(core.hold(kT0 + 0.1).stop, StopReason::kNone);
 }
 
+// One state stamped an hour ahead (here: placing the robot at its goal) must not take control:
+// refused against the agent's own clock and counted, the true states after it keep planning. One
+// an hour old for a robot never seen would enter grown by an hour of travel: refused too.
+TEST(AgentCore, AStateFromAnotherTimeIsRefusedAndTheTrueStatesKeepControl) {
+  AgentCore core(configFor(1));
+  core.onGoal({1, {3.0, 0.0}, 0.25});
+  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0));
+
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 3600, {3.0, 0}, 0, {0, 0}), kT0 + 0.05));
+  EXPECT_FALSE(core.onState(stateOf(2, kT0 - 3600, {1.0, 0}, 0, {0, 0}), kT0 + 0.05));
+  EXPECT_EQ(core.counters().dropped_untimely, 2u);
+  EXPECT_EQ(core.trackedRobots(), 0u);
+  ASSERT_TRUE(core.lastUntimelyOffset());
+  EXPECT_NEAR(*core.lastUntimelyOffset(), -3600.05, 1e-6);
+
+  const auto next = core.onState(stateOf(1, kT0 + 1.0 / 15, {0.017, 0}, 0, {0.25, 0}),
+                                 kT0 + 1.0 / 15);
+  ASSERT_TRUE(next);
+  EXPECT_EQ(next->stop, StopReason::kNone);
+  EXPECT_FALSE(next->at_goal);
+  EXPECT_NEAR(next->left, 0.25, 1e-9);
+}
+
+// A stamp a little ahead (within max_ahead) is taken; the true states behind it are stale only
+// until the clock has passed it: the agent recovers by itself.
+TEST(AgentCore, AStampSlightlyAheadIsOvertakenByTheTrueStates) {
+  AgentConfig config = configFor(1);
+  config.accepted_stamps = {0.25, 2.0};
+  AgentCore core(config);
+  core.onGoal({1, {3.0, 0.0}, 0.25});
+  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.2, {0, 0}, 0, {0, 0}), kT0));
+  EXPECT_EQ(core.stopReason(kT0), StopReason::kNone);  // ahead counts as fresh, not as negative age
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1));
+  EXPECT_EQ(core.counters().dropped_stale, 1u);
+  EXPECT_TRUE(core.onState(stateOf(1, kT0 + 0.3, {0, 0}, 0, {0, 0}), kT0 + 0.3));
+  EXPECT_EQ(core.counters().dropped_untimely, 0u);
+  // Just beyond the window: refused.
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.651, {0, 0}, 0, {0, 0}), kT0 + 0.4));
+  EXPECT_EQ(core.counters().dropped_untimely, 1u);
+}
+
 // Hostile random ids cannot grow the agent without bound: at most kMaxTrackedRobots others are
 // kept (the rest dropped and counted). Silence alone frees no slot (a silent robot may be hidden,
 // still there); a robot that left the view does.

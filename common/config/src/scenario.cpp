@@ -85,6 +85,7 @@ class ScenarioReader {
                                     const RobotParams& defaults) const;
   [[nodiscard]] SensingSpec readSensing(const YAML::Node& node, double time_step) const;
   void checkOverlaps(const std::vector<RobotSpec>& robots) const;
+  void checkGoals(const std::vector<RobotSpec>& robots) const;
 
   detail::NodeReader reader_;
 };
@@ -291,6 +292,57 @@ void ScenarioReader::checkOverlaps(const std::vector<RobotSpec>& robots) const {
   }
 }
 
+std::string renderPoint(const Eigen::Vector2d& p_W) {
+  return concat({"[", formatNumber(p_W.x()), ", ", formatNumber(p_W.y()), "]"});
+}
+
+/// A body that keeps its start for the whole run: a moving obstacle of velocity zero.
+bool standsStill(const RobotSpec& robot) {
+  return robot.velocity_W && *robot.velocity_W == Eigen::Vector2d::Zero();
+}
+
+void ScenarioReader::checkGoals(const std::vector<RobotSpec>& robots) const {
+  // A robot has arrived with its centre within goal_radius of its goal, and two discs must not
+  // overlap: both of a pair can be there at once only if their goals are at least the radii sum
+  // apart less both goal radii (touching is allowed, as at the start).
+  for (std::size_t j = 1; j < robots.size(); ++j) {
+    const RobotSpec& b = robots[j];
+    if (!b.goal_W) continue;
+    for (std::size_t i = 0; i < j; ++i) {
+      const RobotSpec& a = robots[i];
+      if (!a.goal_W) continue;
+      const double distance = (*b.goal_W - *a.goal_W).norm();
+      const double radii = a.radius + b.radius;
+      const double slack = a.goal_radius + b.goal_radius;
+      if (distance + slack < radii) {
+        const std::string problem = concat(
+            {"robot ", std::to_string(b.id), " and robot ", std::to_string(a.id),
+             " cannot both arrive: goals ", formatNumber(distance), " m apart, radii sum to ",
+             formatNumber(radii), " m, goal radii to ", formatNumber(slack), " m"});
+        reader_.fail(childPath(indexPath("robots", j), "goal"), problem, renderPoint(*b.goal_W));
+      }
+    }
+  }
+  // A body that stands still keeps every other robot's centre the radii sum away from its own.
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    const RobotSpec& b = robots[j];
+    if (!b.goal_W) continue;
+    for (const RobotSpec& a : robots) {
+      if (!standsStill(a)) continue;
+      const double distance = (*b.goal_W - a.start_W).norm();
+      const double radii = a.radius + b.radius;
+      if (distance + b.goal_radius < radii) {
+        const std::string problem =
+            concat({"robot ", std::to_string(b.id), " cannot arrive beside robot ",
+                    std::to_string(a.id), ", which stands still (velocity [0, 0]): goal ",
+                    formatNumber(distance), " m from its centre, radii sum to ",
+                    formatNumber(radii), " m, goal radius ", formatNumber(b.goal_radius), " m"});
+        reader_.fail(childPath(indexPath("robots", j), "goal"), problem, renderPoint(*b.goal_W));
+      }
+    }
+  }
+}
+
 Scenario ScenarioReader::read(const YAML::Node& root) const {
   if (!root.IsDefined() || root.IsNull()) {
     reader_.fail(detail::kDocumentPath, "empty document");
@@ -337,6 +389,7 @@ Scenario ScenarioReader::read(const YAML::Node& root) const {
     scenario.robots.push_back(std::move(robot));
   }
   checkOverlaps(scenario.robots);
+  checkGoals(scenario.robots);
 
   if (const YAML::Node* node = find(top, "sensing")) {
     scenario.sensing = readSensing(*node, scenario.time_step);

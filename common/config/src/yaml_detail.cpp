@@ -196,12 +196,23 @@ std::string readFile(const std::filesystem::path& file) {
   if (!in) {
     throw ConfigError(origin + ": cannot open file");
   }
-  std::ostringstream text;
-  text << in.rdbuf();
+  // One byte beyond the cap tells a file that is too large; reading stops there, so a file
+  // without end (/dev/zero) costs the cap and not all memory.
+  std::string text;
+  std::array<char, 64 * 1024> chunk{};
+  while (in && text.size() <= kMaxConfigFileBytes) {
+    const std::size_t wanted = std::min(chunk.size(), kMaxConfigFileBytes + 1 - text.size());
+    in.read(chunk.data(), static_cast<std::streamsize>(wanted));
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) {
     throw ConfigError(origin + ": cannot read file");
   }
-  return text.str();
+  if (text.size() > kMaxConfigFileBytes) {
+    throw ConfigError(concat({origin, ": larger than ", std::to_string(kMaxConfigFileBytes),
+                              " bytes, the most a settings or scenario file may hold"}));
+  }
+  return text;
 }
 
 YAML::Node parseDocument(const std::string& text, const std::string& origin) {

@@ -40,8 +40,9 @@ std::string childPath(std::string_view parent, std::string_view key);
 /// "parent[index]".
 std::string indexPath(std::string_view parent, std::size_t index);
 
-/// The whole content of a file. @throws ConfigError "<file>: cannot open file" or
-/// "<file>: cannot read file"
+/// The whole content of a file of at most kMaxConfigFileBytes, reading no more than one byte
+/// beyond. @throws ConfigError "<file>: cannot open file", "<file>: cannot read file" or
+/// "<file>: larger than <kMaxConfigFileBytes> bytes, the most a settings or scenario file may hold"
 std::string readFile(const std::filesystem::path& file);
 
 /// The single document of `text`; a null node when the text holds none.

@@ -196,6 +196,37 @@ robots:
             "<no error>");
 }
 
+TEST(ParseScenario, GoalsOnAHalfMetreGridAreReachable) {
+  // Goals 0.5 m apart (grid_goals_16): 0.5 >= radii sum 0.34 m.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 1, start: [-3, 0, 0], goal: [0, 0]}
+  - {id: 2, start: [3, 0, 0], goal: [0.5, 0]}
+  - {id: 3, start: [0, 3, 0], goal: [0, 0.5]}
+  - {id: 4, start: [0, -3, 0], goal: [0.5, 0.5]}
+)")),
+            "<no error>");
+}
+
+TEST(ParseScenario, GoalsAsCloseAsTheGoalRadiiAllowAreReachable) {
+  // Goals 0.25 m apart, radii 0.25 + 0.25 = 0.5 m, goal radii 0.125 + 0.125 = 0.25 m (all exact
+  // in binary): each robot stops 0.125 m short of its goal and they touch.
+  EXPECT_EQ(errorOf(withHeader(R"(defaults: {radius: 0.25, goal_radius: 0.125}
+robots:
+  - {id: 1, start: [-2, 0, 0], goal: [0, 0]}
+  - {id: 2, start: [2, 0, 0], goal: [0.25, 0]}
+)")),
+            "<no error>");
+}
+
+TEST(ParseScenario, AGoalOnAMovingObstaclesStartIsReachable) {
+  // The obstacle leaves its start: only one that stands still keeps a goal out.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 1, start: [-2, 0, 0], goal: [0, 0]}
+  - {id: 9, start: [0, 0, 0], velocity: [0, 0.3], cooperative: false}
+)")),
+            "<no error>");
+}
+
 TEST(ParseScenario, NonCooperativeRobotWithGoalIsAllowed) {
   const Scenario scenario = parseScenario(withHeader(R"(robots:
   - {id: 1, start: [0, 0, 0], goal: [1, 0], cooperative: false}
@@ -490,6 +521,49 @@ TEST(ScenarioErrors, StartInsideAnotherRobot) {
             "radii sum to 0.34 m (got '[0.1, 0, 0]')");
 }
 
+TEST(ScenarioErrors, TwoRobotsWithTheSameGoal) {
+  // Goals 0 m apart: 0 + goal radii 0.05 + 0.05 = 0.1 m < radii sum 0.34 m.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 1, start: [-1.5, -1.5, 0], goal: [1.5, 1.5]}
+  - {id: 2, start: [1.5, -1.5, 0], goal: [-1.5, 1.5]}
+  - {id: 3, start: [1.5, 1.5, 0], goal: [-1.5, -1.5]}
+  - {id: 4, start: [-1.5, 1.5, 0], goal: [1.5, 1.5]}
+)")),
+            "four.yaml: robots[3].goal: robot 4 and robot 1 cannot both arrive: goals 0 m apart, "
+            "radii sum to 0.34 m, goal radii to 0.1 m (got '[1.5, 1.5]')");
+}
+
+TEST(ScenarioErrors, GoalsCloserThanTheRadiiLessTheGoalRadii) {
+  // Goals 0.2 m apart: 0.2 + 0.05 + 0.05 = 0.3 m < radii sum 0.34 m.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 1, start: [-1.5, 0, 0], goal: [1.0, 0]}
+  - {id: 2, start: [1.5, 0, 3.14], goal: [1.2, 0]}
+)")),
+            "four.yaml: robots[1].goal: robot 2 and robot 1 cannot both arrive: goals 0.2 m apart, "
+            "radii sum to 0.34 m, goal radii to 0.1 m (got '[1.2, 0]')");
+}
+
+TEST(ScenarioErrors, GoalWhereARobotIsParked) {
+  // Robot 3 parks at its start (goal = start): robot 1's goal 0.1 m from it cannot be reached.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 1, start: [-1.5, 0, 0], goal: [0.1, 0]}
+  - {id: 3, start: [0, 0, 1.57], goal: [0, 0]}
+)")),
+            "four.yaml: robots[1].goal: robot 3 and robot 1 cannot both arrive: goals 0.1 m apart, "
+            "radii sum to 0.34 m, goal radii to 0.1 m (got '[0, 0]')");
+}
+
+TEST(ScenarioErrors, GoalInsideARobotThatStandsStill) {
+  // Goal 0.1 m from the centre of obstacle 9, which never moves: 0.1 + 0.05 < 0.34 m.
+  EXPECT_EQ(errorOf(withHeader(R"(robots:
+  - {id: 9, start: [0, 0, 0], velocity: [0, 0], cooperative: false}
+  - {id: 1, start: [-1.5, 0, 0], goal: [0.1, 0]}
+)")),
+            "four.yaml: robots[1].goal: robot 1 cannot arrive beside robot 9, which stands still "
+            "(velocity [0, 0]): goal 0.1 m from its centre, radii sum to 0.34 m, goal radius "
+            "0.05 m (got '[0.1, 0]')");
+}
+
 TEST(ScenarioErrors, MovingObstacleRules) {
   EXPECT_EQ(errorOf(withHeader(
                 "robots: [{id: 9, start: [0, 0, 0], velocity: [0.3, 0], cooperative: false, "
@@ -557,6 +631,24 @@ TEST_F(LoadScenarioTest, MissingFile) {
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()), path.string() + ": cannot open file");
+  }
+}
+
+TEST_F(LoadScenarioTest, AFileLargerThanTheCapIsRefused) {
+  // A valid scenario padded with a comment to one byte more than kMaxConfigFileBytes. (A file
+  // without end, /dev/zero, is tests/cli's: there a memory limit keeps a reader without the cap
+  // from filling the machine.)
+  std::string text = withHeader(kTwoRobots) + "#";
+  text.append(kMaxConfigFileBytes + 1 - text.size() - 1, 'x');
+  text += '\n';
+  const std::filesystem::path path = write("huge.yaml", text);
+  try {
+    loadScenario(path);
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              path.string() +
+                  ": larger than 4194304 bytes, the most a settings or scenario file may hold");
   }
 }
 

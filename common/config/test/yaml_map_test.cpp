@@ -535,6 +535,25 @@ TEST_F(YamlMapFile, ErrorsNameTheFile) {
   }
 }
 
+TEST_F(YamlMapFile, AFileUpToTheCapLoadsAndOneByteMoreIsRefused) {
+  // "rate: 15\n" and a comment that brings the file to exactly kMaxConfigFileBytes.
+  std::string text = "rate: 15\n#";
+  text.append(kMaxConfigFileBytes - text.size() - 1, 'x');
+  text += '\n';
+  ASSERT_EQ(text.size(), kMaxConfigFileBytes);
+  EXPECT_DOUBLE_EQ(YamlMap::loadFile(write("at_cap.yaml", text)).positive("rate"), 15.0);
+
+  const std::filesystem::path file = write("over_cap.yaml", text + "\n");
+  try {
+    (void)YamlMap::loadFile(file);
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.what(), file.string() +
+                            ": larger than 4194304 bytes, the most a settings or scenario file "
+                            "may hold");
+  }
+}
+
 TEST(YamlMap, ScenarioErrorIsAConfigError) {
   try {
     (void)parseScenario("name: s\n", "four.yaml");

@@ -3,6 +3,9 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
+
+#include <sstream>
 #include <system_error>
 #include <utility>
 
@@ -99,7 +102,7 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
     addSecurityProperties(config_.security, qos);
   }
   participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config_.domain_id), qos,
-                                             nullptr, fdds::StatusMask::none());
+                                             &discovery_, fdds::StatusMask::none());
   if (participant_ == nullptr) {
     std::string message = "cannot create the DDS participant (";
     message += describe();
@@ -160,6 +163,34 @@ fdds::Subscriber* ParticipantImpl::subscriber(const std::vector<std::string>& pa
       [&](const fdds::SubscriberQos& qos) { return participant_->create_subscriber(qos); },
       "subscriber", describe());
 }
+
+void ParticipantImpl::DiscoveryListener::on_participant_discovery(
+    fdds::DomainParticipant* /*participant*/,
+    eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  std::ostringstream guid;
+  guid << info.info.m_guid.guidPrefix;
+  const std::lock_guard lock(mutex_);
+  switch (info.status) {
+    case Status::DISCOVERED_PARTICIPANT:
+    case Status::CHANGED_QOS_PARTICIPANT:
+      names_[guid.str()] = info.info.m_participantName.to_string();
+      break;
+    case Status::REMOVED_PARTICIPANT:
+    case Status::DROPPED_PARTICIPANT:
+      names_.erase(guid.str());
+      break;
+  }
+}
+
+std::vector<std::string> ParticipantImpl::DiscoveryListener::names() const {
+  const std::lock_guard lock(mutex_);
+  std::vector<std::string> names;
+  for (const auto& [guid, name] : names_) names.push_back(name);
+  return names;
+}
+
+std::vector<std::string> ParticipantImpl::remoteParticipants() const { return discovery_.names(); }
 
 ParticipantImpl::~ParticipantImpl() {
   {
@@ -266,5 +297,9 @@ const std::filesystem::path& Participant::profilesFile() const {
 }
 
 bool Participant::secure() const { return impl_->config().security.enabled; }
+
+std::vector<std::string> Participant::remoteParticipants() const {
+  return impl_->remoteParticipants();
+}
 
 }  // namespace hrvo::dds

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
@@ -46,13 +47,29 @@ class ParticipantImpl {
   /// "domain 3, profile 'hrvo_default' of <file>": context for error messages.
   std::string describe() const;
 
+  /// Names of the other participants discovered on the domain and not gone since.
+  std::vector<std::string> remoteParticipants() const;
+
  private:
+  // Keeps the names of the discovered participants (Fast DDS calls it from its own threads).
+  class DiscoveryListener : public eprosima::fastdds::dds::DomainParticipantListener {
+   public:
+    void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                  eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
+    std::vector<std::string> names() const;
+
+   private:
+    mutable std::mutex mutex_;
+    std::map<std::string, std::string> names_;  // by GUID prefix
+  };
+
   struct TopicEntry {
     eprosima::fastdds::dds::Topic* topic = nullptr;
     int users = 0;
   };
 
   ParticipantConfig config_;
+  DiscoveryListener discovery_;  // before participant_: outlives it
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;

@@ -107,6 +107,12 @@ ObservedState randomState(FuzzInput& in, double now) {
   return s;
 }
 
+// Stamped outside the window the agent takes around its clock.
+bool untimely(const ObservedState& s, double now, const AgentConfig& config) {
+  return s.capture_time - now > config.accepted_stamps.max_ahead ||
+         now - s.capture_time > config.accepted_stamps.max_behind;
+}
+
 bool invalid(const ObservedState& s) {
   const bool finite = std::isfinite(s.capture_time) && s.p_W.allFinite() && s.v_W.allFinite() &&
                       std::isfinite(s.heading) && s.covariance.allFinite() &&
@@ -118,7 +124,7 @@ bool invalid(const ObservedState& s) {
 }
 
 std::uint64_t dropped(const AgentCounters& c) {
-  return c.dropped_not_finite + c.dropped_out_of_range + c.dropped_stale;
+  return c.dropped_not_finite + c.dropped_out_of_range + c.dropped_stale + c.dropped_untimely;
 }
 
 }  // namespace
@@ -137,7 +143,7 @@ Problem checkAgentSamples(std::span<const std::uint8_t> input) {
       case 0:
       case 1: {
         const ObservedState s = randomState(in, now);
-        const bool bad = invalid(s);
+        const bool bad = invalid(s) || untimely(s, now, config);
         const bool stale_own = !bad && s.robot_id == kOwnId && own_capture &&
                                !(s.capture_time > *own_capture);
         const std::optional<WheelOutput> out = core.onState(s, now);

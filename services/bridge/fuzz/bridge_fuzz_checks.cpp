@@ -116,9 +116,11 @@ Problem checkBridgeCommands(std::span<const std::uint8_t> input) {
         } else {
           const std::uint64_t dropped_before = before.dropped_not_finite +
                                                before.dropped_out_of_range +
-                                               before.dropped_unknown_id + before.dropped_stale;
+                                               before.dropped_unknown_id + before.dropped_stale +
+                                               before.dropped_untimely;
           const std::uint64_t dropped_after = after.dropped_not_finite + after.dropped_out_of_range +
-                                              after.dropped_unknown_id + after.dropped_stale;
+                                              after.dropped_unknown_id + after.dropped_stale +
+                                              after.dropped_untimely;
           if (dropped_after != dropped_before + 1) {
             return problem("a dropped command was not counted");
           }

@@ -49,8 +49,8 @@ TEST_F(BridgeCoreTest, BadCommandsAreDroppedCountedAndNeverMoveARobot) {
   CommandSample unset = command(1, kWall0);
   unset.stamp.reset();
   EXPECT_EQ(core_.onCommand(t_, kWall0, unset), CommandVerdict::kOutOfRange);
-  EXPECT_EQ(core_.onCommand(t_, kWall0, command(1, kWall0 + 2s)), CommandVerdict::kOutOfRange);
-  EXPECT_EQ(core_.onCommand(t_, kWall0, command(1, kWall0 - 2s)), CommandVerdict::kStale);
+  EXPECT_EQ(core_.onCommand(t_, kWall0, command(1, kWall0 + 2s)), CommandVerdict::kUntimely);
+  EXPECT_EQ(core_.onCommand(t_, kWall0, command(1, kWall0 - 2s)), CommandVerdict::kUntimely);
   EXPECT_TRUE(core_.link(1)->pendingOutput().empty());
 
   EXPECT_EQ(core_.onCommand(t_, kWall0, command(1, kWall0)), CommandVerdict::kAccepted);
@@ -67,8 +67,9 @@ TEST_F(BridgeCoreTest, BadCommandsAreDroppedCountedAndNeverMoveARobot) {
   EXPECT_EQ(c.samples_received, 10U);
   EXPECT_EQ(c.dropped_unknown_id, 1U);
   EXPECT_EQ(c.dropped_not_finite, 2U);
-  EXPECT_EQ(c.dropped_out_of_range, 2U);
-  EXPECT_EQ(c.dropped_stale, 3U);
+  EXPECT_EQ(c.dropped_out_of_range, 1U);
+  EXPECT_EQ(c.dropped_untimely, 2U);
+  EXPECT_EQ(c.dropped_stale, 2U);
 }
 
 TEST(BridgeCore, AgeCheckCanBeDisabled) {

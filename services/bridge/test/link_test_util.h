@@ -74,6 +74,7 @@ inline Time bringUp(RobotLink& link, Time t,
   drainBytes(link);  // Safe
   t += 15ms;
   link.onBytes(t, frame(oi::encodeOiMode(oi::OiMode::kSafe, encoding)));
+  drainBytes(link);  // the stop sent on entering Safe (no command yet)
   link.takeTelemetry();
   link.takeMessages();
   return t;

@@ -230,14 +230,16 @@ TEST(RobotLink, FallingToPassiveIsReportedAndNotForcedBack) {
   EXPECT_EQ(telemetry.back().oi_mode, oi::OiMode::kPassive);
   EXPECT_EQ(telemetry.back().bumps_wheel_drops, oi::kWheelDropLeftBit);
   EXPECT_FALSE(link.takeMessages().empty());
-  // Neither Safe nor drive commands are sent while it stays in Passive.
+  // Neither Safe nor the agents' commands are sent while it stays in Passive: only a stop every
+  // stop_retry (a true Passive robot ignores it; it stops one that only says it is Passive).
   for (int i = 1; i <= 20; ++i) {
     const Time now = t + 15ms + i * 15ms;
     link.onSetpoint(now, Setpoint{0.2, 0.2});
     link.onBytes(now, frame(1));
     link.tick(now);
   }
-  EXPECT_TRUE(link.pendingOutput().empty());
+  EXPECT_EQ(drain(link, robot), std::vector<Command>{driveDirect(0, 0)});  // coalesced: newest
+  EXPECT_EQ(link.counters().retried_stops, 2U);  // at +120 ms and +225 ms after the drop
   // The operator's engage-and-release re-arms it with Safe.
   const Time now = t + 400ms;
   link.setEmergencyStop(now, true);
@@ -397,6 +399,87 @@ TEST(RobotLink, TelemetrySequenceNumbersCountUp) {
   EXPECT_EQ(telemetry[0].robot_id, 7);
   EXPECT_EQ(telemetry[1].sequence_number, telemetry[0].sequence_number + 1);
   EXPECT_EQ(telemetry[1].last_frame_time, t + 30ms);
+}
+
+// A robot that stopped hearing commands but keeps streaming: it goes on requesting the wheels of
+// the last command it heard. Once a different command has been out for obey_timeout (300 ms), the
+// link is reported not obeying, the agents' commands are held back and a stop goes out every
+// stop_retry, until the robot reports the stop.
+TEST(RobotLink, ARobotThatDoesNotDoWhatItWasSentIsReportedAndSentStops) {
+  RobotLink link(testRobot(), LinkTiming{});
+  oi::CommandParser robot;
+  Time t = bringUp(link, kT0);
+  link.onSetpoint(t, Setpoint{0.2, 0.2});
+  EXPECT_EQ(drain(link, robot), std::vector<Command>{driveDirect(200, 200)});
+  for (int i = 1; i <= 30; ++i) link.onBytes(t + i * 15ms, frame(2, 0, 200, 200));
+  EXPECT_EQ(link.linkState(), LinkState::kUp);
+
+  t += 450ms;  // deaf from here: it keeps requesting (200, 200)
+  link.onSetpoint(t, Setpoint{0.1, 0.3});  // left 0.1, right 0.3
+  EXPECT_EQ(drain(link, robot), std::vector<Command>{driveDirect(300, 100)});
+  link.takeMessages();
+  Time now = t;
+  while (link.linkState() == LinkState::kUp && now < t + 1s) {
+    now += 15ms;
+    link.onBytes(now, frame(2, 0, 200, 200));
+  }
+  EXPECT_EQ(link.linkState(), LinkState::kNotObeying);
+  EXPECT_GT(now - t, 300ms);  // the robot had obey_timeout to follow
+  EXPECT_LE(now - t, 315ms + 15ms);
+  EXPECT_EQ(link.counters().not_obeying, 1U);
+  const auto messages = link.takeMessages();
+  ASSERT_EQ(messages.size(), 1U);
+  EXPECT_EQ(messages[0], "robot 1: not obeying: it requests wheels (200, 200) mm/s (right, left), "
+                         "the bridge sent (300, 100); sending stops");
+  EXPECT_EQ(link.takeTelemetry().back().link_state, LinkState::kNotObeying);
+  EXPECT_EQ(drain(link, robot), std::vector<Command>{driveDirect(0, 0)});
+  // Commands are held back; stops keep going out.
+  for (int i = 1; i <= 14; ++i) {
+    now += 15ms;
+    link.onSetpoint(now, Setpoint{0.2, 0.2});
+    link.onBytes(now, frame(2, 0, 200, 200));
+    link.tick(now);
+    for (const Command& sent : drain(link, robot)) EXPECT_EQ(sent, driveDirect(0, 0));
+  }
+  EXPECT_EQ(link.counters().retried_stops, 2U);
+  EXPECT_EQ(link.linkState(), LinkState::kNotObeying);
+  // It hears again and reports the stop: obeying, and the next command is sent.
+  now += 15ms;
+  link.onBytes(now, frame(2, 0, 0, 0));
+  EXPECT_EQ(link.linkState(), LinkState::kUp);
+  EXPECT_EQ(link.takeMessages().back(), "robot 1: obeys again (reports the stop)");
+  link.onSetpoint(now, Setpoint{0.2, 0.2});
+  EXPECT_EQ(drain(link, robot), std::vector<Command>{driveDirect(200, 200)});
+}
+
+// An obeying robot under the agents' 15 Hz commands, every one different, reporting each 100 ms
+// late (radio and stream frame), is never taken for a disobedient one.
+TEST(RobotLink, AnObeyingRobotBehindALateRadioIsNeverFlagged) {
+  RobotLink link(testRobot(), LinkTiming{});
+  oi::CommandParser robot;
+  const Time t = bringUp(link, kT0);
+  std::vector<std::pair<Time, Command>> heard;  // what the robot received, and when
+  std::int16_t right = 0;
+  std::int16_t left = 0;
+  for (int ms = 15; ms <= 5000; ms += 15) {
+    const Time now = t + std::chrono::milliseconds(ms);
+    if (ms % 60 == 0) {
+      const double speed = 0.1 + 0.3 * ((ms / 60) % 7) / 7.0;
+      link.onSetpoint(now, Setpoint{speed, 0.4 - speed});
+    }
+    for (const Command& sent : drain(link, robot)) heard.emplace_back(now + 100ms, sent);
+    while (!heard.empty() && heard.front().first <= now) {
+      const auto& drive = std::get<cmd::DriveDirect>(heard.front().second);
+      right = drive.right_mm_s;
+      left = drive.left_mm_s;
+      heard.erase(heard.begin());
+    }
+    link.onBytes(now, frame(2, 0, right, left));
+    link.tick(now);
+  }
+  EXPECT_EQ(link.counters().not_obeying, 0U);
+  EXPECT_EQ(link.linkState(), LinkState::kUp);
+  EXPECT_GT(link.counters().drive_commands, 80U);
 }
 
 }  // namespace

@@ -176,6 +176,108 @@ TEST_F(LabPlanTest, SecurityInitMakesAnIdentityPerRobotWithAGoal) {
             "/etc/hrvo/security");
 }
 
+TEST_F(LabPlanTest, MoreRobotsThanTheLabRunsAreRefused) {
+  const config::RobotSpec robot = scenario_.robots[0];
+  while (scenario_.robots.size() <= kMaxLabRobots) {
+    scenario_.robots.push_back(robot);
+    scenario_.robots.back().id = static_cast<int>(scenario_.robots.size()) + 100;
+  }
+  try {
+    requireLabScenario(scenario_, "/lab/scenarios/two.yaml");
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    EXPECT_STREQ(error.what(),
+                 "/lab/scenarios/two.yaml: robots: the lab runs at most 32 robots and moving "
+                 "obstacles (got '33')");
+  }
+  scenario_.robots.pop_back();
+  EXPECT_NO_THROW(requireLabScenario(scenario_, "/lab/scenarios/two.yaml"));
+}
+
+TEST_F(LabPlanTest, AScenarioWithoutARobotToNavigateIsRefused) {
+  scenario_.robots.erase(scenario_.robots.begin(), scenario_.robots.begin() + 2);  // obstacle 9
+  try {
+    requireLabScenario(scenario_, "/lab/scenarios/two.yaml");
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    EXPECT_STREQ(error.what(),
+                 "/lab/scenarios/two.yaml: robots: the lab needs a robot with a goal to navigate "
+                 "(got only moving obstacles)");
+  }
+}
+
+TEST(LabScene, TheSmallestTagIsEightCellsAtTheDecimatedResolution) {
+  // tag36h11's detected square is 8 cells: one decimated pixel per cell.
+  EXPECT_DOUBLE_EQ(minTagPixels(2.0), 16.0);
+  EXPECT_DOUBLE_EQ(minTagPixels(1.0), 8.0);
+  EXPECT_DOUBLE_EQ(loadLabScene(loadLabConfig(HRVO_LAB_CONFIG)).quad_decimate, 2.0);
+}
+
+TEST_F(LabPlanTest, FaultsMustNameWhatTheyActOn) {
+  const LabScene scene = loadLabScene(loadLabConfig(HRVO_LAB_CONFIG));
+  const std::filesystem::path file = "/lab/scenarios/two.yaml";
+  // A hidden tag on the moving obstacle, a link fault on a robot, a camera stall: all act.
+  EXPECT_NO_THROW(requireLabScene(scenario_, file, scene,
+                                  {"tag_hidden:9:1:2", "link_drop:7:0:1", "camera_stall:3:1"}));
+  const auto error = [&](const std::string& spec) -> std::string {
+    try {
+      requireLabScene(scenario_, file, scene, {spec});
+    } catch (const config::ConfigError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(error("link_drop:9:1:2"),
+            "--fault: /lab/scenarios/two.yaml has no robot 9 with a serial link (got "
+            "'link_drop:9:1:2')");
+  EXPECT_EQ(error("tag_hidden:3:1:2"),
+            "--fault: /lab/scenarios/two.yaml has no robot or moving obstacle 3 (got "
+            "'tag_hidden:3:1:2')");
+  EXPECT_EQ(error("link_drop:1:-1:2"),
+            "--fault: expected link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, "
+            "latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or "
+            "tag_hidden:ROBOT:START:DURATION (got 'link_drop:1:-1:2')");
+}
+
+TEST(LabScene, ShippedLabScenariosFitTheCameraTheyRunWith) {
+  // The lab's own scenarios (tests/integration/lab) and the larger ones with the 2048x1536 camera.
+  const LabScene scene = loadLabScene(loadLabConfig(HRVO_LAB_CONFIG));
+  const LabScene hd = loadLabScene(loadLabConfig(HRVO_LAB_HD_CONFIG));
+  const std::pair<const char*, const LabScene*> cases[] = {
+      {"four_corners", &scene},     {"moving_obstacle", &scene},
+      {"four_corners_5hz", &scene}, {"four_corners_dropouts", &scene},
+      {"headon", &scene},           {"circle_8", &scene},
+      {"circle_16", &hd},           {"circle_16_dropouts", &hd},
+      {"parked_in_the_way", &hd},   {"random_room_20", &hd},
+      {"random_room_32", &hd},      {"grid_goals_16", &hd}};
+  for (const auto& [name, lab_scene] : cases) {
+    const std::filesystem::path file =
+        std::filesystem::path(HRVO_SCENARIO_DIR) / (std::string(name) + ".yaml");
+    const config::Scenario scenario = config::loadScenario(file);
+    EXPECT_NO_THROW(requireLabScenario(scenario, file)) << name;
+    EXPECT_NO_THROW(requireLabScene(scenario, file, *lab_scene, {})) << name;
+  }
+}
+
+TEST(LabScene, ARobotTooSmallForItsTagIsRefused) {
+  const LabScene scene = loadLabScene(loadLabConfig(HRVO_LAB_CONFIG));
+  config::Scenario scenario = config::parseScenario(kScenario, "two.yaml");
+  // The printed square of the 0.15 m tag is 0.1875 m: radius >= 0.1875 / sqrt(2) = 0.132583 m.
+  scenario.robots[1].radius = 0.1325;
+  try {
+    requireLabScene(scenario, "/lab/two.yaml", scene, {});
+    FAIL() << "no error";
+  } catch (const config::ConfigError& error) {
+    EXPECT_EQ(error.what(),
+              "/lab/two.yaml: robots[1].radius: robot 7 is too small to carry the "
+              "lab's tag: the printed square of a 0.15 m tag (" +
+                  scene.simulator_file.string() +
+                  ": robots.tag_size) needs a radius >= 0.132583 m (got '0.1325')");
+  }
+  scenario.robots[1].radius = 0.1326;
+  EXPECT_NO_THROW(requireLabScene(scenario, "/lab/two.yaml", scene, {}));
+}
+
 TEST(LabConfig, ShippedFileLoadsAndErrorsNameTheKey) {
   const LabConfig lab = loadLabConfig(HRVO_LAB_CONFIG);
   EXPECT_TRUE(std::filesystem::is_regular_file(lab.agent_template));

@@ -281,6 +281,56 @@ TEST(AgentProcesses, StopsOnStaleStateAndOnEmergencyStop) {
   EXPECT_GT(resumed->left_speed(), 0.1);
 }
 
+// One state of the agent's own robot stamped an hour ahead and placing it at its goal: refused
+// against the agent's clock and counted; the true states after it keep driving the robot (without
+// the bound, the agent believed it had arrived and ignored every true state for the hour).
+TEST(AgentProcesses, AStateFromTheFutureDoesNotTakeControl) {
+  const int domain = agentDomain(4);
+  const auto config = writeAgentConfig("agent_future.yaml");
+  Lab lab(domain);
+  auto agent = startAgent(1, domain, config);
+  ASSERT_TRUE(lab.matched(1));
+  lab.goals.write(goalOf(1, 3.0, 0.0));
+
+  // Frames until the agent drives (its goal has arrived).
+  std::optional<WheelCommand> last;
+  for (int frame = 0; frame < 30 && !(last && last->left_speed() > 0.1); ++frame) {
+    const WallTime capture = std::chrono::system_clock::now();
+    lab.states.write(stateOf(1, capture, 0.0, 0.0, 0.0, 0.25, 0.0));
+    last = lab.commandFor(1, toStamp(capture), 2s);
+    std::this_thread::sleep_for(66ms);  // the camera's frame period, not synchronisation
+  }
+  ASSERT_TRUE(last && last->left_speed() > 0.1);
+
+  lab.states.write(stateOf(1, std::chrono::system_clock::now() + std::chrono::hours(1), 3.0, 0.0,
+                           0.0, 0.0, 0.0));
+  for (int frame = 0; frame < 5; ++frame) {
+    std::this_thread::sleep_for(66ms);  // the camera's frame period, not synchronisation
+    const WallTime capture = std::chrono::system_clock::now();
+    lab.states.write(stateOf(1, capture, 0.02 * frame, 0.0, 0.0, 0.25, 0.0));
+    const auto command = lab.commandFor(1, toStamp(capture), 2s);
+    ASSERT_TRUE(command) << "no command for the true state of frame " << frame;
+    EXPECT_GT(command->left_speed(), 0.1) << "frame " << frame;
+  }
+  // Reported in the next Health, while true states keep coming (once they end, Health reports the
+  // robot stopping instead).
+  const auto reported = [&] {
+    for (const auto& entry : lab.health.entries()) {
+      if (entry.sample.dropped_untimely() == 1 &&
+          entry.sample.last_error().find("s ahead of this clock") != std::string::npos) {
+        return true;
+      }
+    }
+    return false;
+  };
+  for (int frame = 0; frame < 60 && !reported(); ++frame) {
+    lab.states.write(stateOf(1, std::chrono::system_clock::now(), 0.1, 0.0, 0.0, 0.25, 0.0));
+    std::this_thread::sleep_for(66ms);  // the camera's frame period, not synchronisation
+  }
+  EXPECT_TRUE(reported());
+  EXPECT_EQ(lab.health.entries().back().sample.dropped_untimely(), 1U);
+}
+
 // An agent whose robot is not in the states: it publishes zero wheels and says so in Health.
 TEST(AgentProcesses, UnknownRobotIdWaitsQuietlyAndReportsIt) {
   const int domain = agentDomain(3);

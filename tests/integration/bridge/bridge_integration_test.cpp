@@ -231,15 +231,63 @@ TEST_F(BridgeIntegration, PassiveModeIsReportedAndNotForcedBack) {
     return t.oi_mode() == K::OI_MODE_PASSIVE && (t.bumps_wheel_drops() & K::WHEEL_DROP_LEFT) != 0;
   }, 5s, dropped);
   ASSERT_TRUE(passive);
-  // The agent keeps commanding; the bridge sends neither Safe nor drives: observe 0.5 s.
+  // The agent keeps commanding; the bridge sends neither Safe nor the agent's drives, only stops
+  // (which a Passive robot ignores): observe 0.5 s.
   const auto no_safe = [&](const std::vector<EmulatedRobot::Received>& received) {
     return std::any_of(received.begin(), received.end(), [&](const auto& r) {
+      const auto* drive = std::get_if<cmd::DriveDirect>(&r.command);
       return r.time >= dropped && (std::holds_alternative<cmd::Safe>(r.command) ||
-                                   std::holds_alternative<cmd::DriveDirect>(r.command));
+                                   (drive && (drive->right_mm_s != 0 || drive->left_mm_s != 0)));
     });
   };
   EXPECT_FALSE(robots_[0]->waitFor(no_safe, 500ms));
   EXPECT_EQ(robots_[0]->mode(), oi::OiMode::kPassive);
+}
+
+// A robot that stops hearing the bridge but keeps streaming drives on with its last command.
+// Once the agent's command changes, the bridge sees the robot's requested wheels (packets 41/42)
+// disagree, reports the link not obeying and keeps sending stops; the first thing the robot hears
+// when its radio recovers is a stop, and the link is up again.
+TEST_F(BridgeIntegration, ARobotThatStopsHearingIsReportedNotObeyingAndStopped) {
+  start(9, {{1, oi::Model::kCreate2}});
+  waitUntilSafe(0, 1);
+  agents_[0]->start(0.2, 0.2);
+  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200), 5s));
+  robots_[0]->setDeaf(true);
+  const Clock::time_point deaf = Clock::now();
+  agents_[0]->start(0.1, 0.3);
+  ASSERT_TRUE(telemetry_.waitFor(1, [](const msg::RobotTelemetry& t) {
+    return t.link_state() == K::LINK_NOT_OBEYING;
+  }, 3s, deaf));
+  EXPECT_EQ(robots_[0]->wheels(), (std::pair<std::int16_t, std::int16_t>{200, 200}));
+  const Clock::time_point hears = Clock::now();
+  robots_[0]->setDeaf(false);
+  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, hears), 2s));
+  for (const auto& r : robots_[0]->commands()) {
+    if (r.time < hears) continue;
+    EXPECT_EQ(std::get<cmd::DriveDirect>(r.command), (cmd::DriveDirect{0, 0}))
+        << "the first command heard again must be a stop";
+    break;
+  }
+  // Obeying again: the link is up and the agent's commands go through.
+  ASSERT_TRUE(telemetry_.waitFor(1, [](const msg::RobotTelemetry& t) {
+    return t.link_state() == K::LINK_UP;
+  }, 3s, hears));
+  EXPECT_TRUE(robots_[0]->waitFor(driveAfter(300, 100, hears), 3s));
+}
+
+// A robot whose mode byte says Passive while it really stays in Safe would keep driving if the
+// bridge only stopped talking to it: the bridge sends it stops, so it stops.
+TEST_F(BridgeIntegration, ARobotThatOnlySaysItIsPassiveIsStopped) {
+  start(20, {{1, oi::Model::kCreate2}});  // domain 220: 209 is the last below the localization's
+  waitUntilSafe(0, 1);
+  agents_[0]->start(0.2, 0.2);
+  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200), 5s));
+  const Clock::time_point lies = Clock::now();
+  robots_[0]->setReportsPassive(true);
+  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, lies), 2s));
+  EXPECT_EQ(robots_[0]->mode(), oi::OiMode::kSafe);
+  EXPECT_EQ(robots_[0]->wheels(), (std::pair<std::int16_t, std::int16_t>{0, 0}));
 }
 
 TEST_F(BridgeIntegration, SigtermStopsEveryRobotThenExits) {

@@ -90,6 +90,21 @@ void EmulatedRobot::setWheelDrop(bool dropped) {
   }
 }
 
+void EmulatedRobot::setDeaf(bool deaf) {
+  const std::lock_guard lock(mutex_);
+  deaf_ = deaf;
+}
+
+void EmulatedRobot::setReportsPassive(bool passive) {
+  const std::lock_guard lock(mutex_);
+  reports_passive_ = passive;
+}
+
+std::pair<std::int16_t, std::int16_t> EmulatedRobot::wheels() const {
+  const std::lock_guard lock(mutex_);
+  return {right_mm_s_, left_mm_s_};
+}
+
 oi::OiMode EmulatedRobot::mode() const {
   const std::lock_guard lock(mutex_);
   return mode_;
@@ -128,7 +143,7 @@ void EmulatedRobot::sendFrame() {
   if (!streaming_ || silent_) return;
   oi::SensorData data;
   data.bumps_wheel_drops = wheel_drop_ ? oi::kWheelDropLeftBit : 0;
-  data.oi_mode_raw = oi::encodeOiMode(mode_, encoding_);
+  data.oi_mode_raw = oi::encodeOiMode(reports_passive_ ? oi::OiMode::kPassive : mode_, encoding_);
   data.voltage_mv = 15200;
   data.current_ma = -420;
   data.charge_mah = 2100;
@@ -163,7 +178,7 @@ void EmulatedRobot::run() {
     if (fd >= 0 && pty_ && pty_->masterFd() == fd && (p.revents & POLLIN) != 0) {
       std::array<std::uint8_t, 256> buffer{};
       const serial::IoResult r = serial::readSome(fd, buffer);
-      if (r.status == serial::IoStatus::kOk) {
+      if (r.status == serial::IoStatus::kOk && !deaf_) {
         const std::span<const std::uint8_t> chunk(buffer.data(), r.bytes);
         auto& log = bytes_.back();
         log.insert(log.end(), chunk.begin(), chunk.end());

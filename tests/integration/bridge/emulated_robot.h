@@ -15,6 +15,7 @@
 #include <mutex>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "hrvo/oi/command_parser.h"
@@ -60,6 +61,13 @@ class EmulatedRobot {
   void inject(std::vector<std::uint8_t> bytes);
   /// Wheel drop: the robot drops to Passive (as in Safe mode) and reports the drop bit.
   void setWheelDrop(bool dropped);
+  /// Deaf: bytes from the bridge are read and dropped (a radio that only sends); frames go on,
+  /// the wheels keep the last Drive Direct heard.
+  void setDeaf(bool deaf);
+  /// Reports Passive in its frames while really staying in its mode (a lying mode byte).
+  void setReportsPassive(bool passive);
+  /// [mm/s] The wheel speeds it drives (right, left).
+  [[nodiscard]] std::pair<std::int16_t, std::int16_t> wheels() const;
   /// Stream frames sent so far.
   [[nodiscard]] std::uint64_t framesSent() const { return frames_sent_.load(); }
   [[nodiscard]] oi::OiMode mode() const;
@@ -85,6 +93,8 @@ class EmulatedRobot {
   bool streaming_ = false;
   bool silent_ = false;
   bool wheel_drop_ = false;
+  bool deaf_ = false;
+  bool reports_passive_ = false;
   std::int16_t right_mm_s_ = 0;
   std::int16_t left_mm_s_ = 0;
   std::vector<std::uint8_t> injected_;

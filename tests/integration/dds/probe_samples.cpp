@@ -112,6 +112,7 @@ hrvo_msgs::msg::Health makeSample(std::uint32_t index) {
   s.deadline_misses(6ull * index);
   s.last_error("sample " + std::to_string(index) + ": \"quoted\", non-ASCII \xc3\xbc");
   s.last_error_stamp(stampFor(index + 1));
+  s.dropped_untimely(7ull * index);
   return s;
 }
 

@@ -64,6 +64,34 @@ std::vector<std::string> processesMentioning(const std::string& needle) {
   return found;
 }
 
+// Waits for a file to appear in a directory (inotify), watched from before the process that makes
+// it starts, so that the appearance cannot be missed.
+class FileWatch {
+ public:
+  FileWatch(const fs::path& dir, std::uint32_t events)
+      : dir_(dir), fd_(::inotify_init1(IN_CLOEXEC)) {
+    if (fd_ >= 0) ::inotify_add_watch(fd_, dir.c_str(), events);
+  }
+  ~FileWatch() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FileWatch(const FileWatch&) = delete;
+  FileWatch& operator=(const FileWatch&) = delete;
+
+  /// True once dir/name exists; false if the watch failed.
+  bool waitFor(const std::string& name) const {
+    while (!fs::exists(dir_ / name)) {
+      char buffer[4096];
+      if (fd_ < 0 || ::read(fd_, buffer, sizeof buffer) <= 0) return false;
+    }
+    return true;
+  }
+
+ private:
+  fs::path dir_;
+  int fd_;
+};
+
 class LabRunTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -75,6 +103,7 @@ class LabRunTest : public ::testing::Test {
            ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(out_);
     fs::create_directories(out_);
+    for (const std::string& file : fastddsShmFiles()) shm_groups_before_.insert(shmGroupOf(file));
   }
   void TearDown() override { pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr); }
 
@@ -112,16 +141,24 @@ class LabRunTest : public ::testing::Test {
     return parseTraceCsv(trace, (out_ / "trace.csv").string());
   }
 
-  // The run left nothing behind: no process of it, no unused Fast DDS files.
+  // The run left nothing behind: no process of it, no unused Fast DDS files (of the groups made
+  // since the test began: killed processes' segments and ports included).
   void expectNothingLeft() const {
     EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
     EXPECT_EQ(metrics()["shm_zombie_files_left"].as<int>(), 0);
-    EXPECT_EQ(zombieShmFiles(), std::set<std::string>{});
+    EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
+  }
+
+  std::set<std::string> newZombieShmFiles() const {
+    return zombieShmFiles("/dev/shm", [this](const std::string& group) {
+      return shm_groups_before_.count(group) == 0;
+    });
   }
 
   fs::path out_;
   std::string log_;
   sigset_t old_mask_{};
+  std::set<std::string> shm_groups_before_;
 };
 
 double speedOf(const TraceRow& row) { return std::hypot(row.vx, row.vy); }
@@ -423,9 +460,7 @@ TEST_F(LabRunTest, ADroppedSerialLinkIsReconnectedAndTheRunContinues) {
 TEST_F(LabRunTest, CtrlCStopsEveryProcessAndLeavesNothingBehind) {
   const fs::path run_dir = out_ / "run";
   fs::create_directories(run_dir);
-  const int inotify = ::inotify_init1(IN_CLOEXEC);
-  ASSERT_GE(inotify, 0);
-  ::inotify_add_watch(inotify, run_dir.c_str(), IN_MOVED_TO);
+  const FileWatch watch(run_dir, IN_MOVED_TO);
   ProcessGroup group;
   ChildProcess& lab = group.start(
       {"hrvo-lab",
@@ -434,16 +469,116 @@ TEST_F(LabRunTest, CtrlCStopsEveryProcessAndLeavesNothingBehind) {
        out_ / "hrvo-lab.log",
        {}});
   // The simulator's ports file appears once it runs; then the user presses Ctrl-C.
-  while (!fs::exists(run_dir / "ports.yaml")) {
-    char buffer[4096];
-    ASSERT_GT(::read(inotify, buffer, sizeof buffer), 0);
-  }
-  ::close(inotify);
+  ASSERT_TRUE(watch.waitFor("ports.yaml"));
   lab.signal(SIGINT);
   ASSERT_TRUE(group.waitAll(30.0));
-  EXPECT_EQ(lab.describe(), "exit status 130") << readText(out_ / "hrvo-lab.log");
+  const std::string log = readText(out_ / "hrvo-lab.log");
+  EXPECT_EQ(lab.describe(), "exit status 130") << log;
   EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
-  EXPECT_EQ(zombieShmFiles(), std::set<std::string>{});
+  EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
+  // No mission ran: no results that could pass for one.
+  EXPECT_NE(log.find("the mission never started: no results written"), std::string::npos) << log;
+  for (const char* result : {"metrics.json", "trace.csv", "trace.png"}) {
+    EXPECT_FALSE(fs::exists(out_ / result)) << result;
+  }
+}
+
+// Ctrl-C while the services stop after a finished mission still ends as interrupted (130), and
+// the services still stop cleanly. The localization stops slowly here: a wrapper notes its
+// SIGTERM in a file and passes it on 2 s later; the Ctrl-C follows that file.
+TEST_F(LabRunTest, CtrlCWhileStoppingEndsInterrupted) {
+  const fs::path wrapper = out_ / "slow_stop.sh";
+  std::ofstream(wrapper) << "#!/bin/bash\n"
+                         << "out=$1; shift\n"
+                         << "\"$@\" & child=$!\n"
+                         << "trap 'touch \"$out/stopping\"; sleep 2; kill -TERM $child' TERM\n"
+                         << "wait $child; wait $child\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  const FileWatch watch(out_, IN_CREATE);
+  ProcessGroup group;
+  ChildProcess& lab = group.start(
+      {"hrvo-lab",
+       {HRVO_LAB_PATH, "run", (fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml").string(),
+        "--out", out_.string(), "--domain", std::to_string(domainFor(19)), "--prefix",
+        cat("localization=", wrapper.string(), " {out}")},
+       out_ / "hrvo-lab.log",
+       {}});
+  // The launcher stops the services once the mission is over; then the user presses Ctrl-C.
+  ASSERT_TRUE(watch.waitFor("stopping"));
+  lab.signal(SIGINT);
+  ASSERT_TRUE(group.waitAll(60.0));
+  const std::string log = readText(out_ / "hrvo-lab.log");
+  EXPECT_EQ(lab.describe(), "exit status 130") << log;
+  // The mission ran: its results are written, and say it was interrupted.
+  EXPECT_TRUE(metrics()["interrupted"].as<bool>());
+  EXPECT_EQ(metrics()["processes"]["localization"].as<std::string>(), "exit status 0");
+  EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
+}
+
+// The bridge dies behind a --prefix wrapper that keeps running (so no SIGCHLD tells the
+// launcher): its Health falls silent, and the launcher fails the run within health_silence (5 s)
+// instead of printing "links up" from the bridge's last telemetry while the robots drive on.
+TEST_F(LabRunTest, ADeadBridgeHiddenBehindAWrapperIsNoticed) {
+  const fs::path wrapper = out_ / "hide_death.sh";
+  std::ofstream(wrapper) << "#!/bin/bash\n"
+                         << "log=$1; shift\n"
+                         << "\"$@\" & child=$!\n"
+                         << "until grep -q 'mission starts' \"$log\"; do sleep 0.1; done\n"
+                         << "sleep 2; kill -KILL $child\n"
+                         << "trap 'exit 0' TERM; while true; do sleep 1; done\n";
+  fs::permissions(wrapper, fs::perms::owner_all);
+  const int status =
+      runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(10),
+             {"--prefix", cat("bridge=", wrapper.string(), " ", (out_ / "hrvo-lab.log").string())});
+  EXPECT_EQ(status, 1) << log_;
+  EXPECT_NE(log_.find("bridge has published no Health for"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("telemetry"), std::string::npos) << log_;  // the progress line said so
+  EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
+}
+
+// A second lab on the domain of a running one is refused before it starts anything: on the same
+// machine by the domain's lock, on another (here: its own TMPDIR) by the first lab's participants
+// it hears. The first lab is not disturbed.
+TEST_F(LabRunTest, ASecondLabOnTheSameDomainIsRefused) {
+  const int domain = domainFor(11);
+  const fs::path run_dir = out_ / "first" / "run";
+  fs::create_directories(run_dir);
+  const FileWatch watch(run_dir, IN_MOVED_TO);
+  ProcessGroup group;
+  ChildProcess& first = group.start(
+      {"first",
+       {HRVO_LAB_PATH, "run", (fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml").string(),
+        "--out", (out_ / "first").string(), "--domain", std::to_string(domain)},
+       out_ / "first.log",
+       {}});
+  // The first lab's simulator runs (its participant is up) once its ports file appears.
+  ASSERT_TRUE(watch.waitFor("ports.yaml"));
+  const fs::path own_tmp = out_ / "tmp";
+  fs::create_directories(own_tmp);
+  for (const bool same_machine : {true, false}) {
+    const fs::path second_out = out_ / (same_machine ? "second" : "third");
+    ProcessGroup second_group;
+    std::vector<std::pair<std::string, std::string>> env;
+    if (!same_machine) env.emplace_back("TMPDIR", own_tmp.string());
+    ChildProcess& second = second_group.start(
+        {"second",
+         {HRVO_LAB_PATH, "run", (fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml").string(),
+          "--out", second_out.string(), "--domain", std::to_string(domain)},
+         out_ / (same_machine ? "second.log" : "third.log"),
+         env});
+    ASSERT_TRUE(second_group.waitAll(30.0));
+    const std::string log = readText(out_ / (same_machine ? "second.log" : "third.log"));
+    EXPECT_EQ(second.describe(), "exit status 2") << log;
+    const std::string expected =
+        same_machine ? cat("hrvo-lab: domain ", domain, " is in use by another hrvo-lab on this machine")
+                     : cat("hrvo-lab: domain ", domain, " is in use: another lab's participant '");
+    EXPECT_EQ(log.rfind(expected, 0), 0U) << log;
+    EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 1) << log;
+    EXPECT_FALSE(fs::exists(second_out / "logs")) << "nothing started";
+  }
+  first.signal(SIGINT);
+  ASSERT_TRUE(group.waitAll(30.0));
+  EXPECT_EQ(first.describe(), "exit status 130");
 }
 
 TEST_F(LabRunTest, BadInputExitsTwoWithOneClearLine) {

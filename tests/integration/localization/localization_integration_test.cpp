@@ -225,7 +225,7 @@ TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
   truncated.data(data);
   sendBad(truncated);                                      // data shorter than step * height
   sendBad(frameOf(image, sequence++, t1 + 3ms, 5));        // another camera
-  const WallTime backwards = t0 - 1s;
+  const WallTime backwards = t0 - 100ms;
   sendBad(frameOf(image, sequence++, backwards));          // stamp going backwards
   CameraFrame unset = frameOf(image, sequence++, t1 + 4ms);
   unset.capture_stamp(builtin_interfaces::msg::Time{});
@@ -285,6 +285,53 @@ TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
               static_cast<unsigned long long>(health.dropped_unknown_id()),
               static_cast<unsigned long long>(health.dropped_stale()),
               static_cast<unsigned long long>(health.dropped_not_finite()),
+              health.last_error().c_str());
+  process->signal(SIGTERM);
+  EXPECT_EQ(process->waitExit(10s), 0);
+}
+
+// A blank frame stamped an hour ahead, and one an hour old, between true frames: each is dropped
+// against the localization's own clock and counted; the true frames after them still give every
+// robot's state (without the bound, the frame from the future made every later one stale).
+TEST(LocalizationProcess, FramesFromAnotherTimeAreDroppedAndTrueFramesStillCount) {
+  const int domain = localizationDomain(4);
+  Lab lab(domain);
+  auto process = startLocalization(domain, writeConfig("localization_untimely.yaml"));
+  ASSERT_TRUE(lab.matched());
+
+  vision::FrameRenderer renderer(loc::test::simulatorCamera());
+  std::vector<vision::RobotAppearance> robots = loc::test::gridScene(4, 4);
+  for (int i = 0; i < 4; ++i) robots[static_cast<std::size_t>(i)].tag_id = i + 1;
+  cv::Mat image;
+  renderer.render(robots, image);
+  const cv::Mat blank(image.size(), CV_8UC1, cv::Scalar(0));
+  std::uint32_t sequence = 0;
+  const WallTime t0 = std::chrono::system_clock::now();
+  lab.frames.write(frameOf(image, sequence++, t0));
+  ASSERT_EQ(lab.statesFor(toStamp(t0), 4, 2s).size(), 4U);
+
+  for (const auto offset : {std::chrono::hours(1), -std::chrono::hours(1)}) {
+    lab.frames.write(frameOf(blank, sequence++, std::chrono::system_clock::now() + offset));
+    std::this_thread::sleep_for(100ms);  // one at a time: a true frame must not supersede it
+  }
+  for (int k = 0; k < 5; ++k) {
+    const WallTime capture = std::chrono::system_clock::now();
+    lab.frames.write(frameOf(image, sequence++, capture));
+    EXPECT_EQ(lab.statesFor(toStamp(capture), 4, 2s).size(), 4U) << "frame " << k;
+  }
+  const bool counted = lab.health.waitUntil(
+      [](const auto& entries) {
+        return !entries.empty() && entries.back().sample.dropped_untimely() >= 2 &&
+               entries.back().sample.samples_received() >= 8;
+      },
+      5s);
+  ASSERT_TRUE(counted);
+  const Health health = lab.health.entries().back().sample;
+  EXPECT_EQ(health.dropped_untimely(), 2U);
+  EXPECT_NE(health.last_error().find("s behind this clock"), std::string::npos)
+      << health.last_error();
+  std::printf("health: untimely %llu, last error '%s'\n",
+              static_cast<unsigned long long>(health.dropped_untimely()),
               health.last_error().c_str());
   process->signal(SIGTERM);
   EXPECT_EQ(process->waitExit(10s), 0);

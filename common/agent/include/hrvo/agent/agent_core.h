@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "hrvo/base/stamp_window.h"
 #include "hrvo/hrvo/planner.h"
 #include "hrvo/hrvo/unseen_neighbor.h"
 
@@ -88,6 +89,12 @@ struct AgentConfig {
   /// [s] Own state older than one frame period (default_cycle) plus this: the speed limit falls
   /// linearly from full to 0 at stale_after (slower on late data, then stopped).
   double slow_after = 0.1;
+  /// A state stamped more than max_ahead ahead of the agent's clock, or captured more than
+  /// max_behind ago, is refused: the lab's clocks agree far better, a state from the future would
+  /// win over every true one after it, and one from another time would enter as a new neighbour
+  /// grown by hours. Its robot is kept as last heard of (UnseenPolicy); a robot whose states come
+  /// max_behind late has long been stopped (stale_after).
+  StampWindow accepted_stamps{0.25, 2.0};
   UnseenPolicy unseen;              ///< how neighbours not measured lately are grown
   double default_cycle = 1.0 / 15.0;  ///< [s] dt before two own frames have been seen
   double tau_cycles = 3.0;            ///< Section IV-B: tau = tau_cycles * dt
@@ -100,6 +107,8 @@ struct AgentCounters {
   std::uint64_t dropped_not_finite = 0;
   std::uint64_t dropped_out_of_range = 0;
   std::uint64_t dropped_stale = 0;
+  /// States stamped outside accepted_stamps around the agent's clock.
+  std::uint64_t dropped_untimely = 0;
   std::uint64_t goals_received = 0;
   std::uint64_t goals_dropped = 0;
   std::uint64_t commands = 0;
@@ -150,8 +159,9 @@ class AgentCore {
   explicit AgentCore(const AgentConfig& config);
 
   /// Takes a state sample. Returns wheel speeds when it is this robot's own (valid, newer) state.
-  /// Invalid samples (non-finite fields, radius <= 0, negative variances, stamp not moving forward)
-  /// and a new robot beyond kMaxTrackedRobots are dropped and counted.
+  /// Invalid samples (non-finite fields, radius <= 0, negative variances, stamp not moving
+  /// forward, stamp outside accepted_stamps around `now`) and a
+  /// new robot beyond kMaxTrackedRobots are dropped and counted.
   std::optional<WheelOutput> onState(const ObservedState& state, double now);
   /// Takes this robot's own state like onState, but plans against `others` (the states of the
   /// other robots for this frame, any order) instead of the ones kept from onState. For a caller
@@ -179,11 +189,13 @@ class AgentCore {
   /// The neighbours of the last plan as avoided (predicted, grown), for inspection and tests.
   std::span<const NeighborDisc> lastNeighbors() const { return neighbors_; }
   const HrvoPlanner& planner() const { return planner_; }
+  /// [s] capture time - now of the last state refused as untimely (positive: from the future).
+  std::optional<double> lastUntimelyOffset() const { return last_untimely_offset_; }
   /// The velocity the last plan chose (before the conversion to wheel speeds).
   const VelocityChoice& lastChoice() const { return last_choice_; }
 
  private:
-  bool accept(const ObservedState& state);
+  bool accept(const ObservedState& state, double now);
   // Takes a valid own state and plans on it against `others`; nothing if it is not newer.
   std::optional<WheelOutput> planOwn(const ObservedState& state, double now,
                                      std::span<const ObservedState> others);
@@ -209,6 +221,7 @@ class AgentCore {
   WheelOutput last_;
   double last_speed_scale_ = 1.0;  // the scale last_ was planned with
   double last_oldest_neighbor_ = 0.0;
+  std::optional<double> last_untimely_offset_;
   VelocityChoice last_choice_;
   AgentCounters counters_;
   struct Candidate {

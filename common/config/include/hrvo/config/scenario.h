@@ -62,15 +62,22 @@ struct Scenario {
 /// "four.yaml: robots[1].radius: must be > 0 (got '-0.1')". The "(got ...)" part is left out
 /// when there is no value ("four.yaml: time_step: missing required key"). Other forms:
 /// "<file>: line <n>, column <m>: YAML syntax error: <parser message>",
-/// "<file>: (document): <problem>" and "<file>: cannot open file". A ConfigError, so callers that
-/// read several configuration files can catch that alone.
+/// "<file>: (document): <problem>", "<file>: cannot open file" and "<file>: larger than 4194304
+/// bytes, the most a settings or scenario file may hold" (kMaxConfigFileBytes). A ConfigError, so
+/// callers that read several configuration files can catch that alone.
 class ScenarioError : public ConfigError {
  public:
   using ConfigError::ConfigError;
 };
 
 /// Loads a scenario strictly: unknown keys, wrong types, missing fields, out-of-range values,
-/// duplicate ids and robots that start overlapping are errors.
+/// duplicate ids, robots that start overlapping and goals that cannot all be reached are errors.
+/// Goals: two robots cannot both arrive when their goals are closer than their radii sum less
+/// their goal radii (each may stop up to its goal_radius from its goal), and a robot cannot arrive
+/// where a robot that stands still (a moving obstacle of velocity [0, 0]) keeps it out the same
+/// way. Both name a goal (of a pair, the later robot's), e.g. "four.yaml: robots[3].goal: robot 4
+/// and robot 1 cannot both arrive: goals 0 m apart, radii sum to 0.34 m, goal radii to 0.1 m
+/// (got '[1, 1]')".
 /// @throws ScenarioError
 Scenario loadScenario(const std::filesystem::path& file);
 

@@ -26,6 +26,12 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// [bytes] The most a settings or scenario file may hold: 4 MiB, some 45 times the largest
+/// shipped file (a 1024-robot scenario, 90 kB). Loaders read at most one byte more, so a huge
+/// file or one without end (/dev/zero) is refused at once, not read until memory runs out:
+/// "<file>: larger than 4194304 bytes, the most a settings or scenario file may hold".
+inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{4} << 20U;
+
 /// One YAML mapping of a configuration file, read strictly: every key must be read (an accessor
 /// with a fallback reads it when present) before finish(), duplicate and unknown keys are errors,
 /// numbers must be finite and of the right type (a quoted "0.5" is not a number), booleans are
@@ -51,7 +57,8 @@ class YamlMap {
   };
 
   /// The root mapping of a file; origin() is `file` as given. @throws ConfigError
-  /// ("<file>: cannot open file", "<file>: line <n>, column <m>: YAML syntax error: <message>",
+  /// ("<file>: cannot open file", "<file>: larger than <kMaxConfigFileBytes> bytes, ...",
+  /// "<file>: line <n>, column <m>: YAML syntax error: <message>",
   /// "<file>: (document): empty document", "<file>: (document): expected a mapping (got ...)",
   /// "<file>: (document): expected one YAML document, found <n>", or a duplicate key)
   static YamlMap loadFile(const std::filesystem::path& file,

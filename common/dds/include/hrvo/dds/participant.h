@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hrvo/dds/participant_config.h"
 
@@ -36,6 +37,9 @@ class Participant {
   /// Whether DDS Security is on (config.security.enabled): then only participants of the same
   /// lab CA match, and each may write and read what its permissions grant.
   [[nodiscard]] bool secure() const;
+  /// Names of the other participants on the domain discovered so far and not gone since
+  /// (discovery takes a few hundred ms after creation).
+  [[nodiscard]] std::vector<std::string> remoteParticipants() const;
 
   /// For Writer and Reader only.
   detail::ParticipantImpl& impl() { return *impl_; }

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+
+namespace hrvo {
+
+/// How far a received sample's stamp may lie from the receiver's own clock. "Newer wins" alone
+/// lets one sample stamped an hour ahead shut out every true sample for that hour; bounding each
+/// stamp by the receiver's clock refuses it, and one inside the window is overtaken by true
+/// samples within max_ahead, so the receiver recovers by itself.
+struct StampWindow {
+  double max_ahead = 0.25;  ///< [s] ahead of the clock by more than this: refused (>= 0)
+  double max_behind = 2.0;  ///< [s] older than this: refused (> 0)
+
+  enum class Verdict { kInside, kAhead, kBehind };
+
+  /// Where `stamp` [s] lies relative to the clock reading `now` [s] (same clock, e.g. seconds of
+  /// CLOCK_REALTIME). Non-finite stamps are the caller's to refuse first; here they are outside.
+  [[nodiscard]] Verdict judge(double stamp, double now) const {
+    if (!(stamp - now <= max_ahead)) return stamp > now ? Verdict::kAhead : Verdict::kBehind;
+    if (!(now - stamp <= max_behind)) return Verdict::kBehind;
+    return Verdict::kInside;
+  }
+  [[nodiscard]] bool contains(double stamp, double now) const {
+    return judge(stamp, now) == Verdict::kInside;
+  }
+};
+
+}  // namespace hrvo
