@@ -86,6 +86,10 @@ AgentNode::AgentNode(const AgentSettings& settings)
     const std::lock_guard lock(mutex_);
     deadline_misses_ = static_cast<std::uint64_t>(status.total_count);
   };
+  state_events.on_matched = [this](const dds::MatchedStatus& status) {
+    const std::lock_guard lock(mutex_);
+    state_writers_ = status.current_count;
+  };
   state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
       *participant_,
       [this](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&) {
@@ -151,6 +155,7 @@ void AgentNode::publish(const WheelOutput& output, double now) {
 void AgentNode::publishHealth(double now) {
   const AgentCounters& counters = core_.counters();
   hrvo_msgs::msg::Health health;
+  int extra_state_writers = 0;
   health.instance("agent_" + std::to_string(settings_.core.robot_id));
   health.service("agent");
   health.stamp(dds::toStamp(wallTime(now)));
@@ -164,14 +169,20 @@ void AgentNode::publishHealth(double now) {
     health.samples_lost(samples_lost_ + superseded_);
     health.dropped_unknown_id(inbox_refused_);
     health.deadline_misses(deadline_misses_);
+    extra_state_writers = std::max(0, state_writers_ - 1);
   }
+  health.extra_writers(static_cast<std::uint32_t>(extra_state_writers));
   health.degraded(counters.slowed_commands + counters.unseen_neighbor_plans);
   const StopReason reason = core_.stopReason(now);
   const DataAge age = core_.dataAge(now);
   const std::string robot = std::to_string(settings_.core.robot_id);
   std::string error;
   char text[160];
-  if (reason == StopReason::kNoOwnState) {
+  if (extra_state_writers > 0) {
+    // Only the localization writes states: another writer may place robots anywhere.
+    error = std::to_string(extra_state_writers + 1) +
+            " RobotState writers on the domain: another localization or a tool publishes states";
+  } else if (reason == StopReason::kNoOwnState) {
     error = "robot " + robot + " is not in the states: waiting, wheels stopped";
   } else if (reason == StopReason::kStaleState) {
     std::snprintf(text, sizeof text, "robot %s last measured %.2f s ago: wheels stopped",

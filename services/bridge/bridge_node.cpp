@@ -6,6 +6,7 @@
 #include <sys/signalfd.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -80,6 +81,9 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
   };
   command_events.on_deadline_missed = [this](const dds::DeadlineMissedStatus& s) {
     deadline_misses_ += static_cast<std::uint64_t>(std::max(0, s.total_count_change));
+  };
+  command_events.on_matched = [this](const dds::MatchedStatus& s) {
+    command_writers_ += s.current_count_change;
   };
   if (participant_->secure()) {
     // DDS Security grants each agent the partition of its own robot only; one reader per
@@ -307,6 +311,17 @@ void BridgeNode::publishHealth() {
   health.dropped_untimely(c.dropped_untimely);
   health.samples_lost(samples_lost_.load());
   health.deadline_misses(deadline_misses_.load());
+  // One agent per robot writes WheelCommand: another writer (a tool, a rogue of higher ownership
+  // strength, a second lab) is said once each time their number grows.
+  const int robots = static_cast<int>(config_.robots.size());
+  const int extra = std::max(0, command_writers_.load() - robots);
+  if (extra > extra_writers_reported_) {
+    log(std::to_string(command_writers_.load()) + " WheelCommand writers for " +
+        std::to_string(robots) + " robot(s): " + std::to_string(extra) +
+        " more than one agent per robot is on the domain");
+  }
+  extra_writers_reported_ = extra;
+  health.extra_writers(static_cast<std::uint32_t>(extra));
   health.last_error(last_error_);
   if (last_error_stamp_) health.last_error_stamp(*last_error_stamp_);
   health_writer_->write(health);

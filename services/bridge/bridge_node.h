@@ -82,6 +82,8 @@ class BridgeNode {
   std::atomic<std::uint64_t> dropped_overflow_{0};
   std::atomic<std::uint64_t> samples_lost_{0};
   std::atomic<std::uint64_t> deadline_misses_{0};
+  std::atomic<int> command_writers_{0};  // WheelCommand writers matched now, all readers
+  int extra_writers_reported_ = 0;       // run loop only
 
   std::filesystem::path command_log_path_;
   std::ostringstream command_log_;

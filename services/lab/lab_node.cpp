@@ -53,7 +53,12 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
         {
           const std::lock_guard lock(mutex_);
           const auto robot = robots_.find(state.robot_id());
-          if (robot == robots_.end() || !dds::isValidStamp(state.capture_stamp())) return;
+          if (robot == robots_.end()) {
+            ++foreign_states_;  // not a robot of this lab: a phantom, or another lab's
+            last_foreign_id_ = state.robot_id();
+            return;
+          }
+          if (!dds::isValidStamp(state.capture_stamp())) return;
           ++robot->second.states;
           robot->second.x = state.x();
           robot->second.y = state.y();
@@ -187,6 +192,11 @@ bool LabNode::publishGoal(int robot_id, double x, double y) {
                                  [&](const config::RobotSpec& r) { return r.id == robot_id; });
   if (spec == scenario_.robots.end() || !spec->goal_W) return false;
   return writeGoal(dds_->goal_writer, *spec, x, y, dds::nowStamp());
+}
+
+ForeignStates LabNode::foreignStates() const {
+  const std::lock_guard lock(mutex_);
+  return {foreign_states_, last_foreign_id_};
 }
 
 std::map<std::string, HealthView> LabNode::health() const {

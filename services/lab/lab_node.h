@@ -42,6 +42,12 @@ struct HealthView {
   std::chrono::steady_clock::time_point arrival;  ///< when this sample arrived
 };
 
+/// RobotStates of ids that are not the lab's robots (phantoms, another lab's).
+struct ForeignStates {
+  std::uint64_t count = 0;
+  int last_id = -1;
+};
+
 /// The launcher's DDS side: publishes the scenario's goals, watches states, telemetry and
 /// commands (to know when the lab is ready and to show progress) and records every state for the
 /// localization error. Every update rings an eventfd, so the launcher's loop waits on events.
@@ -74,6 +80,7 @@ class LabNode {
   [[nodiscard]] std::map<int, RobotView> robots() const;
   /// The last Health of every instance that published one, by instance name.
   [[nodiscard]] std::map<std::string, HealthView> health() const;
+  [[nodiscard]] ForeignStates foreignStates() const;
   /// Every state received so far.
   [[nodiscard]] std::vector<StateSample> states() const;
 
@@ -87,6 +94,8 @@ class LabNode {
   std::map<int, RobotView> robots_;   // guarded by mutex_
   std::vector<StateSample> states_;   // guarded by mutex_
   std::map<std::string, HealthView> health_;  // guarded by mutex_
+  std::uint64_t foreign_states_ = 0;  // guarded by mutex_
+  int last_foreign_id_ = -1;          // guarded by mutex_
   std::unique_ptr<Dds> dds_;          // last: its callbacks use the members above
 };
 

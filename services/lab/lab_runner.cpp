@@ -295,6 +295,7 @@ class LabRun {
   std::set<std::string> shm_groups_before_;  // Fast DDS SHM groups that were there before the run
   serial::UniqueFd domain_claim_;  // the domain's lock file, held for the run
   std::vector<StateSample> node_states_;
+  ForeignStates foreign_states_;
   // Soak run: goals reached per robot, memory samples per process, health at the end.
   std::map<int, int> legs_;
   std::map<std::string, std::vector<std::pair<double, long>>> rss_kb_;  // (mission t, VmRSS)
@@ -601,6 +602,13 @@ void LabRun::printProgress(double t) const {
                   static_cast<unsigned long long>(states),
                   static_cast<unsigned long long>(commands));
   }
+  const ForeignStates foreign = node_->foreignStates();
+  if (foreign.count > 0) {
+    char note[96];
+    std::snprintf(note, sizeof note, "  %llu states of ids not in the lab (last: %d)",
+                  static_cast<unsigned long long>(foreign.count), foreign.last_id);
+    link_notes += note;
+  }
   progress(line + link_notes);
 }
 
@@ -885,6 +893,7 @@ int LabRun::report() {
   fields.emplace_back("shm_zombie_files_removed", std::to_string(shm_files_removed_));
   fields.emplace_back("shm_zombie_files_left", std::to_string(shm_files_left_));
   fields.emplace_back("interrupted", interrupted_ ? "true" : "false");
+  fields.emplace_back("foreign_states", std::to_string(foreign_states_.count));
   std::string processes = "{";
   for (const ChildProcess& child : processes_.children()) {
     processes += (processes.size() > 1 ? ", \"" : "\"") + child.name() + "\": \"" +
@@ -965,7 +974,10 @@ int LabRun::run() {
     failure_ = error.what();
   }
   if (!failure_.empty()) std::fprintf(stderr, "hrvo-lab: %s: stopping every process\n", failure_.c_str());
-  if (node_) node_states_ = node_->states();
+  if (node_) {
+    node_states_ = node_->states();
+    foreign_states_ = node_->foreignStates();
+  }
   shutdown();
   if (not_ready_ && may_start_again_ && lab_.security.enabled) return kExitStartAgain;
   try {

@@ -4,6 +4,7 @@
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <limits>
@@ -72,6 +73,10 @@ LocalizationNode::LocalizationNode(const LocalizationSettings& settings, FrameHo
     events.on_deadline_missed = [this](const dds::DeadlineMissedStatus& status) {
       const std::lock_guard lock(mutex_);
       counters_.deadline_misses = static_cast<std::uint64_t>(status.total_count);
+    };
+    events.on_matched = [this](const dds::MatchedStatus& status) {
+      const std::lock_guard lock(mutex_);
+      counters_.frame_writers = status.current_count;
     };
     frame_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::CameraFrame>>(
         *participant_,
@@ -330,6 +335,14 @@ void LocalizationNode::publishHealth() {
   health.dropped_untimely(node.frames_untimely);
   health.samples_lost(node.samples_lost + node.frames_missed);
   health.deadline_misses(node.deadline_misses);
+  // One camera source writes CameraFrame: another writer may feed the localization a fake scene.
+  const int extra = std::max(0, node.frame_writers - 1);
+  if (extra > extra_writers_reported_) {
+    noteError(std::to_string(node.frame_writers) +
+              " CameraFrame writers on the domain: another camera or a tool publishes frames");
+  }
+  extra_writers_reported_ = extra;
+  health.extra_writers(static_cast<std::uint32_t>(extra));
   health.last_error(last_error_);
   if (!last_error_.empty()) health.last_error_stamp(dds::toStamp(last_error_time_));
   health_writer_->write(health);

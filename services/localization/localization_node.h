@@ -33,6 +33,7 @@ struct NodeCounters {
   std::uint64_t frames_missed = 0;      ///< gaps in CameraFrame.sequence_number
   std::uint64_t samples_lost = 0;       ///< DDS sample-lost status of the frame reader
   std::uint64_t deadline_misses = 0;    ///< DDS requested-deadline-missed of the frame reader
+  int frame_writers = 0;                ///< CameraFrame writers matched now
   std::uint64_t states_written = 0;     ///< RobotState samples written
   std::uint64_t write_failures = 0;     ///< RobotState writes DDS refused
 };
@@ -101,6 +102,7 @@ class LocalizationNode {
   NodeCounters counters_;
   std::optional<std::uint32_t> last_sequence_;
   std::string last_error_;
+  int extra_writers_reported_ = 0;  // guarded by mutex_
   dds::WallTime last_error_time_{};
   std::chrono::steady_clock::time_point last_warning_{};
 

@@ -331,6 +331,29 @@ TEST(AgentProcesses, AStateFromTheFutureDoesNotTakeControl) {
   EXPECT_EQ(lab.health.entries().back().sample.dropped_untimely(), 1U);
 }
 
+// A second RobotState writer (another localization, a tool placing phantom robots): the agent
+// says so in Health (extra_writers, last_error).
+TEST(AgentProcesses, AnExtraRobotStateWriterIsReported) {
+  const int domain = agentDomain(5);
+  const auto config = writeAgentConfig("agent_extra_writer.yaml");
+  Lab lab(domain);
+  auto agent = startAgent(1, domain, config);
+  ASSERT_TRUE(lab.matched(1));
+  Participant intruder(testConfig(domain), "intruder");
+  Writer<RobotState> phantom(intruder);
+  ASSERT_TRUE(phantom.waitForMatch(1, 20s));
+  ASSERT_TRUE(lab.health.waitUntil(
+      [](const auto& entries) {
+        return std::any_of(entries.begin(), entries.end(), [](const auto& entry) {
+          return entry.sample.extra_writers() == 1 &&
+                 entry.sample.last_error() ==
+                     "2 RobotState writers on the domain: another localization or a tool "
+                     "publishes states";
+        });
+      },
+      5s));
+}
+
 // An agent whose robot is not in the states: it publishes zero wheels and says so in Health.
 TEST(AgentProcesses, UnknownRobotIdWaitsQuietlyAndReportsIt) {
   const int domain = agentDomain(3);

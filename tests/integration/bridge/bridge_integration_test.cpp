@@ -290,6 +290,31 @@ TEST_F(BridgeIntegration, ARobotThatOnlySaysItIsPassiveIsStopped) {
   EXPECT_EQ(robots_[0]->wheels(), (std::pair<std::int16_t, std::int16_t>{0, 0}));
 }
 
+// A second WheelCommand writer for the one robot, of ownership strength 100, takes it over (DDS
+// gives the strongest writer the instance): the bridge cannot tell whose command is true, but it
+// says in Health that more writers than one agent per robot are on the domain.
+TEST_F(BridgeIntegration, AnExtraWheelCommandWriterIsReported) {
+  start(21, {{1, oi::Model::kCreate2}});  // domain 221: 210-219 are the localization's
+  waitUntilSafe(0, 1);
+  agents_[0]->start(0.2, 0.2);
+  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200), 5s));
+  LatestHealth health_log(*participant_);
+  dds::Participant intruder(dds::ParticipantConfig{HRVO_DDS_QOS_FILE, "hrvo_default", domain_},
+                            "intruder");
+  dds::WriterOptions strong;
+  strong.ownership_strength = 100;
+  dds::Writer<msg::WheelCommand> rogue_writer(intruder, dds::WriterEvents{}, strong);
+  ASSERT_TRUE(rogue_writer.waitForMatch(1, 15s));
+  Agent rogue(rogue_writer, 1);
+  rogue.start(0.4, 0.4);
+  const auto health =
+      health_log.waitFor([](const msg::Health& h) { return h.extra_writers() == 1; }, 10s);
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->last_error(),
+            "2 WheelCommand writers for 1 robot(s): 1 more than one agent per robot is on the domain");
+  rogue.stop();
+}
+
 TEST_F(BridgeIntegration, SigtermStopsEveryRobotThenExits) {
   ASSERT_NO_FATAL_FAILURE(startTwoRobotsDriving(7));
   const Clock::time_point term = Clock::now();
@@ -311,31 +336,23 @@ TEST_F(BridgeIntegration, SigtermStopsEveryRobotThenExits) {
 TEST_F(BridgeIntegration, BadCommandsAreDroppedAndCountedOnHealth) {
   start(8, {{1, oi::Model::kCreate2}});
   waitUntilSafe(0, 1);
-  std::mutex mutex;
-  std::condition_variable changed;
-  std::optional<msg::Health> health;
-  dds::Reader<msg::Health> health_reader(*participant_, [&](const msg::Health& h, const dds::SampleInfo&) {
-    {
-      const std::lock_guard lock(mutex);
-      health = h;
-    }
-    changed.notify_all();
-  });
+  LatestHealth health_log(*participant_);
   const Clock::time_point from = Clock::now();
   agents_[0]->publish(std::numeric_limits<double>::quiet_NaN(), 0.2);
   Agent stranger(*commands_, 42);  // not in the bridge's YAML
   stranger.publish(0.2, 0.2);
-  std::unique_lock lock(mutex);
-  ASSERT_TRUE(changed.wait_for(lock, 10s, [&] {
-    return health && health->dropped_not_finite() >= 1 && health->dropped_unknown_id() >= 1;
-  }));
+  const auto health = health_log.waitFor(
+      [](const msg::Health& h) { return h.dropped_not_finite() >= 1 && h.dropped_unknown_id() >= 1; },
+      10s);
+  ASSERT_TRUE(health);
   EXPECT_EQ(health->service(), "bridge");
   EXPECT_EQ(health->instance(), "bridge");
   EXPECT_GE(health->samples_received(), 2U);
-  lock.unlock();
+  // Nothing moved the robot (the stop the bridge sends on entering Safe may arrive meanwhile).
   const auto received = robots_[0]->commands();
   EXPECT_FALSE(std::any_of(received.begin(), received.end(), [&](const auto& r) {
-    return r.time >= from && std::holds_alternative<cmd::DriveDirect>(r.command);
+    const auto* drive = std::get_if<cmd::DriveDirect>(&r.command);
+    return r.time >= from && drive && (drive->right_mm_s != 0 || drive->left_mm_s != 0);
   }));
 }
 

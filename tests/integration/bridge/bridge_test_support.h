@@ -76,6 +76,32 @@ class TelemetryLog {
   std::vector<Entry> entries_;
 };
 
+/// The bridge's latest Health sample, read on the test's participant, and a bounded wait.
+class LatestHealth {
+ public:
+  explicit LatestHealth(dds::Participant& participant)
+      : reader_(participant, [this](const msg::Health& sample, const dds::SampleInfo&) {
+          {
+            const std::lock_guard lock(mutex_);
+            latest_ = sample;
+          }
+          changed_.notify_all();
+        }) {}
+  /// The first sample that satisfies `match` within `timeout`.
+  std::optional<msg::Health> waitFor(const std::function<bool(const msg::Health&)>& match,
+                                     std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    const bool found = changed_.wait_for(lock, timeout, [&] { return latest_ && match(*latest_); });
+    return found ? latest_ : std::nullopt;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<msg::Health> latest_;
+  dds::Reader<msg::Health> reader_;  // last: its callback uses the members above
+};
+
 /// An agent publishing WheelCommands for one robot at 15 Hz on its own thread (pacing, not
 /// synchronisation).
 class Agent {

@@ -337,6 +337,30 @@ TEST(LocalizationProcess, FramesFromAnotherTimeAreDroppedAndTrueFramesStillCount
   EXPECT_EQ(process->waitExit(10s), 0);
 }
 
+// A second CameraFrame writer (another camera, or a tool feeding a fake scene): reported in
+// Health (extra_writers, last_error).
+TEST(LocalizationProcess, AnExtraCameraFrameWriterIsReported) {
+  const int domain = localizationDomain(5);
+  Lab lab(domain);
+  auto process = startLocalization(domain, writeConfig("localization_extra_writer.yaml"));
+  ASSERT_TRUE(lab.matched());
+  Participant intruder(testConfig(domain), "intruder");
+  Writer<CameraFrame> fake_camera(intruder);
+  ASSERT_TRUE(fake_camera.waitForMatch(1, 20s));
+  ASSERT_TRUE(lab.health.waitUntil(
+      [](const auto& entries) {
+        return std::any_of(entries.begin(), entries.end(), [](const auto& entry) {
+          return entry.sample.extra_writers() == 1 &&
+                 entry.sample.last_error() ==
+                     "2 CameraFrame writers on the domain: another camera or a tool publishes "
+                     "frames";
+        });
+      },
+      5s));
+  process->signal(SIGTERM);
+  EXPECT_EQ(process->waitExit(10s), 0);
+}
+
 // A recorded session replayed from an image sequence (source kind `file`): every frame gives the
 // states of its robots, stamped at the replay rate, and the process exits 0 at the end.
 TEST(LocalizationProcess, ReplaysAnImageSequence) {
