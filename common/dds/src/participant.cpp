@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
 
+#include <fstream>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -20,17 +21,23 @@ namespace {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-/// Loads each profiles file once per process: Fast DDS keeps profiles in a process-wide registry.
+/// Loads each profiles file once per process: Fast DDS keeps profiles in a process-wide registry
+/// and reports every profile of a second load as an error. Known by content, not path: the
+/// launcher reads the lab's file, then the copy it gives the services (identical profiles).
 void loadProfilesOnce(const std::filesystem::path& file) {
   static std::mutex mutex;
   static std::set<std::string> loaded;
   std::error_code error;
   const std::filesystem::path canonical = std::filesystem::canonical(file, error);
-  if (error) {
-    throw DdsError(file.string() + ": cannot open the QoS profiles file: " + error.message());
+  std::ifstream in(canonical, std::ios::binary);
+  if (error || !in) {
+    throw DdsError(file.string() + ": cannot open the QoS profiles file: " +
+                   (error ? error.message() : std::string("cannot read it")));
   }
+  std::ostringstream text;
+  text << in.rdbuf();
   const std::lock_guard lock(mutex);
-  if (loaded.count(canonical.string()) != 0) {
+  if (loaded.count(text.str()) != 0) {
     return;
   }
   if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(canonical.string()) !=
@@ -38,7 +45,7 @@ void loadProfilesOnce(const std::filesystem::path& file) {
     throw DdsError(file.string() +
                    ": not a valid Fast DDS profiles file (see the Fast DDS log above)");
   }
-  loaded.insert(canonical.string());
+  loaded.insert(text.str());
 }
 
 std::string fileUri(const std::filesystem::path& file) {
