@@ -77,15 +77,27 @@ TEST_F(BridgeIntegration, HandshakeAndDriveDirectBytesAreExact) {
 TEST_F(BridgeIntegration, StopsWithinTheDeadlineAfterCommandsCease) {
   start(1, {{1, oi::Model::kCreate2}});
   waitUntilSafe(0, 1);
-  agents_[0]->start(0.2, 0.2);
-  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200), 5s));
-  const Clock::time_point last = agents_[0]->stop();  // the agent dies
-  ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, last), 5s));
-  const double stop_ms = msBetween(last, *firstDrive(*robots_[0], 0, 0, last));
-  std::cout << "stop after commands ceased: " << stop_ms << " ms after the last command (deadline "
-            << kStaleAfterMs << " ms)\n";
-  EXPECT_GE(stop_ms, kStaleAfterMs - 5.0);  // not before the deadline
-  EXPECT_LE(stop_ms, kStaleAfterMs + kSlackMs);
+  // An attempt in which this process was descheduled past the deadline between two commands
+  // proves nothing (the bridge rightly stopped during the pause): it is repeated, a few times.
+  constexpr int kAttempts = 3;
+  for (int attempt = 1; attempt <= kAttempts; ++attempt) {
+    const Clock::time_point begun = Clock::now();
+    agents_[0]->start(0.2, 0.2);
+    ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200, begun), 5s));
+    const Clock::time_point last = agents_[0]->stop();  // the agent dies
+    ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, last), 5s));
+    const double stop_ms = msBetween(last, *firstDrive(*robots_[0], 0, 0, last));
+    const double gap_ms = std::chrono::duration<double, std::milli>(agents_[0]->longestGap()).count();
+    std::cout << "stop after commands ceased: " << stop_ms << " ms after the last command (deadline "
+              << kStaleAfterMs << " ms; longest pause between commands " << gap_ms << " ms)\n";
+    if (stop_ms < kStaleAfterMs - 5.0 && gap_ms >= kStaleAfterMs - 5.0) {
+      ASSERT_LT(attempt, kAttempts) << "this process was descheduled past the deadline in every attempt";
+      continue;
+    }
+    EXPECT_GE(stop_ms, kStaleAfterMs - 5.0);  // not before the deadline
+    EXPECT_LE(stop_ms, kStaleAfterMs + kSlackMs);
+    break;
+  }
 }
 
 TEST_F(BridgeIntegration, EmergencyStopStopsAllRobotsWithinOneCommandPeriod) {

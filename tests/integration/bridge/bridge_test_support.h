@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -110,6 +111,8 @@ class Agent {
   ~Agent() { stop(); }
   void start(double left, double right) {
     stop();
+    longest_gap_ = {};
+    last_publish_ = {};
     running_ = true;
     thread_ = std::thread([this, left, right] {
       auto next = Clock::now();
@@ -134,8 +137,13 @@ class Agent {
     c.left_speed(left);
     c.right_speed(right);
     writer_.write(c);
-    last_publish_ = Clock::now();
+    const Clock::time_point now = Clock::now();
+    if (last_publish_ != Clock::time_point{}) longest_gap_ = std::max(longest_gap_, now - last_publish_);
+    last_publish_ = now;
   }
+  /// The longest pause between two commands since start(): on a loaded machine this thread can be
+  /// descheduled for longer than the bridge's deadline, and then an early stop is right.
+  Clock::duration longestGap() const { return longest_gap_; }
 
  private:
   dds::Writer<msg::WheelCommand>& writer_;
@@ -144,6 +152,7 @@ class Agent {
   std::atomic<bool> running_{false};
   std::thread thread_;
   Clock::time_point last_publish_{};
+  Clock::duration longest_gap_{};
 };
 
 struct RobotSpec {
