@@ -53,6 +53,18 @@ if(HRVO_WITH_DDS)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_lab_full_disk_test.sh
                    $<TARGET_FILE:hrvo-lab> ${HRVO_SCENARIO_DIR}/four_corners.yaml)
   set_tests_properties(cli.hrvo_lab_full_disk PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
+  # A container's small /dev/shm: the lab runs in 64 MiB and refuses in 4 MiB with one line.
+  add_test(NAME lab.small_shm_arrives
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_lab_small_shm_test.sh arrives
+                   $<TARGET_FILE:hrvo-lab> ${HRVO_SCENARIO_DIR}/four_corners.yaml
+                   ${HRVO_TEST_OUT}/lab_small_shm_arrives)
+  set_tests_properties(lab.small_shm_arrives PROPERTIES LABELS lab TIMEOUT 300 SKIP_RETURN_CODE 77)
+  add_test(NAME cli.small_shm_refused
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_lab_small_shm_test.sh refuses
+                   $<TARGET_FILE:hrvo-lab> ${HRVO_SCENARIO_DIR}/four_corners.yaml
+                   ${HRVO_TEST_OUT}/cli_small_shm_refused $<TARGET_FILE:hrvo-agent>
+                   ${PROJECT_SOURCE_DIR}/config/agent/agent.yaml)
+  set_tests_properties(cli.small_shm_refused PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
 endif()
 
 # Every service on a bad settings file: exit code 2 and one line naming file, key and value.

@@ -23,11 +23,14 @@
 <dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
   <profiles>
     <transport_descriptors>
-      <!-- 8 MiB segment: a 786 KB camera frame plus history fits; the 512 KiB default costs ~11 ms per frame. -->
+      <!-- The segment of a participant that writes small samples: every participant maps one in
+           /dev/shm (64 MiB in a container by default). One that writes camera frames is given a
+           larger one in code, sized for its frames (at least 8 MiB: the 512 KiB segment costs
+           ~11 ms per 786 KB frame); see common/dds/include/hrvo/dds/shared_memory.h. -->
       <transport_descriptor>
         <transport_id>hrvo_shm</transport_id>
         <type>SHM</type>
-        <segment_size>8388608</segment_size>
+        <segment_size>524288</segment_size>
       </transport_descriptor>
       <!-- 4 MiB socket buffers (= net.core.rmem_max/wmem_max here): default buffers lose camera frames. -->
       <transport_descriptor>

@@ -32,6 +32,7 @@
 #include "hrvo/config/scenario.h"
 #include "hrvo/config/yaml_map.h"
 #include "hrvo/dds/dds.h"
+#include "hrvo/dds/shared_memory.h"
 #include "hrvo/lab/trace_figure.h"
 #include "hrvo/world/metrics.h"
 #include "hrvo/world/output_file.h"
@@ -105,6 +106,34 @@ void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
                              std::to_string((needed + (1u << 20) - 1) >> 20) +
                              " MiB: free some space or choose another --out");
   }
+}
+
+// Every participant of the run that maps its segment in this /dev/shm, together: each service
+// checks its own, but they start at once and a SIGBUS or a refusal halfway would leave a broken
+// run. A service behind a --prefix wrapper may have its own /dev/shm (hrvo-netns gives each
+// namespace one) and checks it itself.
+void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
+                         const std::map<std::string, std::vector<std::string>>& prefixes,
+                         int agents) {
+  const auto small = dds::sharedMemoryBytes(dds);
+  if (!small) return;  // the profile uses no shared memory
+  dds::ParticipantConfig frames = dds;
+  frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
+  std::uint64_t needed = *small;  // the launcher's own
+  int participants = 1;
+  const auto add = [&](const std::string& service, std::uint64_t bytes, int count) {
+    if (prefixes.count(service) != 0) return;
+    needed += bytes * static_cast<std::uint64_t>(count);
+    participants += count;
+  };
+  add("simulator", dds::sharedMemoryBytes(frames).value_or(*small), 1);
+  add("localization", *small, 1);
+  add("bridge", *small, 1);
+  add("agent", *small, agents);
+  const auto free = dds::freeBytes(dds::kShmDir);
+  if (!free) return;  // no /dev/shm: Fast DDS will say
+  const std::string who = "the lab's " + std::to_string(participants) + " DDS participants";
+  if (const auto shortage = dds::shmShortage(needed, *free, who)) throw std::runtime_error(*shortage);
 }
 
 // One lab per DDS domain: a second one would hear the first's states and goals and both would
@@ -369,7 +398,12 @@ void LabRun::prepare() {
                                 " has no agent in " + scenario_file_.string());
     }
   }
-  requireLabScene(scenario_, scenario_file_, loadLabScene(lab_), options_.simulator_faults);
+  const LabScene scene = loadLabScene(lab_);
+  requireLabScene(scenario_, scenario_file_, scene, options_.simulator_faults);
+  requireSharedMemory(lab_.dds, scene.simulator.camera, options_.prefixes,
+                      static_cast<int>(std::count_if(
+                          scenario_.robots.begin(), scenario_.robots.end(),
+                          [](const config::RobotSpec& robot) { return robot.goal_W.has_value(); })));
   domain_claim_ = claimDomain(lab_.dds.domain_id);
   if (first_start_) requireNoOtherLab(lab_.dds, lab_.dds.domain_id);
   out_ = fs::absolute(options_.out_dir);

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -45,6 +46,13 @@ struct CameraConfig {
   double floor_texture = 0.0;     ///< [grey] >= 0
   int disc_grey = 70;             ///< [grey] 0..255
 };
+
+/// [bytes] One CameraFrame of `camera` on the wire: its mono8 image and room for the header.
+inline std::uint64_t cameraFrameBytes(const CameraConfig& camera) {
+  constexpr std::uint64_t kHeaderBytes = 4096;
+  return static_cast<std::uint64_t>(camera.width) * static_cast<std::uint64_t>(camera.height) +
+         kHeaderBytes;
+}
 
 /// How robots look: a cylinder with a tag on top.
 struct AppearanceConfig {

@@ -34,7 +34,11 @@ struct SimulatorNode::Dds {
 
 SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
                              const dds::ParticipantConfig& participant, const NodeOptions& options)
-    : core_(core), config_(config), options_(options), dds_(std::make_unique<Dds>(participant)) {
+    : core_(core), config_(config), options_(options), dds_(std::make_unique<Dds>([&] {
+        dds::ParticipantConfig camera = participant;  // the writer of large samples
+        camera.largest_sample_bytes = cameraFrameBytes(config.camera);
+        return camera;
+      }())) {
   std::filesystem::create_directories(config.run_dir);
   const std::filesystem::path run_dir = std::filesystem::absolute(config.run_dir);
   if (!world::writeFileAtomically(run_dir / "camera.yaml", core.cameraViewYaml())) {

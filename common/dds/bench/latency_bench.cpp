@@ -132,8 +132,11 @@ msg::CameraFrame makeSample() {
 template <typename T>
 int publish(const std::string& profile, int domain, double rate_hz, long count) {
   signal(SIGTERM, onTerminate);
-  Participant participant(benchConfig(profile, domain, publisherIdentity<T>()),
-                          "dds_latency_bench_pub");
+  ParticipantConfig config = benchConfig(profile, domain, publisherIdentity<T>());
+  if constexpr (std::is_same_v<T, msg::CameraFrame>) {
+    config.largest_sample_bytes = makeSample<T>().data().size() + 4096;  // a camera's segment
+  }
+  Participant participant(config, "dds_latency_bench_pub");
   hrvo::dds::Writer<T> writer(participant);
   if (!writer.waitForMatch(1, 30s)) {
     std::fprintf(stderr, "dds_latency_bench: no subscriber matched\n");

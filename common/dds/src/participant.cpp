@@ -3,8 +3,14 @@
 
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastrtps/rtps/participant/ParticipantDiscoveryInfo.h>
+#include <unistd.h>
 
+#include <array>
+#include <csignal>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -12,6 +18,7 @@
 
 #include "hrvo/base/check.h"
 #include "hrvo/dds/error.h"
+#include "hrvo/dds/shared_memory.h"
 #include "participant_impl.h"
 
 namespace hrvo::dds {
@@ -85,6 +92,68 @@ void addSecurityProperties(const SecurityConfig& security, fdds::DomainParticipa
   properties.emplace_back("dds.sec.crypto.plugin", "builtin.AES-GCM-GMAC");
 }
 
+/// The participant QoS of config.profile (never a copy of PARTICIPANT_QOS_DEFAULT, which would
+/// silently ignore the XML), with its name.
+fdds::DomainParticipantQos profileQos(const ParticipantConfig& config) {
+  loadProfilesOnce(config.profiles_file);
+  fdds::DomainParticipantQos qos;
+  if (fdds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(
+          config.profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw DdsError(config.profiles_file.string() + ": no participant profile '" + config.profile +
+                   "'");
+  }
+  return qos;
+}
+
+/// Sizes the SHM transport of `qos` for config.largest_sample_bytes; returns the segment, or
+/// nothing without shared memory. The profile's descriptor is shared by every participant of the
+/// process made from it: a resized one is a copy.
+std::optional<std::uint64_t> sizeSharedMemory(fdds::DomainParticipantQos& qos,
+                                              const ParticipantConfig& config) {
+  using eprosima::fastdds::rtps::SharedMemTransportDescriptor;
+  if (qos.transport().use_builtin_transports) {
+    return shmSegmentBytes(kFastDdsDefaultSegmentBytes, 0);  // builtin: default size, not ours
+  }
+  for (auto& transport : qos.transport().user_transports) {
+    const auto shm = std::dynamic_pointer_cast<SharedMemTransportDescriptor>(transport);
+    if (!shm) continue;
+    const std::uint64_t segment = shmSegmentBytes(shm->segment_size(), config.largest_sample_bytes);
+    if (segment != shm->segment_size()) {
+      auto sized = std::make_shared<SharedMemTransportDescriptor>(*shm);
+      sized->segment_size(static_cast<std::uint32_t>(segment));
+      transport = sized;
+    }
+    return segment;
+  }
+  return std::nullopt;
+}
+
+/// While Fast DDS creates a participant it touches its whole segment: should /dev/shm fill up
+/// between the check and then (another process starting), one line and exit 1, not a silent
+/// SIGBUS. Only around creation, where a SIGBUS can only mean that.
+class SigbusGuard {
+ public:
+  SigbusGuard() {
+    static constexpr char kLine[] =
+        "DDS: /dev/shm ran out while creating the participant's shared-memory segment (SIGBUS): "
+        "give it more room (podman/docker run --shm-size=256m) or run over UDP only "
+        "(HRVO_DDS_PROFILE=hrvo_udp_only)\n";
+    struct sigaction action {};
+    action.sa_handler = [](int) {
+      (void)!::write(STDERR_FILENO, kLine, sizeof kLine - 1);
+      ::_exit(1);
+    };
+    ::sigemptyset(&action.sa_mask);
+    ::sigaction(SIGBUS, &action, &previous_);
+  }
+  ~SigbusGuard() { ::sigaction(SIGBUS, &previous_, nullptr); }
+  SigbusGuard(const SigbusGuard&) = delete;
+  SigbusGuard& operator=(const SigbusGuard&) = delete;
+
+ private:
+  struct sigaction previous_ {};
+};
+
 }  // namespace
 
 ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_view name)
@@ -93,14 +162,14 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
     throw DdsConfigError("domain id must be in [0, 232] (got '" +
                          std::to_string(config_.domain_id) + "')");
   }
-  loadProfilesOnce(config_.profiles_file);
   auto* factory = fdds::DomainParticipantFactory::get_instance();
-  // The QoS comes from the profile itself, never from a copy of PARTICIPANT_QOS_DEFAULT, which
-  // would silently ignore the XML.
-  fdds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(config_.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw DdsError(config_.profiles_file.string() + ": no participant profile '" + config_.profile +
-                   "'");
+  fdds::DomainParticipantQos qos = profileQos(config_);
+  if (const auto segment = sizeSharedMemory(qos, config_)) {
+    const std::uint64_t needed = shmParticipantBytes(*segment);
+    const auto free = freeBytes(kShmDir);
+    if (const auto shortage = free ? shmShortage(needed, *free, "this participant") : std::nullopt) {
+      throw DdsError(*shortage);
+    }
   }
   if (!name.empty()) {
     qos.name(std::string(name));
@@ -108,8 +177,13 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
   if (config_.security.enabled) {
     addSecurityProperties(config_.security, qos);
   }
-  participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config_.domain_id), qos,
-                                             &discovery_, fdds::StatusMask::none());
+  {
+    static std::mutex creating;  // one SIGBUS handler at a time
+    const std::lock_guard lock(creating);
+    const SigbusGuard guard;
+    participant_ = factory->create_participant(static_cast<fdds::DomainId_t>(config_.domain_id),
+                                               qos, &discovery_, fdds::StatusMask::none());
+  }
   if (participant_ == nullptr) {
     std::string message = "cannot create the DDS participant (";
     message += describe();
@@ -304,6 +378,13 @@ const std::filesystem::path& Participant::profilesFile() const {
 }
 
 bool Participant::secure() const { return impl_->config().security.enabled; }
+
+std::optional<std::uint64_t> sharedMemoryBytes(const ParticipantConfig& config) {
+  eprosima::fastdds::dds::DomainParticipantQos qos = detail::profileQos(config);
+  const auto segment = detail::sizeSharedMemory(qos, config);
+  if (!segment) return std::nullopt;
+  return shmParticipantBytes(*segment);
+}
 
 std::vector<std::string> Participant::remoteParticipants() const {
   return impl_->remoteParticipants();

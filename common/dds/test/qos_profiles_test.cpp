@@ -162,7 +162,7 @@ TEST_F(DdsQosProfiles, DefaultParticipantHasLargeDataTransportsAndFastAnnounceme
   const auto shm = std::dynamic_pointer_cast<rtps::SharedMemTransportDescriptor>(
       qos.transport().user_transports[0]);
   ASSERT_NE(shm, nullptr);
-  EXPECT_EQ(shm->segment_size(), 8u * 1024 * 1024);
+  EXPECT_EQ(shm->segment_size(), 512u * 1024);  // small writers; frame writers get more
   const auto udp =
       std::dynamic_pointer_cast<rtps::UDPv4TransportDescriptor>(qos.transport().user_transports[1]);
   ASSERT_NE(udp, nullptr);

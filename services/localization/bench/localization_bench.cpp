@@ -125,7 +125,9 @@ void BM_NodeFrameToRobotState(benchmark::State& state) {
   std::atomic<bool> stop{false};
   std::thread runner([&] { node.run(stop); });
 
-  hrvo::dds::Participant participant(settings.dds, "camera_bench");
+  hrvo::dds::ParticipantConfig camera = settings.dds;
+  camera.largest_sample_bytes = 1024 * 768 + 4096;  // a camera's segment, sized for its frames
+  hrvo::dds::Participant participant(camera, "camera_bench");
   hrvo::dds::Writer<hrvo_msgs::msg::CameraFrame> writer(participant);
   if (!writer.waitForMatch(1, std::chrono::seconds(20))) {
     state.SkipWithError("the node's frame reader did not match");

@@ -43,6 +43,15 @@ inline ParticipantConfig testConfig(int domain,
   return ParticipantConfig{HRVO_DDS_QOS_FILE, std::move(profile), domain};
 }
 
+/// A participant that writes width x height mono8 CameraFrames, its shared-memory segment sized
+/// for them as the simulator's is.
+inline ParticipantConfig cameraConfig(int domain, std::uint64_t width = 1024,
+                                      std::uint64_t height = 768) {
+  ParticipantConfig config = testConfig(domain);
+  config.largest_sample_bytes = width * height + 4096;
+  return config;
+}
+
 /// Starts dds_probe on `domain` with the given participant profile; `env` adds variables (and
 /// may replace HRVO_DDS_PROFILES_FILE).
 inline std::unique_ptr<ChildProcess> startProbe(

@@ -87,7 +87,7 @@ CameraFrame frameOf(const cv::Mat& image, std::uint32_t sequence, WallTime captu
 
 struct Lab {
   explicit Lab(int domain)
-      : participant(testConfig(domain), "localization_test"),
+      : participant(cameraConfig(domain), "localization_test"),
         frames(participant),
         states_reader(participant, states.callback()),
         health_reader(participant, health.callback()) {}
@@ -344,7 +344,7 @@ TEST(LocalizationProcess, AnExtraCameraFrameWriterIsReported) {
   Lab lab(domain);
   auto process = startLocalization(domain, writeConfig("localization_extra_writer.yaml"));
   ASSERT_TRUE(lab.matched());
-  Participant intruder(testConfig(domain), "intruder");
+  Participant intruder(cameraConfig(domain), "intruder");
   Writer<CameraFrame> fake_camera(intruder);
   ASSERT_TRUE(fake_camera.waitForMatch(1, 20s));
   ASSERT_TRUE(lab.health.waitUntil(

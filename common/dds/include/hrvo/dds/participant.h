@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -21,9 +23,12 @@ class ParticipantImpl;
 class Participant {
  public:
   /// Loads config.profiles_file (once per process) and creates the participant of
-  /// config.profile on config.domain_id. Apply applyEnvironment() first for the overrides.
+  /// config.profile on config.domain_id. Apply applyEnvironment() first for the overrides. Its
+  /// shared-memory segment is sized for config.largest_sample_bytes, and refused with one line
+  /// (shmShortage) when /dev/shm has no room for it.
   /// @param name shown by DDS tools, e.g. "agent_3"; empty: the profile's name.
-  /// @throws DdsError if the file does not load, the profile does not exist, or Fast DDS refuses.
+  /// @throws DdsError if the file does not load, the profile does not exist, /dev/shm is too
+  /// small, or Fast DDS refuses.
   explicit Participant(const ParticipantConfig& config, std::string_view name = {});
   ~Participant();
   Participant(const Participant&) = delete;
@@ -47,5 +52,10 @@ class Participant {
  private:
   std::unique_ptr<detail::ParticipantImpl> impl_;
 };
+
+/// [bytes] What a participant of `config` takes in /dev/shm (shmParticipantBytes of its sized
+/// segment); nothing when its profile uses no shared-memory transport. Loads the profiles file.
+/// @throws DdsError as Participant's constructor for the file and the profile
+std::optional<std::uint64_t> sharedMemoryBytes(const ParticipantConfig& config);
 
 }  // namespace hrvo::dds

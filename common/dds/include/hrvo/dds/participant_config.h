@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
@@ -58,6 +59,9 @@ struct ParticipantConfig {
   std::string profile = std::string(kDefaultParticipantProfile);  ///< participant profile in it
   int domain_id = 0;                                              ///< [0, kMaxDomainId]
   SecurityConfig security;                                        ///< off by default
+  /// [bytes] The largest sample this participant writes (a camera frame), 0 for small samples
+  /// only: sizes its shared-memory segment (shmSegmentBytes). Set by code, not read from YAML.
+  std::uint64_t largest_sample_bytes = 0;
 };
 
 /// Reads the `dds` mapping of a service's YAML, read strictly with config::YamlMap (the messages of
