@@ -64,6 +64,7 @@ if(HRVO_WITH_DDS)
   add_subdirectory(services/agent)
   add_subdirectory(services/localization)
   add_subdirectory(services/lab)
+  add_subdirectory(services/ctl)
   add_subdirectory(deploy/systemd)
 endif()
 

@@ -9,6 +9,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   # Core libraries
   libeigen3-dev libyaml-cpp-dev
+  # Command lines and JSON (hrvo-ctl)
+  libcli11-dev nlohmann-json3-dev
   # Tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # Fuzzing (tests/fuzz/run_fuzzers.sh): clang and its libFuzzer runtime

@@ -65,6 +65,12 @@ if(HRVO_WITH_DDS)
                    ${HRVO_TEST_OUT}/cli_small_shm_refused $<TARGET_FILE:hrvo-agent>
                    ${PROJECT_SOURCE_DIR}/config/agent/agent.yaml)
   set_tests_properties(cli.small_shm_refused PROPERTIES LABELS cli TIMEOUT 60 SKIP_RETURN_CODE 77)
+  # The operator's tool against a running lab: status, echo, e-stop engage and release, goal.
+  add_test(NAME lab.hrvo_ctl
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/hrvo_ctl_lab_test.sh
+                   $<TARGET_FILE:hrvo-lab> $<TARGET_FILE:hrvo-ctl>
+                   ${HRVO_SCENARIO_DIR}/four_corners.yaml ${HRVO_TEST_OUT}/lab_hrvo_ctl 192)
+  set_tests_properties(lab.hrvo_ctl PROPERTIES LABELS lab TIMEOUT 300)
 endif()
 
 # Every service on a bad settings file: exit code 2 and one line naming file, key and value.

@@ -26,7 +26,8 @@ set(_hrvo_configs
   "${PROJECT_SOURCE_DIR}/config/dds/hrvo_qos.xml|dds/hrvo_qos.xml"
   "${PROJECT_SOURCE_DIR}/config/localization/four_corners.yaml|localization/localization.yaml"
   "${PROJECT_SOURCE_DIR}/config/bridge/bridge.yaml|bridge/bridge.yaml"
-  "${PROJECT_SOURCE_DIR}/config/agent/agent.yaml|agent/agent.yaml")
+  "${PROJECT_SOURCE_DIR}/config/agent/agent.yaml|agent/agent.yaml"
+  "${PROJECT_SOURCE_DIR}/config/ctl/ctl.yaml|ctl/ctl.yaml")
 install(CODE "set(HRVO_CONFIGS \"${_hrvo_configs}\")
 include(\"${CMAKE_CURRENT_SOURCE_DIR}/install_configs.cmake\")"
   COMPONENT hrvo_config)

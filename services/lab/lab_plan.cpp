@@ -402,6 +402,13 @@ std::string agentInstance(int robot_id) {
   return instance;
 }
 
+std::string ctlSettings(const RunPlan& plan) {
+  YAML::Node node;
+  node["dds"] = ddsSection(plan.dds, kOperatorIdentity);
+  return emit(node, "hrvo-ctl settings written by hrvo-lab for " + plan.scenario.name +
+                        ": hrvo-ctl --config THIS_FILE status");
+}
+
 std::filesystem::path securityDir(const LabSecurity& security,
                                   const std::filesystem::path& out_dir) {
   return security.dir.empty() ? std::filesystem::absolute(out_dir) / "security" : security.dir;
@@ -416,7 +423,7 @@ std::vector<std::string> securityInitCommand(const LabSecurity& security,
     if (!robots.empty()) robots += ',';
     robots += std::to_string(robot.id);
   }
-  return {security.tool.string(), "init", dir.string(), "--robots", robots};
+  return {security.tool.string(), "init", dir.string(), "--robots", robots, "--operator"};
 }
 
 dds::ParticipantConfig securedParticipant(dds::ParticipantConfig dds,

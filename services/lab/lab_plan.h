@@ -98,12 +98,16 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
 std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot);
 
+/// hrvo-ctl's settings for operating the run (OUT/config/ctl.yaml): the run's participant, under
+/// the operator identity when secured.
+std::string ctlSettings(const RunPlan& plan);
+
 /// The security directory of a run: `security.dir`, or <out_dir>/security when none is given.
 std::filesystem::path securityDir(const LabSecurity& security,
                                   const std::filesystem::path& out_dir);
 
-/// argv of `hrvo-security init <dir> --robots <ids>`: the identities of every service of the run
-/// (the robots with a goal get an agent). Idempotent: an existing directory keeps its CA and
+/// argv of `hrvo-security init <dir> --robots <ids> --operator`: the identities of every service
+/// of the run (the robots with a goal get an agent) and of hrvo-ctl. Idempotent: an existing directory keeps its CA and
 /// identities and gains only what is missing.
 std::vector<std::string> securityInitCommand(const LabSecurity& security,
                                              const std::filesystem::path& dir,
@@ -117,6 +121,7 @@ dds::ParticipantConfig securedParticipant(dds::ParticipantConfig dds,
 
 /// Identity names of the lab's services in the security directory.
 inline constexpr const char* kLauncherIdentity = "lab";
+inline constexpr const char* kOperatorIdentity = "operator";
 std::string agentIdentity(int robot_id);
 /// The agent of a robot as a process of the run and as its Health.instance: agent_<id>.
 std::string agentInstance(int robot_id);

@@ -447,6 +447,7 @@ void LabRun::prepare() {
   }
   simulator_template_ = loadYaml(lab_.simulator_template);
   writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
+  writeFile(config_dir_ / "ctl.yaml", ctlSettings(plan()));
   for (const std::string& file : fastddsShmFiles()) shm_groups_before_.insert(shmGroupOf(file));
 }
 

@@ -96,6 +96,12 @@ WriterCore::~WriterCore() {
   participant_.releaseTopic(topic_);
 }
 
+bool WriterCore::waitForAcknowledgments(std::chrono::milliseconds timeout) {
+  const auto seconds = std::chrono::duration<double>(timeout).count();
+  return writer_->wait_for_acknowledgments(eprosima::fastrtps::Duration_t(seconds)) ==
+         eprosima::fastrtps::types::ReturnCode_t::RETCODE_OK;
+}
+
 bool WriterCore::write(const void* sample) {
   // DataWriter::write() takes a non-const pointer but only reads the sample.
   return writer_->write(const_cast<void*>(sample));

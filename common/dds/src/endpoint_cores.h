@@ -44,6 +44,7 @@ class WriterCore final : public eprosima::fastdds::dds::DataWriterListener {
 
   bool write(const void* sample);
   bool assertLiveliness();
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout);
   int matchedCount() const { return matched_.count(); }
   bool waitForMatch(int count, std::chrono::milliseconds timeout) const {
     return matched_.waitFor(count, timeout);

@@ -40,6 +40,11 @@ int Writer<T>::matchedCount() const {
 }
 
 template <typename T>
+bool Writer<T>::waitForAcknowledgments(std::chrono::milliseconds timeout) {
+  return core_->waitForAcknowledgments(timeout);
+}
+
+template <typename T>
 bool Writer<T>::waitForMatch(int count, std::chrono::milliseconds timeout) const {
   return core_->waitForMatch(count, timeout);
 }

@@ -171,7 +171,7 @@ TEST_F(LabPlanTest, SecurityInitMakesAnIdentityPerRobotWithAGoal) {
   EXPECT_EQ(dir, "/lab/out/security");
   EXPECT_EQ(securityInitCommand(security, dir, scenario_),
             (std::vector<std::string>{"/src/deploy/security/hrvo-security", "init",
-                                      "/lab/out/security", "--robots", "1,7"}));
+                                      "/lab/out/security", "--robots", "1,7", "--operator"}));
   EXPECT_EQ(securityDir(LabSecurity{true, "/etc/hrvo/security", {}}, "/lab/out"),
             "/etc/hrvo/security");
 }

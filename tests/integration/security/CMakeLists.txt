@@ -23,10 +23,11 @@ target_link_libraries(security_integration_test PRIVATE
 target_compile_definitions(security_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_BRIDGE_PATH="$<TARGET_FILE:hrvo-bridge>"
+  HRVO_CTL_PATH="$<TARGET_FILE:hrvo-ctl>"
   SECURITY_PROBE_PATH="$<TARGET_FILE:security_probe>"
   HRVO_SECURITY_TOOL="${PROJECT_SOURCE_DIR}/deploy/security/hrvo-security")
 hrvo_target_warnings(security_integration_test)
-add_dependencies(security_integration_test hrvo-bridge security_probe)
+add_dependencies(security_integration_test hrvo-bridge hrvo-ctl security_probe)
 gtest_discover_tests(security_integration_test
   TEST_PREFIX "security_integration."
   # One at a time: a secured participant's start and handshakes are CPU-heavy (once, beside a

@@ -77,7 +77,8 @@ class SecurityIntegration : public ::testing::Test {
     std::filesystem::remove_all(dir_);
     lab_ = dir_ / "lab";
     foreign_ = dir_ / "foreign";
-    ASSERT_NO_FATAL_FAILURE(runTool({"init", lab_.string(), "--robots", "1,2", "--monitor"}));
+    ASSERT_NO_FATAL_FAILURE(
+        runTool({"init", lab_.string(), "--robots", "1,2", "--monitor", "--operator"}));
     ASSERT_NO_FATAL_FAILURE(runTool({"init", foreign_.string(), "--robots", "1", "--monitor"}));
   }
 
@@ -314,6 +315,52 @@ TEST_F(SecurityIntegration, ReadOnlyMonitorCannotPublish) {
       monitor, [](const msg::WheelCommand&, const dds::SampleInfo&) {}, {}, all_robots));
   EXPECT_NO_THROW(
       dds::Reader<msg::RobotState>(monitor, [](const msg::RobotState&, const dds::SampleInfo&) {}));
+}
+
+// hrvo-ctl under the operator identity: the secured bridge takes its e-stop; the monitor's
+// identity may not write one (one line, exit 1); the operator may not drive a robot.
+TEST_F(SecurityIntegration, TheOperatorMayStopTheRobotsButNotDriveThem) {
+  ASSERT_NO_FATAL_FAILURE(startBridge(6));
+  const auto config = dir_ / "ctl.yaml";
+  std::ofstream(config) << "dds: {profiles_file: " << HRVO_DDS_QOS_FILE
+                        << ", domain_id: " << domain_ << ", security: {enabled: true, dir: "
+                        << lab_.string() << ", identity: operator}}\n";
+  const auto ctl = [&](const std::string& identity) {
+    // Its own lines, stderr too, among Fast DDS's log lines.
+    return std::make_unique<ChildProcess>(
+        std::vector<std::string>{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1", HRVO_CTL_PATH,
+                                 "--config", config.string(), "--timeout", "20", "estop",
+                                 "engage"},
+        Env{{"HRVO_DDS_IDENTITY", identity}});
+  };
+  const auto ctl_line = [](ChildProcess& process) {
+    std::string said;
+    while (const auto line = process.readLine(30s)) {
+      if (line->rfind("hrvo-ctl: ", 0) == 0) said = *line;
+    }
+    return said;
+  };
+  auto operator_ctl = ctl("operator");
+  const std::string engaged = ctl_line(*operator_ctl);
+  EXPECT_EQ(operator_ctl->waitExit(10s), 0) << engaged;
+  EXPECT_NE(engaged.find("emergency stop engaged: acknowledged by 1 reader(s) on domain " +
+                         std::to_string(domain_) + " (secured)"),
+            std::string::npos)
+      << engaged;
+  auto monitor_ctl = ctl("monitor");
+  const std::string refused = ctl_line(*monitor_ctl);
+  EXPECT_EQ(monitor_ctl->waitExit(10s), 1) << refused;
+  EXPECT_NE(refused.find("cannot create a data writer on rt/hrvo/emergency_stop"),
+            std::string::npos)
+      << refused;
+
+  dds::Participant operator_participant(secured(lab_, "operator"), "operator");
+  dds::WriterOptions robot_1;
+  robot_1.partitions = {dds::robotPartition(1)};
+  EXPECT_THROW(dds::Writer<msg::WheelCommand>(operator_participant, {}, robot_1), dds::DdsError);
+  EXPECT_THROW(dds::Writer<msg::RobotState>{operator_participant}, dds::DdsError);
+  EXPECT_NO_THROW(dds::Writer<msg::Goal>{operator_participant});
+  EXPECT_NO_THROW(dds::Writer<msg::EmergencyStop>{operator_participant});
 }
 
 TEST_F(SecurityIntegration, AgentWritesOnlyInItsOwnPartition) {

@@ -10,8 +10,8 @@ err=$2/err
 rm -rf "$2" && mkdir -p "$2"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-"$tool" init "$dir" --robots 1,2 --monitor --days 10 >/dev/null
-for name in localization bridge simulator lab agent-1 agent-2 monitor; do
+"$tool" init "$dir" --robots 1,2 --monitor --operator --days 10 >/dev/null
+for name in localization bridge simulator lab agent-1 agent-2 monitor operator; do
   for file in cert.pem key.pem permissions.xml permissions.p7s; do
     [ -f "$dir/identities/$name/$file" ] || fail "missing $name/$file"
   done
@@ -24,6 +24,9 @@ grep -q '<subject_name>CN=agent-2,O=HRVO Lab,C=XX</subject_name>' "$dir/identiti
 grep -q '<partition>robot_2</partition>' "$dir/identities/agent-2/permissions.xml" ||
   fail "agent-2 is not granted partition robot_2"
 if grep -q '<publish>' "$dir/identities/monitor/permissions.xml"; then fail "the monitor may publish"; fi
+# The operator (hrvo-ctl) publishes exactly Goal and EmergencyStop.
+published=$(sed -n '/<publish>/,/<\/publish>/p' "$dir/identities/operator/permissions.xml" | grep -o 'rt/hrvo/[a-z_]*' | sort | tr '\n' ' ')
+[ "$published" = "rt/hrvo/emergency_stop rt/hrvo/goal " ] || fail "the operator may publish '$published'"
 
 # Idempotent: a second init keeps everything, add-agent adds only the new identity.
 before=$(sha256sum "$dir/ca/ca.pem" "$dir/identities/agent-1/cert.pem" "$dir/governance.p7s")
@@ -49,5 +52,8 @@ expect_error "hrvo-security: robot id must be a non-negative integer (got 'x')" 
 expect_error "hrvo-security: init: --robots is required (e.g. --robots 1,2,3,4)" init "$dir"
 expect_error "hrvo-security: --days must be an integer in [1, 36500] (got '0')" init "$dir" --robots 1 --days 0
 expect_error "hrvo-security: $dir/none: no certificate authority (run: hrvo-security init $dir/none --robots ...)" add-agent "$dir/none" 4
-expect_error "hrvo-security: unknown command 'frobnicate' (init, add-agent, add-monitor, check)" frobnicate "$dir"
+expect_error "hrvo-security: unknown command 'frobnicate' (init, add-agent, add-monitor, add-operator, check)" frobnicate "$dir"
+rm -rf "$dir/identities/operator"
+added=$("$tool" add-operator "$dir" --days 5 | tail -1)
+[ "$added" = "hrvo-security: identity operator: created (5 days)" ] || fail "add-operator said '$added'"
 echo "security tool: ok"

@@ -41,6 +41,10 @@ class Writer {
   /// Asserts liveliness without data (MANUAL_BY_TOPIC topics, while there is nothing to send).
   bool assertLiveliness();
 
+  /// Blocks until every matched reliable reader has acknowledged every sample written, or the
+  /// timeout expires (a tool that writes once and exits). @return true if all acknowledged.
+  bool waitForAcknowledgments(std::chrono::milliseconds timeout);
+
   /// Number of matched readers.
   [[nodiscard]] int matchedCount() const;
 
