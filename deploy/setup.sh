@@ -17,6 +17,8 @@ packages=(
   clang libclang-rt-14-dev
   # DDS: Fast DDS 2.9, its code generator and tools (fastdds CLI, fast-discovery-server)
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
+  # Interoperability tests (tests/integration/interop): Cyclone DDS 0.10 and its idlc
+  cyclonedds-dev cyclonedds-tools
   # Vision: camera frames, rendering, AprilTag detection
   libopencv-dev libapriltag-dev
   # Serial links, lab deployment and its tests

@@ -9,6 +9,7 @@ if(HRVO_WITH_DDS)
   add_subdirectory(integration/localization)
   add_subdirectory(integration/lab)
   add_subdirectory(integration/security)
+  add_subdirectory(integration/interop)
   add_subdirectory(deploy)
 endif()
 

@@ -4,6 +4,7 @@
 
 add_library(hrvo_dds
   src/endpoint_cores.cpp
+  src/id_filter.cpp
   src/participant.cpp
   src/participant_config.cpp
   src/shared_memory.cpp
@@ -21,9 +22,10 @@ hrvo_target_warnings(hrvo_dds)
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(dds_test
     SOURCES test/participant_config_test.cpp test/time_test.cpp test/qos_profiles_test.cpp
-            test/in_process_test.cpp test/shared_memory_test.cpp
+            test/in_process_test.cpp test/shared_memory_test.cpp test/id_filter_test.cpp
     LIBS hrvo::dds yaml-cpp)
   target_compile_definitions(dds_test PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
+  target_include_directories(dds_test PRIVATE src)  # id_filter.h: the filter's byte reading
 endif()
 
 if(HRVO_BUILD_BENCHMARKS)

@@ -27,3 +27,6 @@ unseen:                   # neighbours the camera has not measured lately are ne
   reciprocity_timeout: 0.5 # s, unseen longer: avoided as non-cooperative (their agent stopped them)
   cooperative_stop_within: 1.0 # s, a robot the camera lost stands still by then (its agent stops it)
 ownership_strength: 10
+# The lab's robots and moving obstacles: their states have a reader of their own that a flood of
+# strange ids cannot fill (README "A flood of strange ids"). Must list this robot.
+#lab_ids: [1, 2, 3, 4]

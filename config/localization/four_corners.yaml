@@ -25,7 +25,8 @@ detector:
   quad_decimate: 2.0
   refine_edges: true
   max_hamming: 1
-  min_decision_margin: 30.0
+  min_decision_margin: 5.0   # [grey] absolute floor
+  min_relative_margin: 0.3   # margin / the tag's own border contrast (README "Lighting")
 scan:                       # detect near the tracks and in one band per frame once tracking
   windows: true
   bands: 8

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "agent_config.h"
 
+#include <algorithm>
 #include <limits>
 
 #include <yaml-cpp/yaml.h>
@@ -62,6 +63,19 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
   settings.ownership_strength = static_cast<std::uint32_t>(
       root.integerIn("ownership_strength", 0, std::numeric_limits<int>::max(),
                      static_cast<int>(settings.ownership_strength)));
+  if (root.has("lab_ids")) {
+    const std::vector<int> ids =
+        root.distinctIntegersIn("lab_ids", 0, std::numeric_limits<std::int32_t>::max());
+    if (ids.size() > AgentCore::kMaxTrackedRobots / 2) {
+      root.fail("lab_ids", "lists " + std::to_string(ids.size()) + " ids, at most " +
+                               std::to_string(AgentCore::kMaxTrackedRobots / 2));
+    }
+    if (std::find(ids.begin(), ids.end(), robot_id) == ids.end()) {
+      root.fail("lab_ids", "does not list this robot (" + std::to_string(robot_id) + ")");
+    }
+    settings.lab_ids = std::vector<std::int32_t>(ids.begin(), ids.end());
+    core.lab_ids = ids;
+  }
   root.finish();
   return settings;
 }

@@ -80,7 +80,7 @@ AgentNode::AgentNode(const AgentSettings& settings)
   dds::ReaderEvents state_events;
   state_events.on_sample_lost = [this](const dds::SampleLostStatus& status) {
     const std::lock_guard lock(mutex_);
-    samples_lost_ = static_cast<std::uint64_t>(status.total_count);
+    samples_lost_ += static_cast<std::uint64_t>(std::max(0, status.total_count_change));
   };
   state_events.on_deadline_missed = [this](const dds::DeadlineMissedStatus& status) {
     const std::lock_guard lock(mutex_);
@@ -90,29 +90,48 @@ AgentNode::AgentNode(const AgentSettings& settings)
     const std::lock_guard lock(mutex_);
     state_writers_ = status.current_count;
   };
-  state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
-      *participant_,
-      [this](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&) {
-        {
-          const std::lock_guard lock(mutex_);
-          // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
-          // instead of working through a queue of old frames.
-          ObservedState state = toObservedState(sample);
-          if (states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
-            ++inbox_refused_;  // the core tracks fewer than this anyway
-            return;
-          }
-          auto& slot = states_[state.robot_id];
-          if (slot) ++superseded_;
-          slot = std::move(state);
-          ++pending_states_;
+  // `listed`: the lane of settings_.lab_ids, which the inbox never refuses (it is as long as the
+  // list); the other lane is capped at kMaxInboxRobots ids.
+  const auto on_state = [this](bool listed) {
+    return [this, listed](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&) {
+      {
+        const std::lock_guard lock(mutex_);
+        // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
+        // instead of working through a queue of old frames.
+        ObservedState state = toObservedState(sample);
+        if (!listed && states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
+          ++inbox_refused_;  // the core tracks fewer than this anyway
+          return;
         }
-        wake_.notify_one();
-      },
-      state_events);
+        auto& slot = states_[state.robot_id];
+        if (slot) ++superseded_;
+        slot = std::move(state);
+        ++pending_states_;
+      }
+      wake_.notify_one();
+    };
+  };
+  dds::ReaderOptions lab_lane;
+  lab_lane.only_ids = settings_.lab_ids;
+  state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
+      *participant_, on_state(settings_.lab_ids.has_value()), state_events, lab_lane);
+  if (settings_.lab_ids) {
+    // Robots the settings do not list are still avoided: they share this second reader, which
+    // a flood of strange ids may fill without touching the lab's own.
+    dds::ReaderOptions others;
+    others.except_ids = settings_.lab_ids;
+    dds::ReaderEvents other_events;  // writers, deadlines and QoS: the first reader's to tell
+    other_events.on_sample_lost = state_events.on_sample_lost;
+    other_events.on_incompatible_qos = [](const dds::IncompatibleQosStatus&) {};
+    other_state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
+        *participant_, on_state(false), other_events, others);
+  }
+  // Only its own goal: goals of other ids (a flood) cannot take the slot of its own.
+  dds::ReaderOptions own_goal;
+  own_goal.only_ids = std::vector<std::int32_t>{id};
   goal_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::Goal>>(
       *participant_, [this, id](const hrvo_msgs::msg::Goal& sample, const dds::SampleInfo&) {
-        if (sample.robot_id() != id) return;  // every agent reads all goals; only its own counts
+        if (sample.robot_id() != id) return;  // the filter already keeps only its own
         {
           const std::lock_guard lock(mutex_);
           goal_ = GoalInput{sample.robot_id(), {sample.x(), sample.y()}, sample.preferred_speed()};
@@ -133,6 +152,7 @@ AgentNode::~AgentNode() {
   // Readers first: after this no callback touches the inbox.
   estop_reader_.reset();
   goal_reader_.reset();
+  other_state_reader_.reset();
   state_reader_.reset();
 }
 

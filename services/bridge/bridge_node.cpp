@@ -73,9 +73,15 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
   }
 
   participant_ = std::make_unique<dds::Participant>(config_.dds, config_.instance);
-  telemetry_writer_ = std::make_unique<dds::Writer<msg::RobotTelemetry>>(*participant_);
-  health_writer_ = std::make_unique<dds::Writer<msg::Health>>(*participant_);
+  dds::WriterEvents telemetry_events;
+  incompatible_qos_.watch(telemetry_events, dds::TopicTraits<msg::RobotTelemetry>::kTopic);
+  telemetry_writer_ =
+      std::make_unique<dds::Writer<msg::RobotTelemetry>>(*participant_, telemetry_events);
+  dds::WriterEvents health_events;
+  incompatible_qos_.watch(health_events, dds::TopicTraits<msg::Health>::kTopic);
+  health_writer_ = std::make_unique<dds::Writer<msg::Health>>(*participant_, health_events);
   dds::ReaderEvents command_events;
+  incompatible_qos_.watch(command_events, dds::TopicTraits<msg::WheelCommand>::kTopic);
   command_events.on_sample_lost = [this](const dds::SampleLostStatus& s) {
     samples_lost_ += static_cast<std::uint64_t>(std::max(0, s.total_count_change));
   };
@@ -105,13 +111,29 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
           command_events, options));
     }
   } else {
+    // Its robots' commands through a reader of their own, which commands of other ids (a
+    // flood) cannot fill; those come through a second reader, to be counted and dropped.
+    std::vector<std::int32_t> ids;
+    for (const RobotConfig& robot : config_.robots) ids.push_back(robot.id);
+    dds::ReaderOptions own;
+    own.only_ids = ids;
+    dds::ReaderOptions others;
+    others.except_ids = ids;
+    // Writers, deadlines and QoS are the first reader's to count; both count losses.
+    dds::ReaderEvents other_events;
+    other_events.on_sample_lost = command_events.on_sample_lost;
+    other_events.on_incompatible_qos = [](const dds::IncompatibleQosStatus&) {};
+    const auto on_command = [this](const msg::WheelCommand& sample, const dds::SampleInfo&) {
+      onWheelCommand(sample);
+    };
     command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
-        *participant_,
-        [this](const msg::WheelCommand& sample, const dds::SampleInfo&) { onWheelCommand(sample); },
-        command_events));
+        *participant_, on_command, command_events, own));
+    command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
+        *participant_, on_command, other_events, others));
   }
   dds::ReaderEvents estop_events;
   estop_events.on_sample_lost = command_events.on_sample_lost;
+  incompatible_qos_.watch(estop_events, dds::TopicTraits<msg::EmergencyStop>::kTopic);
   estop_reader_ = std::make_unique<dds::Reader<msg::EmergencyStop>>(
       *participant_,
       [this](const msg::EmergencyStop& sample, const dds::SampleInfo&) { onEmergencyStop(sample); },
@@ -327,6 +349,16 @@ void BridgeNode::publishHealth() {
   health_writer_->write(health);
 }
 
+void BridgeNode::logIncompatibleQos() {
+  // Once per remote endpoint (IncompatibleQosLog), so never rate-limited: a foreign tool whose QoS
+  // does not match would otherwise drive or stop nothing, silently.
+  for (const std::string& message : incompatible_qos_.take()) {
+    last_error_ = message;
+    last_error_stamp_ = dds::nowStamp();
+    std::cerr << "hrvo-bridge: " << message << '\n';
+  }
+}
+
 void BridgeNode::log(const std::string& message) {
   last_error_ = message;
   last_error_stamp_ = dds::nowStamp();
@@ -383,6 +415,7 @@ int BridgeNode::run() {
       [[maybe_unused]] const ssize_t n = ::read(event_fd_.get(), &count, sizeof count);
     }
     drainEvents(now);
+    logIncompatibleQos();
     for (std::size_t k = 2; k < poll_fds.size(); ++k) {
       if (poll_fds[k].revents != 0) {
         serviceLink(link_of[k - 2], poll_fds[k].revents, now);

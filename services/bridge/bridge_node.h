@@ -17,6 +17,7 @@
 #include "bridge_config.h"
 #include "bridge_core.h"
 #include "hrvo/dds/dds.h"
+#include "hrvo/dds/incompatible_qos.h"
 #include "hrvo/serial/unique_fd.h"
 
 namespace hrvo::bridge {
@@ -66,6 +67,7 @@ class BridgeNode {
   void publishOutputs(Time now);
   void publishHealth();
   void log(const std::string& message);
+  void logIncompatibleQos();
   void shutdown();
 
   BridgeConfig config_;
@@ -93,6 +95,10 @@ class BridgeNode {
   Time last_health_{};
   Time last_log_{};
   std::uint64_t suppressed_logs_ = 0;
+
+  /// Remote endpoints that do not match ours because of QoS; rings the loop. Before the
+  /// endpoints: outlives their callbacks.
+  dds::IncompatibleQosLog incompatible_qos_{[this] { wake(); }};
 
   // Declared last: destroyed first (endpoints before the participant).
   std::unique_ptr<dds::Participant> participant_;

@@ -37,7 +37,8 @@ struct LabNode::Dds {
       : participant(config, "lab_launcher"), goal_writer(participant) {}
   dds::Participant participant;
   dds::Writer<msg::Goal> goal_writer;
-  std::unique_ptr<dds::Reader<msg::RobotState>> state_reader;
+  std::unique_ptr<dds::Reader<msg::RobotState>> state_reader;          // the lab's ids
+  std::unique_ptr<dds::Reader<msg::RobotState>> foreign_state_reader;  // every other id
   std::unique_ptr<dds::Reader<msg::RobotTelemetry>> telemetry_reader;
   std::unique_ptr<dds::Reader<msg::WheelCommand>> command_reader;
   std::unique_ptr<dds::Reader<msg::Health>> health_reader;
@@ -48,16 +49,28 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
   if (!event_fd_) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
   for (const config::RobotSpec& robot : scenario_.robots) robots_[robot.id] = RobotView{};
   dds_ = std::make_unique<Dds>(participant);
+  // The lab's own ids come through readers of their own, which a flood of other ids cannot fill;
+  // the others are only counted.
+  std::vector<std::int32_t> lab_ids;
+  for (const config::RobotSpec& robot : scenario_.robots) lab_ids.push_back(robot.id);
+  dds::ReaderOptions own;
+  own.only_ids = lab_ids;
+  dds::ReaderOptions foreign;
+  foreign.except_ids = lab_ids;
+  dds_->foreign_state_reader = std::make_unique<dds::Reader<msg::RobotState>>(
+      dds_->participant,
+      [this](const msg::RobotState& state, const dds::SampleInfo&) {
+        const std::lock_guard lock(mutex_);
+        ++foreign_states_;  // not a robot of this lab: a phantom, or another lab's
+        last_foreign_id_ = state.robot_id();
+      },
+      dds::ReaderEvents{}, foreign);
   dds_->state_reader = std::make_unique<dds::Reader<msg::RobotState>>(
       dds_->participant, [this](const msg::RobotState& state, const dds::SampleInfo&) {
         {
           const std::lock_guard lock(mutex_);
           const auto robot = robots_.find(state.robot_id());
-          if (robot == robots_.end()) {
-            ++foreign_states_;  // not a robot of this lab: a phantom, or another lab's
-            last_foreign_id_ = state.robot_id();
-            return;
-          }
+          if (robot == robots_.end()) return;  // the filter keeps only the lab's
           if (!dds::isValidStamp(state.capture_stamp())) return;
           ++robot->second.states;
           robot->second.x = state.x();
@@ -74,7 +87,8 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
                                         dds::nanosSinceEpoch(std::chrono::system_clock::now())});
         }
         ring();
-      });
+      },
+      dds::ReaderEvents{}, own);
   dds_->telemetry_reader = std::make_unique<dds::Reader<msg::RobotTelemetry>>(
       dds_->participant, [this](const msg::RobotTelemetry& telemetry, const dds::SampleInfo&) {
         {
@@ -87,8 +101,9 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
           robot->second.telemetry_arrival = std::chrono::steady_clock::now();
         }
         ring();
-      });
-  dds::ReaderOptions command_options;
+      },
+      dds::ReaderEvents{}, own);
+  dds::ReaderOptions command_options = own;
   // With DDS Security every robot's commands are in its own partition.
   if (dds_->participant.secure())
     command_options.partitions = {std::string(dds::kAllRobotsPartition)};
@@ -130,6 +145,7 @@ LabNode::~LabNode() {
   dds_->command_reader.reset();
   dds_->telemetry_reader.reset();
   dds_->state_reader.reset();
+  dds_->foreign_state_reader.reset();
 }
 
 void LabNode::ring() {

@@ -380,6 +380,11 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
   const int others = static_cast<int>(plan.scenario.robots.size()) - 1;
   avoidance["max_neighbors"] =
       std::clamp(robot.max_neighbors, 0, std::clamp(others, 0, kAgentMaxNeighbors));
+  // Every body the camera tracks (robots and moving obstacles): their states always get through.
+  YAML::Node lab_ids(YAML::NodeType::Sequence);
+  for (const config::RobotSpec& body : plan.scenario.robots) lab_ids.push_back(body.id);
+  lab_ids.SetStyle(YAML::EmitterStyle::Flow);
+  node["lab_ids"] = lab_ids;
   YAML::Node timing = section(node, "timing");
   const double period = commandPeriod(plan.scenario);
   timing["command_period"] = period;

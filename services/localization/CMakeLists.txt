@@ -3,7 +3,8 @@
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio calib3d)
 
 # The logic: no DDS, threads or clock.
-add_library(localization_core localization_core.cpp calibration.cpp scan_plan.cpp)
+add_library(localization_core localization_core.cpp calibration.cpp scan_plan.cpp tag_contrast.cpp
+  lighting_report.cpp)
 add_library(hrvo::localization_core ALIAS localization_core)
 target_include_directories(localization_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(localization_core
@@ -38,7 +39,7 @@ endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(localization_test
     SOURCES test/localization_core_test.cpp test/localization_config_test.cpp
-            test/calibration_test.cpp test/scan_plan_test.cpp
+            test/calibration_test.cpp test/scan_plan_test.cpp test/localization_light_test.cpp
     LIBS localization_node hrvo::config)
   target_compile_definitions(localization_test PRIVATE
     HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
@@ -49,6 +50,8 @@ if(HRVO_BUILD_BENCHMARKS)
   hrvo_add_benchmark(localization_bench SOURCES bench/localization_bench.cpp
                      LIBS localization_node)
   target_compile_definitions(localization_bench PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
+  # Prints a recall-per-gain table (README "Lighting"); a plain main, no Google Benchmark loop.
+  hrvo_add_benchmark(localization_light_bench SOURCES bench/light_bench.cpp LIBS localization_core)
 endif()
 
 install(TARGETS hrvo-localization hrvo-localization-calibrate COMPONENT hrvo_localization)

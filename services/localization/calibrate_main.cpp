@@ -6,9 +6,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include <algorithm>
 #include <exception>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -16,7 +18,9 @@
 #include "calibration.h"
 #include "hrvo/base/guarded_main.h"
 #include "hrvo/config/yaml_map.h"
+#include "lighting_report.h"
 #include "localization_config.h"
+#include "tag_contrast.h"
 
 namespace {
 
@@ -69,6 +73,16 @@ int run(int argc, char** argv) {
     return 2;
   }
   hrvo::vision::TagDetector detector;
+  const BorderSampler sampler(detector.family());
+  // How hrvo-localization's default margin rule would judge each target tag in these images.
+  const DetectionRules rules;
+  LightingReport lighting(rules);
+  std::vector<int> target_ids;
+  for (const FloorTag& tag : target) {
+    if (std::find(target_ids.begin(), target_ids.end(), tag.tag_id) == target_ids.end()) {
+      target_ids.push_back(tag.tag_id);
+    }
+  }
   std::vector<std::vector<hrvo::vision::TagDetection>> detections;
   for (const std::string& path : image_paths) {
     const cv::Mat image = cv::imread(path, cv::IMREAD_GRAYSCALE);
@@ -84,7 +98,29 @@ int run(int argc, char** argv) {
     }
     detections.push_back(detector.detect(image));
     std::cout << path << ": " << detections.back().size() << " tags\n";
+    std::vector<TagSighting> sightings;
+    for (const hrvo::vision::TagDetection& d : detections.back()) {
+      if (std::find(target_ids.begin(), target_ids.end(), d.id) == target_ids.end()) continue;
+      TagSighting& s = sightings.emplace_back();
+      s.tag_id = d.id;
+      s.decision_margin = d.decision_margin;
+      s.contrast = sampler.measure(image, d);
+      std::optional<double> contrast;
+      if (s.contrast) contrast = s.contrast->contrast();
+      s.verdict = judgeMargin(rules, d.decision_margin, contrast);
+    }
+    lighting.add(sightings);
   }
+  std::cout << "lighting over " << image_paths.size()
+            << " image(s), as hrvo-localization's default rule judges it (margin >= max("
+            << rules.min_decision_margin << ", " << rules.min_relative_margin
+            << " x contrast)):\n";
+  std::vector<bool> warning;
+  const std::vector<std::string> lines = lighting.lines(target_ids, &warning);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    (warning[i] ? std::cerr : std::cout) << "  " << lines[i] << "\n";
+  }
+  std::cout.flush();
   std::string error;
   const auto result = calibrateExtrinsics(camera, target, detections, error);
   if (!result) {

@@ -62,7 +62,10 @@ LocalizationSettings parseRoot(const config::YamlMap& root) {
     DetectionRules& r = core.rules;
     r.max_hamming = detector->integerIn("max_hamming", 0, 2, r.max_hamming);
     d.max_bits_corrected = std::max(r.max_hamming, 0);
-    r.min_decision_margin = detector->nonNegative("min_decision_margin", r.min_decision_margin);
+    r.min_decision_margin =
+        detector->numberIn("min_decision_margin", 0.0, 255.0, r.min_decision_margin);
+    r.min_relative_margin =
+        detector->numberIn("min_relative_margin", 0.0, 1.0, r.min_relative_margin);
     r.max_fit_residual = detector->positive("max_fit_residual", r.max_fit_residual);
     detector->finish();
   } else {

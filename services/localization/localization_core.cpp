@@ -31,6 +31,20 @@ estimation::KalmanParams kalmanParams(const FilterConfig& filter) {
 
 }  // namespace
 
+double requiredMargin(const DetectionRules& rules, std::optional<double> contrast) {
+  const double c = contrast.value_or(kUnmeasuredContrast);
+  return std::max(rules.min_decision_margin, rules.min_relative_margin * c);
+}
+
+MarginVerdict judgeMargin(const DetectionRules& rules, double decision_margin,
+                          std::optional<double> contrast) {
+  if (!(decision_margin >= rules.min_decision_margin)) return MarginVerdict::kBelowFloor;
+  // A border whose white ring is not lighter than its black square is no printed tag.
+  if (contrast && !(*contrast > 0.0 && std::isfinite(*contrast))) return MarginVerdict::kNoContrast;
+  if (!(decision_margin >= requiredMargin(rules, contrast))) return MarginVerdict::kBelowRelative;
+  return MarginVerdict::kAccepted;
+}
+
 double wrapAngle(double angle) {
   if (!std::isfinite(angle)) return angle;
   double wrapped = std::remainder(angle, 2.0 * std::numbers::pi);  // [-pi, pi]
@@ -86,7 +100,8 @@ std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
 LocalizationCore::LocalizationCore(const LocalizationConfig& config)
     : config_(config),
       camera_(config.camera.model()),
-      detector_(std::make_unique<vision::TagDetector>(config.detector)) {
+      detector_(std::make_unique<vision::TagDetector>(config.detector)),
+      border_(std::make_unique<BorderSampler>(detector_->family())) {
   std::vector<TagSpec> tags = config_.tags;
   std::sort(tags.begin(), tags.end(),
             [](const TagSpec& a, const TagSpec& b) { return a.robot_id < b.robot_id; });
@@ -142,7 +157,12 @@ FrameResult LocalizationCore::processFrame(const FrameView& frame, double captur
                       const_cast<std::uint8_t*>(frame.data),  // NOLINT(cppcoreguidelines-pro-type-const-cast)
                       frame.step);
   const std::vector<vision::TagDetection> detections = detectTags(image, capture_time);
-  FrameResult processed = advance(detections, capture_time);
+  std::vector<std::optional<TagContrast>> contrasts;
+  contrasts.reserve(detections.size());
+  for (const vision::TagDetection& detection : detections) {
+    contrasts.push_back(border_->measure(image, detection));
+  }
+  FrameResult processed = advance(detections, contrasts, capture_time);
   // A tracked tag not found where it was predicted may be anywhere: look everywhere next time.
   // A held track (lost inside the view) is looked for in its window and by the bands.
   detect_whole_next_ = std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& track) {
@@ -194,13 +214,22 @@ double LocalizationCore::outerSize(double size) const {
 
 FrameResult LocalizationCore::processDetections(
     const std::vector<vision::TagDetection>& detections, double capture_time) {
+  return processDetections(detections, {}, capture_time);
+}
+
+FrameResult LocalizationCore::processDetections(
+    const std::vector<vision::TagDetection>& detections,
+    const std::vector<std::optional<TagContrast>>& contrasts, double capture_time) {
+  if (!contrasts.empty() && contrasts.size() != detections.size()) {
+    programmerError("processDetections: one contrast per detection, or none");
+  }
   ++counters_.frames_received;
   FrameResult result;
   if (const auto rejected = rejectStamp(capture_time)) {
     result.status = *rejected;
     return result;
   }
-  return advance(detections, capture_time);
+  return advance(detections, contrasts, capture_time);
 }
 
 std::optional<FrameStatus> LocalizationCore::rejectStamp(double capture_time) {
@@ -217,6 +246,7 @@ std::optional<FrameStatus> LocalizationCore::rejectStamp(double capture_time) {
 }
 
 FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& detections,
+                                      const std::vector<std::optional<TagContrast>>& contrasts,
                                       double capture_time) {
   last_time_ = capture_time;
   ++counters_.frames_processed;
@@ -229,17 +259,25 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
   for (const vision::TagDetection& detection : detections) ++seen_count[detection.id];
 
   std::vector<std::optional<FloorPose>> measured(tracks_.size());
-  for (const vision::TagDetection& detection : detections) {
+  for (std::size_t k = 0; k < detections.size(); ++k) {
+    const vision::TagDetection& detection = detections[k];
     const auto found = index_of_tag_.find(detection.id);
     if (found == index_of_tag_.end()) {
       ++counters_.dropped_unknown_id;
       continue;
     }
+    TagSighting& sighting = result.sightings.emplace_back();
+    sighting.tag_id = detection.id;
+    sighting.decision_margin = detection.decision_margin;
+    if (!contrasts.empty()) sighting.contrast = contrasts[k];
+    std::optional<double> contrast;
+    if (sighting.contrast) contrast = sighting.contrast->contrast();
+    sighting.verdict = judgeMargin(config_.rules, detection.decision_margin, contrast);
     if (detection.hamming < 0 || detection.hamming > config_.rules.max_hamming) {
       ++counters_.dropped_hamming;
       continue;
     }
-    if (!(detection.decision_margin >= config_.rules.min_decision_margin)) {
+    if (sighting.verdict != MarginVerdict::kAccepted) {
       ++counters_.dropped_margin;
       continue;
     }
@@ -255,6 +293,8 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       continue;
     }
     measured[found->second] = pose;
+    sighting.used = true;
+    sighting.pose = pose;
   }
 
   const FilterConfig& filter = config_.filter;
@@ -274,6 +314,12 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       } else if (!track.filter.update(pose->p_W, capture_time)) {
         // Cannot happen with a finite pose and a forward time; count it rather than trust it.
         ++counters_.dropped_bad_pose;
+        for (TagSighting& sighting : result.sightings) {
+          if (sighting.tag_id == track.spec.tag_id) {
+            sighting.used = false;
+            sighting.pose.reset();
+          }
+        }
         continue;
       }
       track.last_seen = capture_time;

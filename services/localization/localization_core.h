@@ -21,6 +21,7 @@
 #include "hrvo/vision/camera_model.h"
 #include "hrvo/vision/tag_detector.h"
 #include "scan_plan.h"
+#include "tag_contrast.h"
 
 namespace hrvo::localization {
 
@@ -48,14 +49,49 @@ struct TagSpec {
   double size = 0.15;        ///< [m] edge of the detected (black-bordered) square, > 0
 };
 
-/// Which detections are used.
+/// Which detections are used. A detection's decision margin (libapriltag: the mean distance of
+/// its data bits' grey levels from the threshold between black and white) is judged against the
+/// tag's own contrast (TagContrast: its white ring minus its black border, measured in the
+/// image): a true tag's bits are about half that contrast from the threshold in any light, while
+/// a quad whose "bits" are texture, noise or a washed-out print sit close to the threshold
+/// although its border may be sharp. See the README's "Lighting".
 struct DetectionRules {
   int max_hamming = 1;               ///< bits corrected at most, in [0, 2]
-  double min_decision_margin = 30.0; ///< [grey] below: dropped
+  /// [grey] Absolute floor: a smaller margin is meaningless in any light (8-bit grey levels;
+  /// sensor noise of sigma alone puts bits a mean 0.8 sigma from the threshold, more after the
+  /// decoder's sharpening).
+  double min_decision_margin = 5.0;
+  /// [-] Minimum of margin / contrast, in [0, 1]. Measured on rendered frames at gains 0.1-1 and
+  /// noise 0-6 grey (localization_light_bench): true tags 0.69-0.85 (27 px, blur 0.8 px), down
+  /// to 0.43 (13-19 px, blur 1-1.2 px); tags whose bits are washed out to 20 % of the border's
+  /// contrast <= 0.24.
+  double min_relative_margin = 0.3;
   /// [m] RMS distance of the four floor corners from the fitted square; above: dropped (a
   /// mis-sized, occluded or mis-decoded quad).
   double max_fit_residual = 0.01;
 };
+
+/// [grey] The contrast assumed for a detection whose contrast was not measured (no image, or too
+/// little of its border in it): the largest an 8-bit image has, so the relative rule is never
+/// weaker for the lack of a measurement.
+inline constexpr double kUnmeasuredContrast = 255.0;
+
+/// How a detection's decision margin was judged (DetectionRules).
+enum class MarginVerdict {
+  kAccepted,
+  kBelowFloor,     ///< below min_decision_margin (or not a number)
+  kBelowRelative,  ///< below min_relative_margin x contrast
+  kNoContrast,     ///< the measured contrast is not positive (or not a number): not a tag's border
+};
+
+/// The margin rule: accepted when margin >= max(min_decision_margin, min_relative_margin x
+/// contrast) and the contrast is positive. `contrast` [grey] nullopt: not measured, taken as
+/// kUnmeasuredContrast. Pure; never throws.
+MarginVerdict judgeMargin(const DetectionRules& rules, double decision_margin,
+                          std::optional<double> contrast);
+
+/// [grey] The smallest accepted margin for a tag of this contrast (nullopt: not measured).
+double requiredMargin(const DetectionRules& rules, std::optional<double> contrast);
 
 /// Noise model of the per-robot filter and track management.
 struct FilterConfig {
@@ -137,7 +173,7 @@ struct LocalizationCounters {
   std::uint64_t detections_used = 0;       ///< fused into a filter
   std::uint64_t dropped_unknown_id = 0;    ///< tag id not in the config
   std::uint64_t dropped_hamming = 0;       ///< hamming < 0 or > max_hamming
-  std::uint64_t dropped_margin = 0;        ///< decision margin too small (or not finite)
+  std::uint64_t dropped_margin = 0;        ///< decision margin too small (judgeMargin)
   std::uint64_t dropped_duplicate = 0;     ///< the same id more than once in one frame
   std::uint64_t dropped_bad_pose = 0;      ///< no floor intersection, not finite, bad fit
   std::uint64_t tracks_started = 0;
@@ -148,6 +184,16 @@ struct LocalizationCounters {
 /// Why a frame was not processed.
 enum class FrameStatus { kProcessed, kBadImage, kBadStamp, kStale };
 
+/// One detection of a known tag id in a frame, as its margin was judged (for the lighting report).
+struct TagSighting {
+  int tag_id = 0;
+  double decision_margin = 0.0;   ///< [grey]
+  std::optional<TagContrast> contrast;  ///< nullopt: not measured
+  MarginVerdict verdict = MarginVerdict::kAccepted;
+  bool used = false;              ///< fused into its filter (margin, hamming, uniqueness, pose ok)
+  std::optional<FloorPose> pose;  ///< when used: the floor pose it gave
+};
+
 struct FrameResult {
   FrameStatus status = FrameStatus::kProcessed;
   /// One per tracked robot, in robot id order: measured, predicted or held, and the robots that
@@ -155,6 +201,7 @@ struct FrameResult {
   std::vector<RobotStateOut> states;
   int detections = 0;  ///< tags found in this frame
   int used = 0;        ///< of those, fused
+  std::vector<TagSighting> sightings;  ///< the detections of known ids, in detection order
 };
 
 /// Floor pose of a tag of edge `size` from its corners (OpenCV pixels, TagDetection order), on the
@@ -183,13 +230,21 @@ class LocalizationCore {
   /// in the status, and changes no track.
   FrameResult processFrame(const FrameView& frame, double capture_time);
 
-  /// The same for an already-detected frame (tests and tools that detect elsewhere).
+  /// The same for an already-detected frame (tests and tools that detect elsewhere), with the
+  /// contrast of each detection (BorderSampler; nullopt: not measured, judged as
+  /// kUnmeasuredContrast). `contrasts` is empty (none measured) or one per detection; aborts
+  /// otherwise (programmer error).
+  FrameResult processDetections(const std::vector<vision::TagDetection>& detections,
+                                const std::vector<std::optional<TagContrast>>& contrasts,
+                                double capture_time);
+  /// Without contrasts: every margin is judged as of a tag of kUnmeasuredContrast.
   FrameResult processDetections(const std::vector<vision::TagDetection>& detections,
                                 double capture_time);
 
   [[nodiscard]] const LocalizationCounters& counters() const { return counters_; }
   [[nodiscard]] const vision::CameraModel& camera() const { return camera_; }
   [[nodiscard]] const LocalizationConfig& config() const { return config_; }
+  [[nodiscard]] const BorderSampler& borderSampler() const { return *border_; }
   /// Robots tracked now: seen, and not known to have left the view.
   [[nodiscard]] int trackedCount() const;
 
@@ -206,7 +261,9 @@ class LocalizationCore {
     Eigen::Matrix4d seen_covariance = Eigen::Matrix4d::Zero();
   };
 
-  FrameResult advance(const std::vector<vision::TagDetection>& detections, double capture_time);
+  FrameResult advance(const std::vector<vision::TagDetection>& detections,
+                      const std::vector<std::optional<TagContrast>>& contrasts,
+                      double capture_time);
   // The whole image when nothing is tracked, a tracked tag was missed in the last frame, or
   // windows are off; else windows around the tracks' predictions and one band (ScanPlanner).
   std::vector<vision::TagDetection> detectTags(const cv::Mat& image, double capture_time);
@@ -221,6 +278,7 @@ class LocalizationCore {
   LocalizationConfig config_;
   vision::CameraModel camera_;
   std::unique_ptr<vision::TagDetector> detector_;
+  std::unique_ptr<BorderSampler> border_;
   std::unique_ptr<ScanPlanner> planner_;
   bool detect_whole_next_ = true;
   std::map<int, std::size_t> index_of_tag_;  // tag id -> tracks_ index

@@ -18,6 +18,10 @@ using SteadyClock = std::chrono::steady_clock;
 
 /// Warnings on stderr at most this often.
 constexpr auto kWarningPeriod = std::chrono::seconds(1);
+/// The lighting report: first this long after the first frame with a known tag in it (enough
+/// frames for a minimum and maximum), then every kLightingPeriod, and once at exit.
+constexpr auto kFirstLightingReport = std::chrono::seconds(2);
+constexpr auto kLightingPeriod = std::chrono::seconds(10);
 
 bool isIndex(const std::string& text) {
   return !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
@@ -58,14 +62,23 @@ std::uint8_t trackStatusOnWire(TrackStatus status) {
 }  // namespace
 
 LocalizationNode::LocalizationNode(const LocalizationSettings& settings, FrameHook hook)
-    : settings_(settings), core_(settings.core), hook_(std::move(hook)) {
+    : settings_(settings), core_(settings.core), hook_(std::move(hook)),
+      lighting_(settings.core.rules) {
+  for (const TagSpec& tag : settings_.core.tags) tag_ids_.push_back(tag.tag_id);
   if (settings_.source.kind != SourceKind::kDds) capture_ = openSource(settings_.source);
 
   participant_ = std::make_unique<dds::Participant>(settings_.dds, settings_.instance);
-  state_writer_ = std::make_unique<dds::Writer<hrvo_msgs::msg::RobotState>>(*participant_);
-  health_writer_ = std::make_unique<dds::Writer<hrvo_msgs::msg::Health>>(*participant_);
+  dds::WriterEvents state_events;
+  incompatible_qos_.watch(state_events, dds::TopicTraits<hrvo_msgs::msg::RobotState>::kTopic);
+  state_writer_ =
+      std::make_unique<dds::Writer<hrvo_msgs::msg::RobotState>>(*participant_, state_events);
+  dds::WriterEvents health_events;
+  incompatible_qos_.watch(health_events, dds::TopicTraits<hrvo_msgs::msg::Health>::kTopic);
+  health_writer_ =
+      std::make_unique<dds::Writer<hrvo_msgs::msg::Health>>(*participant_, health_events);
   if (settings_.source.kind == SourceKind::kDds) {
     dds::ReaderEvents events;
+    incompatible_qos_.watch(events, dds::TopicTraits<hrvo_msgs::msg::CameraFrame>::kTopic);
     events.on_sample_lost = [this](const dds::SampleLostStatus& status) {
       const std::lock_guard lock(mutex_);
       counters_.samples_lost = static_cast<std::uint64_t>(status.total_count);
@@ -226,6 +239,17 @@ void LocalizationNode::noteError(const std::string& text) {
   }
 }
 
+void LocalizationNode::reportIncompatibleQos() {
+  // Once per remote endpoint (IncompatibleQosLog), so not rate-limited like noteError: a foreign
+  // reader or camera whose QoS does not match gets nothing, or sends nothing, silently.
+  for (const std::string& message : incompatible_qos_.take()) {
+    const std::lock_guard lock(mutex_);
+    last_error_ = message;
+    last_error_time_ = std::chrono::system_clock::now();
+    std::fprintf(stderr, "hrvo-localization: %s\n", message.c_str());
+  }
+}
+
 void LocalizationNode::process(const Frame& frame) {
   double capture_time = std::numeric_limits<double>::quiet_NaN();
   if (dds::isValidStamp(frame.stamp)) {
@@ -244,6 +268,10 @@ void LocalizationNode::process(const Frame& frame) {
   view.height = frame.height;
   view.step = frame.step;
   const FrameResult result = core_.processFrame(view, capture_time);
+  if (!result.sightings.empty()) {
+    lighting_.add(result.sightings);
+    if (!next_lighting_) next_lighting_ = SteadyClock::now() + kFirstLightingReport;
+  }
   switch (result.status) {
     case FrameStatus::kProcessed:
       break;
@@ -348,6 +376,27 @@ void LocalizationNode::publishHealth() {
   health_writer_->write(health);
 }
 
+void LocalizationNode::reportLighting(bool final) {
+  const auto now = SteadyClock::now();
+  if (!next_lighting_ || (!final && now < *next_lighting_) || lighting_.empty()) return;
+  next_lighting_ = now + kLightingPeriod;
+  std::vector<bool> warning;
+  const std::vector<std::string> lines = lighting_.lines(tag_ids_, &warning);
+  lighting_.clear();
+  std::string first_warning;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    std::fprintf(warning[i] ? stderr : stdout, "hrvo-localization: lighting: %s\n",
+                 lines[i].c_str());
+    if (warning[i] && first_warning.empty()) first_warning = lines[i];
+  }
+  std::fflush(stdout);
+  if (!first_warning.empty()) {
+    const std::lock_guard lock(mutex_);
+    last_error_ = "lighting: " + first_warning;
+    last_error_time_ = std::chrono::system_clock::now();
+  }
+}
+
 void LocalizationNode::run(const std::atomic<bool>& stop) {
   const auto health_period = std::chrono::duration_cast<SteadyClock::duration>(
       std::chrono::duration<double>(settings_.health_period));
@@ -369,13 +418,16 @@ void LocalizationNode::run(const std::atomic<bool>& stop) {
       }
       done = source_done_ && !has_pending_;
     }
+    reportIncompatibleQos();
     if (have) process(working);
+    reportLighting(false);
     if (SteadyClock::now() >= next_health) {
       publishHealth();
       next_health = SteadyClock::now() + health_period;
     }
     if (done && !have) break;
   }
+  reportLighting(true);
   publishHealth();
 }
 

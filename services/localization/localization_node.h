@@ -9,11 +9,14 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "hrvo/dds/dds.h"
+#include "hrvo/dds/incompatible_qos.h"
+#include "lighting_report.h"
 #include "localization_config.h"
 #include "localization_core.h"
 
@@ -85,6 +88,10 @@ class LocalizationNode {
   void process(const Frame& frame);
   void publishHealth();
   void noteError(const std::string& text);
+  // The lighting report (LightingReport) when due: one line per tag on stdout, warnings on
+  // stderr (the first also in Health's last_error). Processing thread only.
+  void reportLighting(bool final);
+  void reportIncompatibleQos();
 
   LocalizationSettings settings_;
   LocalizationCore core_;
@@ -93,6 +100,9 @@ class LocalizationNode {
   std::map<int, builtin_interfaces::msg::Time> last_seen_stamp_;  // per robot id
   std::int64_t epoch_sec_ = 0;             // capture times are seconds after this
   bool epoch_set_ = false;
+  LightingReport lighting_;                // processing thread only
+  std::optional<std::chrono::steady_clock::time_point> next_lighting_;
+  std::vector<int> tag_ids_;               // configured, in config order
 
   mutable std::mutex mutex_;
   std::condition_variable wake_;
@@ -109,6 +119,10 @@ class LocalizationNode {
   std::unique_ptr<cv::VideoCapture> capture_;
   std::atomic<bool> capture_stop_{false};
   std::thread capture_thread_;
+
+  /// Remote endpoints that do not match ours because of QoS; run() takes them at least every
+  /// 100 ms. Before the endpoints: outlives their callbacks.
+  dds::IncompatibleQosLog incompatible_qos_;
 
   // Declared last: destroyed first, so no callback runs into a destroyed queue.
   std::unique_ptr<dds::Participant> participant_;

@@ -66,10 +66,17 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
     for (const world::RobotTruth& robot : core.world().robots()) {
       if (robot.spec.goal_W) goals_expected_.insert(robot.spec.id);
     }
+    // Only its robots' goals: goals of other ids (a flood) cannot take their slots.
+    dds::ReaderOptions own;
+    if (!goals_expected_.empty()) {
+      own.only_ids = std::vector<std::int32_t>(goals_expected_.begin(), goals_expected_.end());
+    }
     dds_->goal_reader = std::make_unique<dds::Reader<hrvo_msgs::msg::Goal>>(
-        dds_->participant, [this](const hrvo_msgs::msg::Goal& goal, const dds::SampleInfo&) {
+        dds_->participant,
+        [this](const hrvo_msgs::msg::Goal& goal, const dds::SampleInfo&) {
           onGoal(goal.robot_id(), goal.x(), goal.y());
-        });
+        },
+        dds::ReaderEvents{}, own);
   }
   if (!options.frame_truth.empty()) frame_truth_ << world::kFrameTruthHeader << '\n';
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "hrvo/base/check.h"
 #include "hrvo/kinematics/differential_drive.h"
 
 namespace hrvo::agent {
@@ -85,7 +86,13 @@ const char* toString(StopReason reason) {
   return "unknown";
 }
 
-AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(config.planner) {}
+AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(config.planner) {
+  std::sort(config_.lab_ids.begin(), config_.lab_ids.end());
+  config_.lab_ids.erase(std::unique(config_.lab_ids.begin(), config_.lab_ids.end()),
+                        config_.lab_ids.end());
+  std::erase(config_.lab_ids, config_.robot_id);  // its own state is not among the others
+  HRVO_CHECK(config_.lab_ids.size() <= kMaxTrackedRobots / 2, "more lab_ids than the core keeps");
+}
 
 bool AgentCore::accept(const ObservedState& state, double now) {
   if (!finite(state)) {
@@ -142,6 +149,9 @@ std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double
     }
     if (state.status == TrackStatus::kLeftView) {
       ++counters_.neighbors_left_view;
+      if (std::binary_search(config_.lab_ids.begin(), config_.lab_ids.end(), known->robot_id)) {
+        --listed_tracked_;
+      }
       others_.erase(known);
       return std::nullopt;
     }
@@ -149,11 +159,16 @@ std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double
     return std::nullopt;
   }
   if (state.status == TrackStatus::kLeftView) return std::nullopt;  // nothing to forget
-  if (others_.size() >= kMaxTrackedRobots) {
+  const bool listed =
+      std::binary_search(config_.lab_ids.begin(), config_.lab_ids.end(), state.robot_id);
+  // The listed robots always have room: the others fill at most what the listed leave.
+  const std::size_t unlisted = others_.size() - listed_tracked_;
+  if (!listed && unlisted >= kMaxTrackedRobots - config_.lab_ids.size()) {
     ++counters_.dropped_out_of_range;
     return std::nullopt;
   }
   others_.push_back(state);
+  if (listed) ++listed_tracked_;
   return std::nullopt;
 }
 

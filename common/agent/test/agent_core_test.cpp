@@ -347,6 +347,36 @@ TEST(AgentCore, TrackedRobotsAreBoundedAndOnlyThoseThatLeftTheViewForgotten) {
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
 }
 
+// A flood of strange ids before the lab's robots appear takes only the places the lab leaves:
+// the listed robots are tracked and avoided however many others came first.
+TEST(AgentCore, AFloodOfStrangeIdsLeavesRoomForTheLabsRobots) {
+  AgentConfig config = configFor(1);
+  config.lab_ids = {3, 1, 2};
+  AgentCore core(config);
+  constexpr int kFlood = 5000;
+  for (int i = 0; i < kFlood; ++i) {
+    core.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), kT0);
+  }
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots - 2);  // 2 and 3 kept free
+  core.onGoal({1, {5.0, 0.0}, 0.25});
+  core.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), kT0 + 0.1);
+  core.onState(stateOf(3, kT0 + 0.1, {0.0, 3.0}, 0, {0, 0}), kT0 + 0.1);
+  EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
+  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0.25, 0}), kT0 + 0.1));
+  // Robot 2, 1 m ahead on the way, is the nearest neighbour planned against.
+  const auto neighbors = core.lastNeighbors();
+  EXPECT_TRUE(std::any_of(neighbors.begin(), neighbors.end(), [](const NeighborDisc& n) {
+    return (n.state.p_W - Vector2(1.0, 0.05)).norm() < 1e-6;
+  }));
+  // Without the list the same flood hides robot 2.
+  AgentCore open(configFor(1));
+  for (int i = 0; i < kFlood; ++i) {
+    open.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), kT0);
+  }
+  open.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), kT0 + 0.1);
+  EXPECT_EQ(open.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots + 1);
+}
+
 // A neighbour whose states stop arriving (hidden tag, lost samples) is still avoided 1, 2 and 5 s
 // later: predicted, its disc grown by (max speed + its speed) * age, as a non-cooperative obstacle
 // once unseen past reciprocity_timeout; the chosen velocity stays outside its obstacle.

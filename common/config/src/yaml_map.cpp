@@ -260,6 +260,32 @@ std::vector<double> YamlMap::numbers(std::string_view key, std::size_t count) co
       detail::concat({"a sequence of ", std::to_string(count), " numbers"}));
 }
 
+std::vector<int> YamlMap::distinctIntegersIn(std::string_view key, int low, int high) const {
+  const YAML::Node& node = impl_->require(key).entry.value;
+  const std::string key_path = pathOf(key);
+  if (!node.IsSequence() || node.size() == 0) {
+    impl_->reader.fail(key_path, "expected a non-empty sequence of integers", node);
+  }
+  const std::string rule = detail::concat(
+      {"must be an integer in [", std::to_string(low), ", ", std::to_string(high), "]"});
+  std::vector<int> values;
+  for (std::size_t i = 0; i < node.size(); ++i) {
+    const std::string element_path = detail::concat({key_path, "[", std::to_string(i), "]"});
+    std::int64_t value = 0;
+    try {
+      value = impl_->reader.integer64(node[i], element_path);
+    } catch (const ConfigError&) {
+      impl_->reader.fail(element_path, rule, node[i]);
+    }
+    if (value < low || value > high) impl_->reader.fail(element_path, rule, node[i]);
+    if (std::find(values.begin(), values.end(), value) != values.end()) {
+      impl_->reader.fail(element_path, "appears twice", node[i]);
+    }
+    values.push_back(static_cast<int>(value));
+  }
+  return values;
+}
+
 YamlMap YamlMap::map(std::string_view key) const {
   Impl::Slot& slot = impl_->require(key);
   const std::string key_path = pathOf(key);

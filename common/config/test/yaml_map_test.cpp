@@ -566,3 +566,24 @@ TEST(YamlMap, ScenarioErrorIsAConfigError) {
 
 }  // namespace
 }  // namespace hrvo::config
+
+namespace hrvo::config {
+namespace {
+
+TEST(YamlMapErrors, DistinctIntegersNameTheBadElement) {
+  const auto ids = [](const YamlMap& m) { (void)m.distinctIntegersIn("ids", 0, 586); };
+  EXPECT_EQ(parse("ids: [4, 1, 9]\n").distinctIntegersIn("ids", 0, 586),
+            (std::vector<int>{4, 1, 9}));
+  EXPECT_EQ(errorOf("ids: []\n", ids),
+            "bridge.yaml: ids: expected a non-empty sequence of integers (got '[]')");
+  EXPECT_EQ(errorOf("ids: 3\n", ids),
+            "bridge.yaml: ids: expected a non-empty sequence of integers (got '3')");
+  EXPECT_EQ(errorOf("ids: [1, x]\n", ids),
+            "bridge.yaml: ids[1]: must be an integer in [0, 586] (got 'x')");
+  EXPECT_EQ(errorOf("ids: [1, 600]\n", ids),
+            "bridge.yaml: ids[1]: must be an integer in [0, 586] (got '600')");
+  EXPECT_EQ(errorOf("ids: [1, 2, 1]\n", ids), "bridge.yaml: ids[2]: appears twice (got '1')");
+}
+
+}  // namespace
+}  // namespace hrvo::config

@@ -7,7 +7,9 @@
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
 #include <utility>
 
+#include "hrvo/base/check.h"
 #include "hrvo/dds/error.h"
+#include "hrvo/dds/incompatible_qos.h"
 
 namespace hrvo::dds::detail {
 namespace {
@@ -31,16 +33,28 @@ InstanceState toInstanceState(fdds::InstanceStateKind kind) {
   }
 }
 
-IncompatibleQosStatus toIncompatible(const fdds::IncompatibleQosStatus& status) {
-  return IncompatibleQosStatus{static_cast<int>(status.total_count),
-                               static_cast<int>(status.total_count_change),
-                               qosPolicyName(status.last_policy_id)};
+/// `previous`: the per-policy counts at the last event, updated here; the policies whose count
+/// grew since are the ones this event is about.
+IncompatibleQosStatus toIncompatible(const fdds::IncompatibleQosStatus& status,
+                                     std::vector<std::uint32_t>& previous) {
+  IncompatibleQosStatus out{static_cast<int>(status.total_count),
+                            static_cast<int>(status.total_count_change),
+                            qosPolicyName(status.last_policy_id),
+                            {}};
+  previous.resize(status.policies.size(), 0);
+  for (std::size_t id = 0; id < status.policies.size(); ++id) {
+    if (status.policies[id].count > previous[id]) {
+      out.policies.push_back(qosPolicyName(status.policies[id].policy_id));
+    }
+    previous[id] = status.policies[id].count;
+  }
+  if (out.policies.empty()) out.policies.push_back(out.last_policy);
+  return out;
 }
 
-void reportIncompatible(const std::string& topic, const char* side,
+void reportIncompatible(const std::string& topic, RemoteEndpointKind remote,
                         const IncompatibleQosStatus& status) {
-  std::fprintf(stderr, "hrvo::dds: %s: a remote %s has incompatible QoS (%s)\n", topic.c_str(),
-               side, status.last_policy.c_str());
+  std::fprintf(stderr, "hrvo::dds: %s\n", incompatibleQosMessage(topic, remote, status).c_str());
 }
 
 }  // namespace
@@ -136,10 +150,11 @@ void WriterCore::on_offered_incompatible_qos(fdds::DataWriter* /*writer*/,
   if (closed_) {
     return;
   }
+  const IncompatibleQosStatus incompatible = toIncompatible(status, incompatible_counts_);
   if (events_.on_incompatible_qos) {
-    events_.on_incompatible_qos(toIncompatible(status));
+    events_.on_incompatible_qos(incompatible);
   } else {
-    reportIncompatible(topic_name_, "reader", toIncompatible(status));
+    reportIncompatible(topic_name_, RemoteEndpointKind::kReader, incompatible);
   }
 }
 
@@ -170,8 +185,24 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
   }
   sample_ = type_.create_data();
   topic_ = participant_.acquireTopic(topic_name_, std::move(type));
-  reader_ = subscriber_->create_datareader(topic_, qos, this, fdds::StatusMask::all());
+  HRVO_CHECK(!(options.only_ids && options.except_ids), "only_ids and except_ids together");
+  HRVO_CHECK(!options.only_ids || !options.only_ids->empty(), "only_ids without an id");
+  if (options.only_ids || (options.except_ids && !options.except_ids->empty())) {
+    try {
+      filtered_ = options.only_ids
+                      ? participant_.createIdFilteredTopic(topic_, *options.only_ids, false)
+                      : participant_.createIdFilteredTopic(topic_, *options.except_ids, true);
+    } catch (...) {
+      participant_.releaseTopic(topic_);
+      type_.delete_data(sample_);
+      throw;
+    }
+  }
+  reader_ = subscriber_->create_datareader(
+      filtered_ != nullptr ? static_cast<fdds::TopicDescription*>(filtered_) : topic_, qos, this,
+      fdds::StatusMask::all());
   if (reader_ == nullptr) {
+    if (filtered_ != nullptr) participant_.deleteFilteredTopic(filtered_);
     participant_.releaseTopic(topic_);
     type_.delete_data(sample_);
     throw DdsError("cannot create a data reader on " + topic_name_ + " with profile '" +
@@ -189,6 +220,7 @@ ReaderCore::~ReaderCore() {
     status_closed_ = true;
   }
   subscriber_->delete_datareader(reader_);
+  if (filtered_ != nullptr) participant_.deleteFilteredTopic(filtered_);
   participant_.releaseTopic(topic_);
   type_.delete_data(sample_);
 }
@@ -253,11 +285,76 @@ void ReaderCore::on_requested_incompatible_qos(fdds::DataReader* /*reader*/,
   if (status_closed_) {
     return;
   }
+  const IncompatibleQosStatus incompatible = toIncompatible(status, incompatible_counts_);
   if (events_.on_incompatible_qos) {
-    events_.on_incompatible_qos(toIncompatible(status));
+    events_.on_incompatible_qos(incompatible);
   } else {
-    reportIncompatible(topic_name_, "writer", toIncompatible(status));
+    reportIncompatible(topic_name_, RemoteEndpointKind::kWriter, incompatible);
   }
 }
 
 }  // namespace hrvo::dds::detail
+
+namespace hrvo::dds {
+
+std::string incompatibleQosMessage(std::string_view topic, RemoteEndpointKind remote,
+                                   const IncompatibleQosStatus& status, int count) {
+  const bool writer = remote == RemoteEndpointKind::kWriter;
+  std::string message(topic);
+  message += ": ";
+  if (count > 1) {
+    message += std::to_string(count) + (writer ? " remote writers do" : " remote readers do");
+  } else {
+    message += writer ? "a remote writer does" : "a remote reader does";
+  }
+  message += " not match: incompatible QoS ";
+  const std::vector<std::string>& policies =
+      status.policies.empty() ? std::vector<std::string>{status.last_policy} : status.policies;
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    if (i > 0) message += ", ";
+    message += policies[i];
+  }
+  message +=
+      writer ? " (what it must offer: idl/README.md)" : " (what it may request: idl/README.md)";
+  return message;
+}
+
+void IncompatibleQosLog::watch(ReaderEvents& events, std::string_view topic) {
+  events.on_incompatible_qos = [this, name = std::string(topic)](const IncompatibleQosStatus& s) {
+    onEvent(name, RemoteEndpointKind::kWriter, s);
+  };
+}
+
+void IncompatibleQosLog::watch(WriterEvents& events, std::string_view topic) {
+  events.on_incompatible_qos = [this, name = std::string(topic)](const IncompatibleQosStatus& s) {
+    onEvent(name, RemoteEndpointKind::kReader, s);
+  };
+}
+
+void IncompatibleQosLog::onEvent(std::string_view topic, RemoteEndpointKind remote,
+                                 const IncompatibleQosStatus& status) {
+  {
+    const std::lock_guard lock(mutex_);
+    int& highest = highest_count_[{std::string(topic), remote}];
+    if (status.total_count <= highest) return;  // another endpoint of ours reported this one
+    const int count = status.total_count - highest;
+    highest = status.total_count;
+    reported_ += static_cast<std::uint64_t>(count);
+    pending_.push_back(incompatibleQosMessage(topic, remote, status, count));
+  }
+  if (wake_) wake_();
+}
+
+std::vector<std::string> IncompatibleQosLog::take() {
+  const std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  out.swap(pending_);
+  return out;
+}
+
+std::uint64_t IncompatibleQosLog::reported() const {
+  const std::lock_guard lock(mutex_);
+  return reported_;
+}
+
+}  // namespace hrvo::dds

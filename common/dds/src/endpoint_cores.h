@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdint>
 #include <fastdds/dds/publisher/DataWriter.hpp>
 #include <fastdds/dds/publisher/DataWriterListener.hpp>
 #include <fastdds/dds/subscriber/DataReader.hpp>
@@ -13,6 +14,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "hrvo/dds/status.h"
 #include "participant_impl.h"
@@ -70,6 +72,8 @@ class WriterCore final : public eprosima::fastdds::dds::DataWriterListener {
   MatchCounter matched_;
   std::mutex status_mutex_;  // serialises status callbacks with closing
   bool closed_ = false;
+  // Incompatible-QoS count per policy id at the last event (guarded by status_mutex_).
+  std::vector<std::uint32_t> incompatible_counts_;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
   eprosima::fastdds::dds::DataWriter* writer_ = nullptr;
@@ -123,9 +127,12 @@ class ReaderCore final : public eprosima::fastdds::dds::DataReaderListener {
   bool data_closed_ = false;
   std::mutex status_mutex_;  // serialises status callbacks with closing
   bool status_closed_ = false;
+  // Incompatible-QoS count per policy id at the last event (guarded by status_mutex_).
+  std::vector<std::uint32_t> incompatible_counts_;
   void* sample_ = nullptr;  // reused buffer: a big sequence keeps its capacity between samples
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   eprosima::fastdds::dds::Topic* topic_ = nullptr;
+  eprosima::fastdds::dds::ContentFilteredTopic* filtered_ = nullptr;  // ReaderOptions::only_ids
   eprosima::fastdds::dds::DataReader* reader_ = nullptr;
 };
 

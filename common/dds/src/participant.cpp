@@ -319,6 +319,33 @@ void ParticipantImpl::releaseTopic(fdds::Topic* topic) {
   }
 }
 
+fdds::ContentFilteredTopic* ParticipantImpl::createIdFilteredTopic(
+    fdds::Topic* topic, const std::vector<std::int32_t>& ids, bool except) {
+  const std::lock_guard lock(mutex_);
+  if (!id_filters_registered_) {
+    if (participant_->register_content_filter_factory(kIdFilterClass, &id_filters_) !=
+        ReturnCode_t::RETCODE_OK) {
+      throw DdsError("cannot register the id filter (" + describe() + ")");
+    }
+    id_filters_registered_ = true;
+  }
+  const std::string name =
+      topic->get_name() + "/only_ids/" + std::to_string(++filtered_topics_made_);
+  const std::string expression = idFilterExpression(ids, except);
+  fdds::ContentFilteredTopic* filtered =
+      participant_->create_contentfilteredtopic(name, topic, expression, {}, kIdFilterClass);
+  if (filtered == nullptr) {
+    throw DdsError("cannot filter " + topic->get_name() + " by ids '" + expression + "' (" +
+                   describe() + ")");
+  }
+  return filtered;
+}
+
+void ParticipantImpl::deleteFilteredTopic(fdds::ContentFilteredTopic* filtered) {
+  const std::lock_guard lock(mutex_);
+  participant_->delete_contentfilteredtopic(filtered);
+}
+
 std::string ParticipantImpl::describe() const {
   std::string text = "domain " + std::to_string(config_.domain_id) + ", profile '" +
                      config_.profile + "' of " + config_.profiles_file.string();

@@ -5,6 +5,7 @@
 #include <fastdds/dds/domain/DomainParticipantListener.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/ContentFilteredTopic.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <map>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "hrvo/dds/participant_config.h"
+#include "id_filter.h"
 
 namespace hrvo::dds::detail {
 
@@ -34,6 +36,12 @@ class ParticipantImpl {
                                               eprosima::fastdds::dds::TypeSupport type);
   /// One use less; the topic is deleted with its last user.
   void releaseTopic(eprosima::fastdds::dds::Topic* topic);
+  /// A view of `topic` for one reader that keeps only the samples of `ids`, or with `except`
+  /// all but those (id_filter.h). @throws DdsError if Fast DDS refuses.
+  eprosima::fastdds::dds::ContentFilteredTopic* createIdFilteredTopic(
+      eprosima::fastdds::dds::Topic* topic, const std::vector<std::int32_t>& ids, bool except);
+  /// Deletes a view made by createIdFilteredTopic, after its reader.
+  void deleteFilteredTopic(eprosima::fastdds::dds::ContentFilteredTopic* filtered);
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
@@ -78,6 +86,9 @@ class ParticipantImpl {
   std::map<std::vector<std::string>, eprosima::fastdds::dds::Publisher*> partitioned_publishers_;
   std::map<std::vector<std::string>, eprosima::fastdds::dds::Subscriber*> partitioned_subscribers_;
   std::set<std::string> registered_types_;
+  IdFilterFactory id_filters_;  // registered on first use; outlives the participant's readers
+  bool id_filters_registered_ = false;
+  int filtered_topics_made_ = 0;  // their names must be unique in the participant
 };
 
 /// Name of a QoS policy as DDS tools print it, e.g. "DURABILITY".

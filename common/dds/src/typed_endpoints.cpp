@@ -64,6 +64,8 @@ template <typename T>
 Reader<T>::Reader(Participant& participant, std::string_view topic, std::string_view profile,
                   DataCallback on_data, ReaderEvents events, ReaderOptions options) {
   HRVO_CHECK(on_data != nullptr, "a Reader needs a data callback");
+  HRVO_CHECK((!options.only_ids && !options.except_ids) || TopicTraits<T>::kIdIsFirstMember,
+             "ReaderOptions::only_ids/except_ids on a type whose first member is not an int32 id");
   auto raw = [callback = std::move(on_data)](const void* sample, const SampleInfo& info) {
     callback(*static_cast<const T*>(sample), info);
   };

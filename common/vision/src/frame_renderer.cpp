@@ -38,6 +38,7 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
   HRVO_CHECK(style.blur_sigma >= 0.0 && style.noise_sigma >= 0.0 &&
                         style.floor_texture >= 0.0,
                     "blur, noise and texture must be >= 0");
+  HRVO_CHECK(style.gain > 0.0 && std::isfinite(style.gain), "gain must be finite and > 0");
   const int width = camera.width();
   const int height = camera.height();
   std::mt19937_64 random(style.seed);
@@ -143,6 +144,8 @@ void FrameRenderer::render(std::span<const RobotAppearance> robots, cv::Mat& fra
       blur(canvas_, frame, (area + cv::Size(2 * reach, 2 * reach) - cv::Point(reach, reach)) & image);
     }
   }
+  // The light reaching the sensor scales the scene; the sensor's noise does not.
+  if (style_.gain != 1.0) frame.convertTo(frame, CV_8U, style_.gain);
   if (!noise_bank_.empty()) addNoise(frame);
 }
 

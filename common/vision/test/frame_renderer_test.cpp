@@ -88,5 +88,40 @@ TEST(FrameRenderer, RobotsThatMovedLeaveNoTrace) {
   }
 }
 
+TEST(FrameRenderer, GainScalesTheSceneButNotTheNoise) {
+  FrameRenderer full(camera(), style(0.8));
+  cv::Mat bright;
+  full.render(robots(0.0), bright);
+  FrameStyle dim_style = style(0.8);
+  dim_style.gain = 0.2;
+  FrameRenderer dim(camera(), dim_style);
+  cv::Mat dark;
+  dim.render(robots(0.0), dark);
+  // Every pixel is the full exposure's times the gain, rounded once.
+  cv::Mat expected;
+  bright.convertTo(expected, CV_8U, 0.2);
+  EXPECT_EQ(cv::norm(dark, expected, cv::NORM_INF), 0.0);
+  double lowest = 0.0;
+  double highest = 0.0;
+  cv::minMaxLoc(dark, &lowest, &highest);
+  EXPECT_LE(highest, 0.2 * 255.0 + 0.5);
+  EXPECT_GT(highest - lowest, 30.0);  // the tags are still there, 0.2 x their contrast
+
+  // The sensor noise is added after the gain: its size does not shrink with the light.
+  dim_style.noise_sigma = 4.0;
+  FrameRenderer noisy(camera(), dim_style);
+  cv::Mat noisy_frame;
+  noisy.render({}, noisy_frame);
+  FrameRenderer clean(camera(), style(0.8));
+  clean.render({}, bright);  // the floor alone
+  bright.convertTo(expected, CV_8U, 0.2);
+  cv::Mat difference;
+  cv::subtract(noisy_frame, expected, difference, cv::noArray(), CV_64F);
+  cv::Scalar mean;
+  cv::Scalar sigma;
+  cv::meanStdDev(difference, mean, sigma);
+  EXPECT_NEAR(sigma[0], 4.0, 0.2);
+}
+
 }  // namespace
 }  // namespace hrvo::vision

@@ -88,13 +88,52 @@ std::array<Eigen::Vector2d, 4> corners(FuzzInput& in, const vision::CameraModel&
   return pixels;
 }
 
-/// A detection the core must drop whatever its id: hamming outside [0, max_hamming], margin below
-/// the minimum or not a number, or a corner that is not finite.
-bool invalid(const vision::TagDetection& d, const DetectionRules& rules) {
+/// The margin rule, restated from the README ("Lighting"): a margin is enough when it is at least
+/// the absolute floor and at least min_relative_margin times the tag's contrast; a measured
+/// contrast must be a positive number; an unmeasured one counts as the largest an 8-bit image has.
+bool marginEnough(double margin, const std::optional<TagContrast>& contrast,
+                  const DetectionRules& rules) {
+  if (!(margin >= rules.min_decision_margin)) return false;
+  double c = 255.0;
+  if (contrast) {
+    c = contrast->light - contrast->dark;
+    if (!std::isfinite(c) || !(c > 0.0)) return false;
+  }
+  return margin >= rules.min_relative_margin * c;
+}
+
+/// A detection the core must drop whatever its id: hamming outside [0, max_hamming], a margin that
+/// is not enough, or a corner that is not finite.
+bool invalid(const vision::TagDetection& d, const std::optional<TagContrast>& contrast,
+             const DetectionRules& rules) {
   bool finite_corners = true;
   for (const Eigen::Vector2d& c : d.corners) finite_corners = finite_corners && c.allFinite();
   return d.hamming < 0 || d.hamming > rules.max_hamming ||
-         !(d.decision_margin >= rules.min_decision_margin) || !finite_corners;
+         !marginEnough(d.decision_margin, contrast, rules) || !finite_corners;
+}
+
+/// The contrast measured for a detection of `margin`: mostly one a true tag shows (the margin
+/// 0.45-1 of it, in any light), else one that makes the margin too small, none, or hostile
+/// numbers in either ring.
+std::optional<TagContrast> contrastFor(FuzzInput& in, double margin) {
+  TagContrast c;
+  c.samples = 64;
+  switch (in.index(6)) {
+    case 0:
+      return std::nullopt;
+    case 1:  // a sharp border around bits near the threshold: the relative rule must refuse it
+      c.dark = in.uniform(0.0, 60.0);
+      c.light = c.dark + (std::isfinite(margin) ? std::abs(margin) : 1.0) * in.uniform(3.4, 20.0);
+      return c;
+    case 2:
+      c.dark = in.number(0.0, 255.0);
+      c.light = in.number(0.0, 255.0);
+      return c;
+    default:
+      c.dark = in.uniform(0.0, 60.0);
+      c.light = c.dark + (std::isfinite(margin) ? std::abs(margin) : 1.0) / in.uniform(0.45, 1.0);
+      return c;
+  }
 }
 
 std::uint64_t accounted(const LocalizationCounters& c) {
@@ -136,6 +175,9 @@ Problem checkState(const RobotStateOut& s, double capture_time) {
 Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<double>& last_time) {
   const LocalizationConfig& config = core.config();
   std::vector<vision::TagDetection> detections(in.index(7));
+  // Contrasts measured (one per detection) or not (none: each judged as of kUnmeasuredContrast).
+  const bool measured = in.index(4) != 0;
+  std::vector<std::optional<TagContrast>> contrasts;
   for (vision::TagDetection& d : detections) {
     // Known tags 1..4 (robot id = tag id), unknown ones next to them and far away.
     d.id = in.id(0, 6);
@@ -146,11 +188,16 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
     d.hamming = in.flag() ? static_cast<int>(in.index(2)) : in.id(0, 3);
     d.decision_margin = in.flag() ? in.uniform(40.0, 120.0) : in.number(0.0, 120.0);
     d.corners = corners(in, core.camera(), spec);
+    if (measured) contrasts.push_back(contrastFor(in, d.decision_margin));
   }
+  const auto contrastOf = [&](std::size_t k) {
+    return measured ? contrasts[k] : std::optional<TagContrast>();
+  };
   const double stamp = captureTime(in, last_time.value_or(kT0));
   const LocalizationCounters before = core.counters();
   const int tracked = core.trackedCount();
-  const FrameResult result = core.processDetections(detections, stamp);
+  const FrameResult result = measured ? core.processDetections(detections, contrasts, stamp)
+                                      : core.processDetections(detections, stamp);
   const LocalizationCounters& after = core.counters();
   if (after.frames_received != before.frames_received + 1) return problem("a frame not counted");
 
@@ -179,6 +226,29 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
   if (static_cast<std::uint64_t>(result.used) != after.detections_used - before.detections_used) {
     return problem("FrameResult.used differs from the counter");
   }
+  // One sighting per detection of a known id, in order, with the rule's verdict.
+  std::size_t next = 0;
+  int sightings_used = 0;
+  for (std::size_t k = 0; k < detections.size(); ++k) {
+    const vision::TagDetection& d = detections[k];
+    const bool known = std::any_of(config.tags.begin(), config.tags.end(),
+                                   [&](const TagSpec& tag) { return tag.tag_id == d.id; });
+    if (!known) continue;
+    if (next >= result.sightings.size() || result.sightings[next].tag_id != d.id) {
+      return problem("a detection of a known tag without its sighting", robot(d.id));
+    }
+    const TagSighting& sighting = result.sightings[next++];
+    const bool enough = marginEnough(d.decision_margin, contrastOf(k), config.rules);
+    if ((sighting.verdict == MarginVerdict::kAccepted) != enough) {
+      return problem("a sighting whose margin verdict breaks the rule", robot(d.id));
+    }
+    if (sighting.used && (!enough || !sighting.pose)) {
+      return problem("a sighting used against the rule or without a pose", robot(d.id));
+    }
+    sightings_used += sighting.used ? 1 : 0;
+  }
+  if (next != result.sightings.size()) return problem("a sighting of no detection");
+  if (sightings_used != result.used) return problem("sightings used differ from FrameResult.used");
   int previous_id = std::numeric_limits<int>::min();
   for (const RobotStateOut& s : result.states) {
     if (Problem p = checkState(s, stamp)) return p;
@@ -190,19 +260,19 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
     if (s.status != TrackStatus::kMeasured) continue;
     // Measured: its tag was seen exactly once in this frame, by a valid detection.
     int seen = 0;
-    const vision::TagDetection* fused = nullptr;
-    for (const vision::TagDetection& d : detections) {
-      if (d.id != spec->tag_id) continue;
+    std::size_t fused = 0;
+    for (std::size_t k = 0; k < detections.size(); ++k) {
+      if (detections[k].id != spec->tag_id) continue;
       ++seen;
-      fused = &d;
+      fused = k;
     }
     if (seen != 1) return problem("a duplicate or absent detection was fused", robot(s.robot_id));
-    if (invalid(*fused, config.rules)) {
+    if (invalid(detections[fused], contrastOf(fused), config.rules)) {
       std::string detail = robot(s.robot_id);
       detail += ", hamming ";
-      detail += std::to_string(fused->hamming);
+      detail += std::to_string(detections[fused].hamming);
       detail += ", margin ";
-      detail += std::to_string(fused->decision_margin);
+      detail += std::to_string(detections[fused].decision_margin);
       return problem("an invalid detection was fused", detail);
     }
   }

@@ -78,6 +78,8 @@ TEST(LocalizationConfig, DefaultsAndOrientation) {
       "loc.yaml");
   EXPECT_EQ(settings.core.detector.min_white_black_diff, 15);
   EXPECT_EQ(settings.core.rules.max_hamming, 1);
+  EXPECT_EQ(settings.core.rules.min_decision_margin, 5.0);
+  EXPECT_EQ(settings.core.rules.min_relative_margin, 0.3);
   EXPECT_EQ(settings.core.tags[0].robot_id, 1);
   // 180 degrees about x: the camera looks straight down (z_C = -z_W).
   EXPECT_NEAR(settings.core.camera.X_FloorCamera.linear().col(2).z(), -1.0, 1e-12);
@@ -126,6 +128,30 @@ TEST(LocalizationConfig, ExactMessages) {
             "loc.yaml: scan.window_margin: must be in (0, 10] (got '-0.1')");
   EXPECT_EQ(errorOf(kHead + kCamera + kTags + "scan: {windows: yes}\n"),
             "loc.yaml: scan.windows: expected true or false (got 'yes')");
+}
+
+TEST(LocalizationConfig, MarginRule) {
+  const auto settings = parseLocalizationSettings(
+      kHead + kCamera + kTags + "detector: {min_decision_margin: 12, min_relative_margin: 0.45}\n",
+      "loc.yaml");
+  EXPECT_EQ(settings.core.rules.min_decision_margin, 12.0);
+  EXPECT_EQ(settings.core.rules.min_relative_margin, 0.45);
+  // The shipped file: the floor lowered from the fixed 30 of old, the relative rule on.
+  const auto shipped = loadLocalizationSettings(HRVO_LOCALIZATION_CONFIG_DIR "/four_corners.yaml");
+  EXPECT_EQ(shipped.core.rules.min_decision_margin, 5.0);
+  EXPECT_EQ(shipped.core.rules.min_relative_margin, 0.3);
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_relative_margin: 1.5}\n"),
+            "loc.yaml: detector.min_relative_margin: must be in [0, 1] (got '1.5')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_relative_margin: -0.1}\n"),
+            "loc.yaml: detector.min_relative_margin: must be in [0, 1] (got '-0.1')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_relative_margin: .nan}\n"),
+            "loc.yaml: detector.min_relative_margin: must be finite (got '.nan')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_relative_margin: high}\n"),
+            "loc.yaml: detector.min_relative_margin: expected a number (got 'high')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_decision_margin: 300}\n"),
+            "loc.yaml: detector.min_decision_margin: must be in [0, 255] (got '300')");
+  EXPECT_EQ(errorOf(kHead + kCamera + kTags + "detector: {min_decision_margin: -1}\n"),
+            "loc.yaml: detector.min_decision_margin: must be in [0, 255] (got '-1')");
 }
 
 TEST(LocalizationConfig, ScanSettings) {

@@ -4,6 +4,7 @@
 
 add_executable(bridge_integration_test
   bridge_integration_test.cpp
+  bridge_qos_test.cpp
   emulated_robot.cpp
   ${PROJECT_SOURCE_DIR}/tests/integration/dds/child_process.cpp
 )

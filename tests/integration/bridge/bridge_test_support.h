@@ -25,7 +25,7 @@ using namespace std::chrono_literals;
 namespace msg = hrvo_msgs::msg;
 using Clock = std::chrono::steady_clock;
 
-/// One DDS domain per test (base HRVO_BRIDGE_TEST_DOMAIN_BASE, default 200, offsets 0..9 and 20; the
+/// One DDS domain per test (base HRVO_BRIDGE_TEST_DOMAIN_BASE, default 200, offsets 0..9, 20..22; the
 /// other integration tests use 100..120 (dds), 140.. (agent), 170.. (simulator)), so that
 /// `ctest -j` can run them side by side.
 inline int bridgeTestDomain(int offset) {

@@ -5,9 +5,11 @@
 
 add_executable(lab_integration_test lab_integration_test.cpp)
 target_link_libraries(lab_integration_test PRIVATE
-  hrvo::lab_core hrvo::lab_figure hrvo::config yaml-cpp GTest::gtest GTest::gtest_main)
+  hrvo::lab_core hrvo::lab_figure hrvo::config hrvo::dds yaml-cpp Threads::Threads GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(lab_integration_test PRIVATE
   HRVO_LAB_PATH="$<TARGET_FILE:hrvo-lab>"
+  HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/config/scenarios"
   HRVO_LAB_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml"
   HRVO_LAB_HD_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab_hd.yaml"

@@ -8,6 +8,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <condition_variable>
 #include <csignal>
 #include <cmath>
 #include <filesystem>
@@ -16,9 +17,11 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "child_process.h"
+#include "hrvo/dds/dds.h"
 #include "fastdds_shm.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/lab/trace_csv.h"
@@ -579,6 +582,60 @@ TEST_F(LabRunTest, ASecondLabOnTheSameDomainIsRefused) {
   first.signal(SIGINT);
   ASSERT_TRUE(group.waitAll(30.0));
   EXPECT_EQ(first.describe(), "exit status 130");
+}
+
+// A stranger on the domain publishes RobotStates and Goals for 1024 ids the lab does not have,
+// from before the lab starts to its end (as many ids as a reader holds instances): the lab's own
+// robots still get through their readers of their own. It starts, every robot arrives, and the
+// strangers are counted.
+TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
+  const int domain = domainFor(12);
+  dds::Participant stranger(dds::ParticipantConfig{HRVO_DDS_QOS_FILE, "hrvo_default", domain},
+                            "stranger");
+  dds::Writer<hrvo_msgs::msg::RobotState> states(stranger);
+  dds::Writer<hrvo_msgs::msg::Goal> goals(stranger);
+  std::mutex mutex;
+  std::condition_variable stopped;
+  bool stop = false;
+  std::thread flood([&] {
+    hrvo_msgs::msg::RobotState state;
+    state.radius(0.17);
+    state.cooperative(true);
+    hrvo_msgs::msg::Goal goal;
+    goal.preferred_speed(0.25);
+    std::unique_lock lock(mutex);
+    while (!stop) {
+      lock.unlock();
+      for (std::int32_t id = 1000; id < 2024; ++id) {
+        // Far from the lab (100 m away), so that they are no neighbour of anyone.
+        state.robot_id(id);
+        state.x(100.0 + id % 32);
+        state.y(100.0 + id / 32);
+        state.capture_stamp(dds::nowStamp());
+        state.last_seen_stamp(state.capture_stamp());
+        states.write(state);
+        goal.robot_id(id);
+        goal.x(100.0);
+        goal.y(100.0);
+        goal.stamp(state.capture_stamp());
+        goals.write(goal);
+      }
+      lock.lock();
+      stopped.wait_for(lock, std::chrono::milliseconds(500), [&] { return stop; });  // pacing
+    }
+  });
+  const int status = runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domain);
+  {
+    const std::lock_guard lock(mutex);
+    stop = true;
+  }
+  stopped.notify_all();
+  flood.join();
+  ASSERT_EQ(status, 0) << log_;
+  const YAML::Node m = metrics();
+  EXPECT_TRUE(m["all_reached"].as<bool>());
+  EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_GT(m["foreign_states"].as<long>(), 1024) << "the strangers were counted";
 }
 
 TEST_F(LabRunTest, BadInputExitsTwoWithOneClearLine) {

@@ -98,6 +98,10 @@ struct AgentConfig {
   UnseenPolicy unseen;              ///< how neighbours not measured lately are grown
   double default_cycle = 1.0 / 15.0;  ///< [s] dt before two own frames have been seen
   double tau_cycles = 3.0;            ///< Section IV-B: tau = tau_cycles * dt
+  /// The lab's robots and moving obstacles: always tracked. Robots not listed share the other
+  /// kMaxTrackedRobots - lab_ids.size() places, so a flood of strange ids cannot take theirs.
+  /// Empty: every id alike. At most kMaxTrackedRobots / 2 ids.
+  std::vector<int> lab_ids;
   PlannerOptions planner;             ///< mode, safety margin, fallback horizon (response time set per cycle)
 };
 
@@ -150,7 +154,8 @@ UnseenNeighbor neighborAt(const ObservedState& other, double t, const UnseenPoli
 ///
 /// A neighbour once seen is avoided until the localization says it left the view: a robot whose
 /// states stop arriving keeps its last state, growing with its age. Memory is bounded whatever
-/// ids arrive: beyond kMaxTrackedRobots a new robot is dropped and counted out of range.
+/// ids arrive: beyond kMaxTrackedRobots a new robot is dropped and counted out of range (places
+/// for the robots of lab_ids are kept free).
 class AgentCore {
  public:
   /// Other robots tracked at most (the largest avoidance.max_neighbors the loader accepts).
@@ -213,6 +218,7 @@ class AgentCore {
   AgentConfig config_;
   HrvoPlanner planner_;
   std::vector<ObservedState> others_;  // the latest state of each other robot, one per id
+  std::size_t listed_tracked_ = 0;     // of them, robots of config_.lab_ids
   std::optional<ObservedState> own_;
   std::optional<double> previous_own_capture_;
   std::optional<GoalInput> goal_;

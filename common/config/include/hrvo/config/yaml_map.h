@@ -116,6 +116,10 @@ class YamlMap {
   /// A sequence of exactly `count` numbers (e.g. [x, y]), else "expected a sequence of N
   /// numbers"; a bad element is reported as `key[i]`.
   [[nodiscard]] std::vector<double> numbers(std::string_view key, std::size_t count) const;
+  /// A non-empty sequence of distinct integers in [low, high] (ids), else "expected a
+  /// non-empty sequence of integers"; a bad element is `key[i]` ("must be an integer in [low,
+  /// high]", "appears twice").
+  [[nodiscard]] std::vector<int> distinctIntegersIn(std::string_view key, int low, int high) const;
 
   /// Nested mappings; their paths are `path.key`. finish() of this map checks them too.
   [[nodiscard]] YamlMap map(std::string_view key) const;

@@ -67,6 +67,9 @@ struct IncompatibleQosStatus {
   int total_count = 0;
   int total_count_change = 0;
   std::string last_policy;  ///< e.g. "DURABILITY", "OWNERSHIP", "LIVELINESS"
+  /// Every policy found incompatible since the previous event, in policy-id order (for one new
+  /// remote endpoint: all the policies it fails on, e.g. {"OWNERSHIP", "LIVELINESS"}).
+  std::vector<std::string> policies;
 };
 
 /// Optional callbacks of a Writer. They run on a Fast DDS thread, must be quick and must not throw.
@@ -102,6 +105,14 @@ struct ReaderOptions {
   bool include_invalid_samples = false;
   /// DDS partitions of the reader (its subscriber's), e.g. {"robot_*"}; empty: the default one.
   std::vector<std::string> partitions;
+  /// Only the samples whose id (the first member: robot_id, camera_id) is one of these; the
+  /// others are dropped before they take a slot of the reader's history, so that a flood of
+  /// other ids cannot crowd these out (types whose first member is an int32 key only). At
+  /// least one id; nothing: every id.
+  std::optional<std::vector<std::int32_t>> only_ids;
+  /// Every id but these (the same types; not with only_ids): with a reader of only_ids beside it,
+  /// the ids of only_ids have a lane of their own that the others cannot fill. Empty: every id.
+  std::optional<std::vector<std::int32_t>> except_ids;
 };
 
 }  // namespace hrvo::dds

@@ -53,6 +53,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::RobotState> {
   static constexpr std::string_view kTopic = "rt/hrvo/robot_state";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::RobotState_";
+  static constexpr bool kIdIsFirstMember = true;  // ReaderOptions::only_ids
   static constexpr std::string_view kWriterProfile = "hrvo_robot_state_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_robot_state_reader";
 };
@@ -61,6 +62,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::WheelCommand> {
   static constexpr std::string_view kTopic = "rt/hrvo/wheel_command";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::WheelCommand_";
+  static constexpr bool kIdIsFirstMember = true;
   static constexpr std::string_view kWriterProfile = "hrvo_wheel_command_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_wheel_command_reader";
 };
@@ -69,6 +71,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::Goal> {
   static constexpr std::string_view kTopic = "rt/hrvo/goal";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::Goal_";
+  static constexpr bool kIdIsFirstMember = true;
   static constexpr std::string_view kWriterProfile = "hrvo_goal_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_goal_reader";
 };
@@ -77,6 +80,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::CameraFrame> {
   static constexpr std::string_view kTopic = "rt/hrvo/camera_frame";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::CameraFrame_";
+  static constexpr bool kIdIsFirstMember = true;
   static constexpr std::string_view kWriterProfile = "hrvo_camera_frame_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_camera_frame_reader";
 };
@@ -85,6 +89,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::RobotTelemetry> {
   static constexpr std::string_view kTopic = "rt/hrvo/robot_telemetry";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::RobotTelemetry_";
+  static constexpr bool kIdIsFirstMember = true;
   static constexpr std::string_view kWriterProfile = "hrvo_robot_telemetry_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_robot_telemetry_reader";
 };
@@ -93,6 +98,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::Health> {
   static constexpr std::string_view kTopic = "rt/hrvo/health";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::Health_";
+  static constexpr bool kIdIsFirstMember = false;
   static constexpr std::string_view kWriterProfile = "hrvo_health_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_health_reader";
 };
@@ -101,6 +107,7 @@ template <>
 struct TopicTraits<hrvo_msgs::msg::EmergencyStop> {
   static constexpr std::string_view kTopic = "rt/hrvo/emergency_stop";
   static constexpr std::string_view kTypeName = "hrvo_msgs::msg::dds_::EmergencyStop_";
+  static constexpr bool kIdIsFirstMember = false;
   static constexpr std::string_view kWriterProfile = "hrvo_emergency_stop_writer";
   static constexpr std::string_view kReaderProfile = "hrvo_emergency_stop_reader";
 };

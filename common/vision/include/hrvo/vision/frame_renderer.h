@@ -32,12 +32,15 @@ struct FrameStyle {
   std::uint8_t disc_grey = 70;    ///< [grey] robot bodies (darker than the floor)
   TagStyle tag;
   double blur_sigma = 0.8;   ///< [px] Gaussian blur of the optics, >= 0 (0: none)
+  /// Exposure / lighting, > 0: every grey level of the scene (floor, discs, tags) is multiplied by
+  /// this after the blur and before the sensor noise (1: as styled; 0.2: a dim lab).
+  double gain = 1.0;
   double noise_sigma = 2.0;  ///< [grey] sensor noise std-dev, >= 0 (0: none)
   std::uint64_t seed = 1;    ///< seeds the floor texture and the noise bank
 };
 
-/// Renders simulated camera frames: floor, robot discs, their tags (anti-aliased), then blur and
-/// sensor noise. The noise comes from a bank of Gaussian samples generated once (seeded), read
+/// Renders simulated camera frames: floor, robot discs, their tags (anti-aliased), then blur, the
+/// exposure gain and sensor noise. The noise comes from a bank of Gaussian samples generated once (seeded), read
 /// at a random offset per frame, so a frame costs no random number generation. Deterministic for
 /// a given seed and sequence of calls.
 ///
