@@ -36,10 +36,11 @@ bool lockedByAnother(const fs::path& lock_file) {
 }
 
 // The files directly in `dir` that a live process maps or holds open, the calling process
-// included (it may hold a participant). Processes this user may not inspect are not seen: their
-// files are not this user's to remove either (/dev/shm is sticky), unless it is root, which sees
-// every process but a sandbox's init.
-std::set<std::string> filesInUse(const fs::path& dir) {
+// included unless `caller` says it holds no participant. Processes this user may not inspect are
+// not seen: their files are not this user's to remove either (/dev/shm is sticky), unless it is
+// root, which sees every process but a sandbox's init.
+std::set<std::string> filesInUse(const fs::path& dir, ShmCaller caller) {
+  const std::string self = std::to_string(::getpid());
   std::set<std::string> in_use;
   const std::string prefix = (fs::absolute(dir).lexically_normal() / "").string();
   const auto note = [&](std::string_view path) {
@@ -52,6 +53,7 @@ std::set<std::string> filesInUse(const fs::path& dir) {
   for (const auto& process : fs::directory_iterator("/proc", error)) {
     const std::string pid = process.path().filename().string();
     if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    if (caller == ShmCaller::kHoldsNoParticipant && pid == self) continue;
     std::ifstream maps(process.path() / "maps");
     for (std::string line; std::getline(maps, line);) {
       const std::size_t slash = line.find('/');
@@ -102,7 +104,8 @@ std::optional<int> shmPortDomain(const std::string& group) {
   return domain;
 }
 
-std::set<std::string> zombieShmFiles(const fs::path& dir, const ShmGroupFilter& filter) {
+std::set<std::string> zombieShmFiles(const fs::path& dir, const ShmGroupFilter& filter,
+                                     ShmCaller caller) {
   std::map<std::string, std::vector<std::string>> groups;
   for (const std::string& file : fastddsShmFiles(dir)) {
     const std::string group = shmGroupOf(file);
@@ -110,7 +113,7 @@ std::set<std::string> zombieShmFiles(const fs::path& dir, const ShmGroupFilter& 
   }
   std::set<std::string> zombies;
   if (groups.empty()) return zombies;
-  const std::set<std::string> in_use = filesInUse(dir);
+  const std::set<std::string> in_use = filesInUse(dir, caller);
   for (const auto& [group, files] : groups) {
     bool held = false;
     for (const std::string& file : files) {
@@ -123,9 +126,9 @@ std::set<std::string> zombieShmFiles(const fs::path& dir, const ShmGroupFilter& 
   return zombies;
 }
 
-int removeZombieShmFiles(const fs::path& dir, const ShmGroupFilter& filter) {
+int removeZombieShmFiles(const fs::path& dir, const ShmGroupFilter& filter, ShmCaller caller) {
   int removed = 0;
-  for (const std::string& name : zombieShmFiles(dir, filter)) {
+  for (const std::string& name : zombieShmFiles(dir, filter, caller)) {
     std::error_code error;
     if (fs::remove(dir / name, error)) ++removed;
   }

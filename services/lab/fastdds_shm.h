@@ -24,15 +24,23 @@ std::optional<int> shmPortDomain(const std::string& group);
 /// Which groups a caller deals with (for example those of one lab run).
 using ShmGroupFilter = std::function<bool(const std::string& group)>;
 
+/// Whether the calling process's own mappings count as holding a group. Fast DDS may keep the
+/// segments of the participants it heard from mapped after its own participants are gone; a
+/// launcher that has destroyed all of its participants says kHoldsNoParticipant, so that a
+/// killed service's segment it once read from is still found.
+enum class ShmCaller { kMayHoldParticipants, kHoldsNoParticipant };
+
 /// The files of the groups that no live process holds: no file of the group is mapped or open in
 /// any process (/proc/<pid>/maps and fd), and its lock file, if any, can be locked. A process
 /// killed before it could unlink its files leaves them so; so does a port whose listener was
 /// killed once the others have closed it (port and mutex, no lock file: `fastdds shm clean` does
 /// not see those). Safe while other Fast DDS processes run.
 std::set<std::string> zombieShmFiles(const std::filesystem::path& dir = "/dev/shm",
-                                     const ShmGroupFilter& filter = {});
+                                     const ShmGroupFilter& filter = {},
+                                     ShmCaller caller = ShmCaller::kMayHoldParticipants);
 /// Removes zombieShmFiles(dir, filter); returns the number of files removed.
 int removeZombieShmFiles(const std::filesystem::path& dir = "/dev/shm",
-                         const ShmGroupFilter& filter = {});
+                         const ShmGroupFilter& filter = {},
+                         ShmCaller caller = ShmCaller::kMayHoldParticipants);
 
 }  // namespace hrvo::lab

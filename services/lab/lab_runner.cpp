@@ -862,8 +862,10 @@ void LabRun::shutdown() {
   const ShmGroupFilter runs_own = [&](const std::string& group) {
     return shm_groups_before_.count(group) == 0 || shmPortDomain(group) == domain;
   };
-  shm_files_removed_ = removeZombieShmFiles("/dev/shm", runs_own);
-  shm_files_left_ = static_cast<int>(zombieShmFiles("/dev/shm", runs_own).size());
+  // node_ is gone: the launcher holds no participant any more.
+  shm_files_removed_ = removeZombieShmFiles("/dev/shm", runs_own, ShmCaller::kHoldsNoParticipant);
+  shm_files_left_ = static_cast<int>(
+      zombieShmFiles("/dev/shm", runs_own, ShmCaller::kHoldsNoParticipant).size());
 }
 
 int LabRun::report() {
