@@ -18,11 +18,9 @@ namespace {
 
 using namespace hrvo::localization;
 
+// test::quantile, 0 for no values.
 double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return 0.0;
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
+  return test::quantile(std::move(values), q).value_or(0.0);
 }
 
 void table(const char* name, const hrvo::vision::CameraModel& camera, double spread, double blur,

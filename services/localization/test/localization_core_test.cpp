@@ -23,11 +23,9 @@ using test::gridScene;
 using test::simulatorCamera;
 using test::viewOf;
 
+// test::quantile, NaN for no values.
 double quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
-  return values[std::min(index, values.size() - 1)];
+  return test::quantile(std::move(values), q).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 vision::FrameStyle labStyle(std::uint64_t seed) {

@@ -7,8 +7,10 @@
 #include <Eigen/Core>
 #include <opencv2/core/mat.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -16,6 +18,14 @@
 #include "localization_core.h"
 
 namespace hrvo::localization::test {
+
+/// The q-quantile of `values` by nearest rank (q in [0, 1]); nothing for no values.
+inline std::optional<double> quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nullopt;
+  std::sort(values.begin(), values.end());
+  const auto index = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  return values[std::min(index, values.size() - 1)];
+}
 
 /// The simulator's default camera for four_corners: the box [-2.17, 2.17]^2 from 3.5 m.
 inline vision::CameraModel simulatorCamera() {
