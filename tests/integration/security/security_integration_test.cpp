@@ -15,8 +15,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <memory>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "child_process.h"
@@ -188,6 +190,33 @@ class SecurityIntegration : public ::testing::Test {
     FAIL() << "no status line from the probe within 20 s";
   }
 
+  /// Starts the legitimate agent `identity` writing `speed` for `robot` in its partition, and waits
+  /// until the robot receives that Drive Direct. Fast DDS 2.9 with Security sometimes leaves one
+  /// endpoint pair unmatched for good (the lab starts such a run again, lab_runner); so does this:
+  /// a probe whose commands have not arrived after 15 s is replaced by a new participant, three
+  /// attempts at most. Returns the attempts used, 0 if the robot was never driven.
+  int driveAs(const std::string& identity, int robot, double speed) {
+    const auto mm_s = static_cast<std::int16_t>(std::lround(speed * 1000));
+    for (int attempt = 1; attempt <= 3; ++attempt) {
+      ChildProcess& agent = startProbe({"command", "--robot", std::to_string(robot), "--speed",
+                                        std::to_string(speed), "--partition",
+                                        dds::robotPartition(robot)},
+                                       securedEnv(lab_, identity));
+      expectLine(agent, "WRITING");
+      if (::testing::Test::HasFatalFailure()) return 0;
+      if (robots_[robot - 1]->waitFor(drives(mm_s, mm_s), 15s)) {
+        if (attempt > 1) RecordProperty("handshake_retries", attempt - 1);
+        return attempt;
+      }
+      const std::lock_guard lock(mutex_);
+      std::cout << identity << " attempt " << attempt << ": robot " << robot
+                << " not driven within 15 s; the monitor "
+                << (commands_seen_.count({robot, mm_s}) > 0 ? "saw" : "did not see")
+                << " its commands\n";
+    }
+    return 0;
+  }
+
   /// Stops a `listen` probe and returns how many samples it received.
   static long stopListener(ChildProcess& probe) {
     probe.signal(SIGTERM);
@@ -212,12 +241,8 @@ class SecurityIntegration : public ::testing::Test {
     ASSERT_NO_FATAL_FAILURE(expectLine(in_default, "WRITING"));
     ASSERT_NO_FATAL_FAILURE(expectLine(listener, "LISTENING"));
 
-    ChildProcess& agent =
-        startProbe({"command", "--robot", "1", "--speed", "0.1", "--partition", "robot_1"},
-                   securedEnv(lab_, "agent-1"));
-    ASSERT_NO_FATAL_FAILURE(expectLine(agent, "WRITING"));
     // Left and right 0.1 m/s -> Drive Direct (100, 100) mm/s.
-    ASSERT_TRUE(robots_[0]->waitFor(drives(100, 100), 20s)) << "agent-1 never drove robot 1";
+    ASSERT_GT(driveAs("agent-1", 1, 0.1), 0) << "agent-1 never drove robot 1";
     EXPECT_FALSE(drove(*robots_[0], 300, 300)) << "an intruder drove robot 1";
     EXPECT_FALSE(drove(*robots_[1], 300, 300)) << "an intruder drove robot 2";
     {
@@ -281,11 +306,7 @@ TEST_F(SecurityIntegration, AgentOneCannotCommandRobotTwo) {
     ASSERT_TRUE(changed_.wait_for(lock, 20s, [&] { return bridge_dropped_unknown_id_ > 0; }))
         << "the bridge never counted agent-1's commands for robot 2 as dropped";
   }
-  ChildProcess& agent2 =
-      startProbe({"command", "--robot", "2", "--speed", "0.1", "--partition", "robot_2"},
-                 securedEnv(lab_, "agent-2"));
-  ASSERT_NO_FATAL_FAILURE(expectLine(agent2, "WRITING"));
-  ASSERT_TRUE(robots_[1]->waitFor(drives(100, 100), 20s)) << "agent-2 never drove robot 2";
+  ASSERT_GT(driveAs("agent-2", 2, 0.1), 0) << "agent-2 never drove robot 2";
   EXPECT_FALSE(drove(*robots_[1], 300, 300)) << "agent-1 drove robot 2";
 }
 
