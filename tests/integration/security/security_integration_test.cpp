@@ -198,10 +198,10 @@ class SecurityIntegration : public ::testing::Test {
   int driveAs(const std::string& identity, int robot, double speed) {
     const auto mm_s = static_cast<std::int16_t>(std::lround(speed * 1000));
     for (int attempt = 1; attempt <= 3; ++attempt) {
-      ChildProcess& agent = startProbe({"command", "--robot", std::to_string(robot), "--speed",
-                                        std::to_string(speed), "--partition",
-                                        dds::robotPartition(robot)},
-                                       securedEnv(lab_, identity));
+      ChildProcess& agent =
+          startProbe({"command", "--robot", std::to_string(robot), "--speed", std::to_string(speed),
+                      "--partition", dds::robotPartition(robot)},
+                     securedEnv(lab_, identity));
       expectLine(agent, "WRITING");
       if (::testing::Test::HasFatalFailure()) return 0;
       if (robots_[robot - 1]->waitFor(drives(mm_s, mm_s), 15s)) {
