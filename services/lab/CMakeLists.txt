@@ -1,15 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
 # hrvo-lab: the simulated lab end to end (README.md). lab_core is the launcher without DDS
-# (settings, processes, metrics); hrvo-lab adds the DDS side and the run itself.
+# (settings, staging, processes, the mission loop, metrics and reports); hrvo-lab adds the DDS
+# side and runs the pieces in order (lab_runner).
 add_subdirectory(figure)
 
-add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp child_process.cpp fastdds_shm.cpp)
+add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp lab_report.cpp lab_staging.cpp
+                     mission_loop.cpp child_process.cpp fastdds_shm.cpp)
 add_library(hrvo::lab_core ALIAS lab_core)
 target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers);
 # hrvo::simulator_core for the simulator's own reading of its settings, faults and camera, so
 # that the launcher refuses up front what the simulator would.
-target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world hrvo::simulator_core
+target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world hrvo::simulator_core hrvo::serial
                                PRIVATE yaml-cpp hrvo::vision)
 hrvo_target_warnings(lab_core)
 
@@ -38,7 +40,8 @@ if(HRVO_BUILD_TESTS)
 endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(lab_test
-    SOURCES test/lab_plan_test.cpp test/lab_metrics_test.cpp test/child_process_test.cpp
+    SOURCES test/lab_plan_test.cpp test/lab_metrics_test.cpp test/lab_report_test.cpp
+            test/lab_staging_test.cpp test/mission_loop_test.cpp test/child_process_test.cpp
             test/fastdds_shm_test.cpp
     LIBS hrvo::lab_core yaml-cpp)
   target_compile_definitions(lab_test PRIVATE

@@ -2,6 +2,7 @@
 #include "child_process.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <fcntl.h>
 #include <sys/prctl.h>
@@ -177,7 +178,11 @@ bool ProcessGroup::anyRunning() const {
 }
 
 ChildProcess* ProcessGroup::find(const std::string& name) {
-  for (ChildProcess& child : children_) {
+  return const_cast<ChildProcess*>(std::as_const(*this).find(name));
+}
+
+const ChildProcess* ProcessGroup::find(const std::string& name) const {
+  for (const ChildProcess& child : children_) {
     if (child.name() == name) return &child;
   }
   return nullptr;

@@ -77,6 +77,7 @@ class ProcessGroup {
   bool waitAll(double seconds);
   [[nodiscard]] bool anyRunning() const;
   [[nodiscard]] ChildProcess* find(const std::string& name);
+  [[nodiscard]] const ChildProcess* find(const std::string& name) const;
   [[nodiscard]] const std::deque<ChildProcess>& children() const { return children_; }
 
  private:

@@ -155,23 +155,4 @@ Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t s
   return distributionOf(std::move(latencies));
 }
 
-std::string appendJsonFields(const std::string& json,
-                             const std::vector<std::pair<std::string, std::string>>& fields) {
-  const std::size_t close = json.find_last_of('}');
-  const std::size_t open = json.find('{');
-  if (close == std::string::npos || open == std::string::npos || open > close) {
-    throw std::runtime_error("metrics: expected a JSON object");
-  }
-  std::string body = json.substr(0, close);
-  while (!body.empty() && (body.back() == '\n' || body.back() == ' ')) body.pop_back();
-  const bool empty_object = body.back() == '{';
-  std::string out = body;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    out += (i == 0 && empty_object) ? "\n" : ",\n";
-    out += "  \"" + fields[i].first + "\": " + fields[i].second;
-  }
-  out += "\n}\n";
-  return out;
-}
-
 }  // namespace hrvo::lab

@@ -4,7 +4,6 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "hrvo/world/run_logs.h"
@@ -58,11 +57,5 @@ Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t s
 
 /// The earliest capture stamp of the frame-truth CSV (the mission's first frame), or 0.
 std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin);
-
-/// `json` (one object, as world::writeMetricsJson writes it) with `fields` (key, JSON value text)
-/// appended at the end of the object.
-/// @throws std::runtime_error if `json` is not an object
-std::string appendJsonFields(const std::string& json,
-                             const std::vector<std::pair<std::string, std::string>>& fields);
 
 }  // namespace hrvo::lab

@@ -16,6 +16,9 @@
 namespace hrvo::lab {
 namespace msg = hrvo_msgs::msg;
 
+static_assert(kLinkUp == msg::RobotTelemetry_Constants::LINK_UP);
+static_assert(kLinkNotObeying == msg::RobotTelemetry_Constants::LINK_NOT_OBEYING);
+
 namespace {
 
 /// One Goal of `spec`'s robot at (x, y) [m] with its preferred speed.

@@ -15,38 +15,9 @@
 #include "hrvo/dds/participant_config.h"
 #include "hrvo/serial/unique_fd.h"
 #include "lab_metrics.h"
+#include "lab_views.h"
 
 namespace hrvo::lab {
-
-/// What the launcher knows of one robot from the topics.
-struct RobotView {
-  std::uint64_t states = 0;     ///< RobotState samples received
-  std::uint64_t unseen_states = 0;  ///< of those, of the robot unseen by the camera (not measured)
-  double x = 0.0, y = 0.0;      ///< [m] last estimate
-  std::uint64_t commands = 0;   ///< WheelCommand samples seen by the launcher
-  std::uint64_t bridge_commands = 0;  ///< RobotTelemetry.commands_received: taken by the bridge
-  std::uint8_t link_state = 0;  ///< RobotTelemetry.link_state (0: none yet)
-  std::uint8_t oi_mode = 255;   ///< RobotTelemetry.oi_mode (255: unknown)
-  /// When the last RobotTelemetry arrived (the bridge sends one per sensor frame).
-  std::optional<std::chrono::steady_clock::time_point> telemetry_arrival;
-};
-
-/// The last Health sample of one service instance.
-struct HealthView {
-  std::string service;
-  std::uint64_t samples_received = 0;
-  std::uint64_t dropped = 0;  ///< not finite + out of range + unknown id + stale
-  std::uint64_t samples_lost = 0;
-  std::uint64_t deadline_misses = 0;
-  std::string last_error;
-  std::chrono::steady_clock::time_point arrival;  ///< when this sample arrived
-};
-
-/// RobotStates of ids that are not the lab's robots (phantoms, another lab's).
-struct ForeignStates {
-  std::uint64_t count = 0;
-  int last_id = -1;
-};
 
 /// The launcher's DDS side: publishes the scenario's goals, watches states, telemetry and
 /// commands (to know when the lab is ready and to show progress) and records every state for the

@@ -1,9 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "lab_runner.h"
 
-#include <fcntl.h>
 #include <poll.h>
-#include <sys/file.h>
 #include <sys/inotify.h>
 #include <sys/resource.h>
 #include <sys/signalfd.h>
@@ -16,30 +14,27 @@
 #include <csignal>
 #include <cstdio>
 #include <fstream>
-#include <iostream>
 #include <limits>
 #include <map>
 #include <set>
-#include <sstream>
 #include <stdexcept>
 #include <thread>
 
 #include <yaml-cpp/yaml.h>
 
 #include "child_process.h"
-#include "hrvo/serial/unique_fd.h"
 #include "fastdds_shm.h"
 #include "hrvo/config/scenario.h"
-#include "hrvo/config/yaml_map.h"
 #include "hrvo/dds/dds.h"
-#include "hrvo/dds/shared_memory.h"
 #include "hrvo/lab/trace_figure.h"
-#include "hrvo/world/metrics.h"
-#include "hrvo/world/output_file.h"
+#include "hrvo/serial/unique_fd.h"
 #include "lab_config.h"
 #include "lab_metrics.h"
 #include "lab_node.h"
 #include "lab_plan.h"
+#include "lab_report.h"
+#include "lab_staging.h"
+#include "mission_loop.h"
 
 namespace hrvo::lab {
 namespace {
@@ -49,114 +44,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-void writeFile(const fs::path& path, const std::string& text) {
-  if (!world::writeFileAtomically(path, text)) {
-    throw std::runtime_error(path.string() + ": cannot write file");
-  }
-}
-
-/// Copies `file` to dir/name (unless it is that file) and returns the copy's path.
-fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
-  const fs::path copy = dir / name;
-  std::error_code error;
-  if (fs::exists(copy) && fs::equivalent(file, copy, error)) return copy;
-  if (!fs::copy_file(file, copy, fs::copy_options::overwrite_existing, error)) {
-    throw std::runtime_error(copy.string() + ": cannot copy " + file.string() + " there: " +
-                             error.message());
-  }
-  return copy;
-}
-
-// [byte] What a run writes at most: per robot and frame (at most 30 Hz) a trace row, a frame-truth
-// row and a command-log row (~60 bytes each, measured: four_corners 1085 trace rows, 56 kB), with
-// room to spare, plus logs and the figure.
-std::uintmax_t resultBytes(const config::Scenario& scenario, std::optional<double> soak_duration) {
-  constexpr double kMaxFrameRate = 30.0;
-  constexpr double kBytesPerRobotFrame = 256.0;
-  constexpr std::uintmax_t kLogsAndFigure = 32u << 20;
-  const double seconds = soak_duration.value_or(scenario.max_time);
-  return kLogsAndFigure + static_cast<std::uintmax_t>(static_cast<double>(scenario.robots.size()) *
-                                                      seconds * kMaxFrameRate *
-                                                      kBytesPerRobotFrame);
-}
-
-// A full disk found at the end would lose the mission's results: refuse before it starts. `dir`
-// need not exist yet (its nearest existing parent is asked).
-void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
-  fs::path existing = dir;
-  while (!fs::exists(existing) && existing.has_parent_path() && existing != existing.parent_path()) {
-    existing = existing.parent_path();
-  }
-  std::error_code error;
-  const fs::space_info space = fs::space(existing, error);
-  if (error) throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
-  if (space.available < needed) {
-    throw std::runtime_error(dir.string() + ": " + std::to_string(space.available >> 20) +
-                             " MiB free, the run's results need up to " +
-                             std::to_string((needed + (1u << 20) - 1) >> 20) +
-                             " MiB: free some space or choose another --out");
-  }
-}
-
-// Every participant of the run that maps its segment in this /dev/shm, together: each service
-// checks its own, but they start at once and a SIGBUS or a refusal halfway would leave a broken
-// run. A service behind a --prefix wrapper may have its own /dev/shm (hrvo-netns gives each
-// namespace one) and checks it itself.
-void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
-                         const std::map<std::string, std::vector<std::string>>& prefixes,
-                         int agents) {
-  const auto small = dds::sharedMemoryBytes(dds);
-  if (!small) return;  // the profile uses no shared memory
-  dds::ParticipantConfig frames = dds;
-  frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
-  std::uint64_t needed = *small;  // the launcher's own
-  int participants = 1;
-  const auto add = [&](const std::string& service, std::uint64_t bytes, int count) {
-    if (prefixes.count(service) != 0) return;
-    needed += bytes * static_cast<std::uint64_t>(count);
-    participants += count;
-  };
-  add("simulator", dds::sharedMemoryBytes(frames).value_or(*small), 1);
-  add("localization", *small, 1);
-  add("bridge", *small, 1);
-  add("agent", *small, agents);
-  const auto free = dds::freeBytes(dds::kShmDir);
-  if (!free) return;  // no /dev/shm: Fast DDS will say
-  const std::string who = "the lab's " + std::to_string(participants) + " DDS participants";
-  if (const auto shortage = dds::shmShortage(needed, *free, who)) throw std::runtime_error(*shortage);
-}
-
-// One lab per DDS domain: a second one would hear the first's states and goals and both would
-// collide. On this machine the domain is claimed with a lock file held for the run; across
-// machines, a lab's participants already on the domain are found by discovery.
-serial::UniqueFd claimDomain(int domain) {
-  const fs::path lock_file =
-      fs::temp_directory_path() / ("hrvo-lab-domain-" + std::to_string(domain) + ".lock");
-  serial::UniqueFd fd(::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
-  if (!fd) throw std::runtime_error(lock_file.string() + ": cannot open the domain's lock file");
-  if (::flock(fd.get(), LOCK_EX | LOCK_NB) != 0) {
-    std::ifstream holder(lock_file);
-    std::string pid;
-    holder >> pid;
-    throw std::runtime_error("domain " + std::to_string(domain) +
-                             " is in use by another hrvo-lab on this machine (pid " +
-                             (pid.empty() ? "?" : pid) + "): choose another --domain");
-  }
-  const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd.get(), 0) != 0 || ::write(fd.get(), pid.data(), pid.size()) < 0) {
-    // The lock is what counts; the pid is only for the message.
-  }
-  return fd;
 }
 
 // The names the lab's own processes give their participants (agents: agent_<id>).
@@ -183,34 +70,6 @@ void requireNoOtherLab(dds::ParticipantConfig config, int domain) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));  // polling the discovery window
   }
-}
-
-YAML::Node loadYaml(const fs::path& path) {
-  try {
-    return YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& error) {
-    throw config::ConfigError(path.string() + ": " + error.what());
-  }
-}
-
-// A service binary: in bin_dir if given, else next to hrvo-lab (installed) or in its sibling
-// build directory (build/services/<service>/hrvo-<service>).
-fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
-  std::vector<fs::path> candidates;
-  if (!bin_dir.empty()) {
-    candidates.push_back(bin_dir / name);
-  } else {
-    std::error_code error;
-    const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
-    candidates.push_back(self / name);
-    candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
-  }
-  for (const fs::path& candidate : candidates) {
-    if (::access(candidate.c_str(), X_OK) == 0) return fs::absolute(candidate).lexically_normal();
-  }
-  throw config::ConfigError(name + ": not found (looked at " + candidates.front().string() +
-                            (candidates.size() > 1 ? ", " + candidates.back().string() : "") +
-                            "; --bin-dir DIR names the services' directory)");
 }
 
 class SignalFd {
@@ -282,12 +141,8 @@ class LabRun {
   void startServices();
   void waitUntilReady();
   void runMission();
-  void runSoak();
-  void printProgress(double t) const;
-  // Throws RunFailed if a service that published Health has gone silent (health_silence).
-  void checkHealthSilence() const;
+  [[nodiscard]] LabSnapshot snapshot() const;
   void sampleMemory(double t);
-  void writeSoakReport(const YAML::Node& metrics) const;
   void shutdown();
   int report();
 
@@ -325,19 +180,9 @@ class LabRun {
   serial::UniqueFd domain_claim_;  // the domain's lock file, held for the run
   std::vector<StateSample> node_states_;
   ForeignStates foreign_states_;
-  // Soak run: goals reached per robot, memory samples per process, health at the end.
-  std::map<int, int> legs_;
-  std::map<std::string, std::vector<std::pair<double, long>>> rss_kb_;  // (mission t, VmRSS)
-  std::map<std::string, HealthView> start_health_, final_health_;
-  double soak_time_ = 0.0;
+  SoakRecord soak_;  // the mission's legs and time; a soak's memory and health too
 };
 
-/// The launcher's view of arrival: the robot's estimate within its goal radius of `target_W`,
-/// plus 2 cm for the estimate's noise (the world judges arrival on the truth).
-bool estimateReached(const RobotView& view, const config::RobotSpec& spec,
-                     const Eigen::Vector2d& target_W) {
-  return std::hypot(view.x - target_W.x(), view.y - target_W.y()) <= spec.goal_radius + 0.02;
-}
 
 /// VmRSS [kB] of a process, or -1 if it cannot be read (the process is gone).
 long residentKb(pid_t pid) {
@@ -358,21 +203,8 @@ std::vector<std::string> LabRun::wrapped(const std::string& service, const std::
                                          const std::string& id,
                                          std::vector<std::string> argv) const {
   const auto prefix = options_.prefixes.find(service);
-  if (prefix == options_.prefixes.end()) return argv;
-  const std::pair<std::string, std::string> placeholders[] = {
-      {"{id}", id}, {"{name}", name}, {"{out}", out_.string()}};
-  std::vector<std::string> command;
-  for (std::string word : prefix->second) {
-    for (const auto& [placeholder, value] : placeholders) {
-      for (std::size_t at = 0; (at = word.find(placeholder, at)) != std::string::npos;
-           at += value.size()) {
-        word.replace(at, placeholder.size(), value);
-      }
-    }
-    command.push_back(word);
-  }
-  command.insert(command.end(), argv.begin(), argv.end());
-  return command;
+  return wrapCommand(prefix != options_.prefixes.end() ? &prefix->second : nullptr, id, name, out_,
+                     std::move(argv));
 }
 
 void LabRun::prepare() {
@@ -439,12 +271,7 @@ void LabRun::prepare() {
   lab_.dds.profiles_file =
       copyInto(config_dir_, lab_.dds.profiles_file, lab_.dds.profiles_file.filename());
   // Outputs of an earlier run in the same place must not pass for this run's.
-  for (const fs::path& old : {out_ / "trace.csv", out_ / "metrics.json", out_ / "trace.png",
-                              run_dir_ / "ports.yaml", run_dir_ / "camera.yaml",
-                              run_dir_ / "frame_truth.csv", run_dir_ / "commands.csv",
-                              run_dir_ / "simulator_metrics.json"}) {
-    fs::remove(old);
-  }
+  for (const fs::path& old : earlierOutputs(out_, run_dir_)) fs::remove(old);
   simulator_template_ = loadYaml(lab_.simulator_template);
   writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
   writeFile(config_dir_ / "ctl.yaml", ctlSettings(plan()));
@@ -586,114 +413,60 @@ void LabRun::waitUntilReady() {
   progress(line);
 }
 
-void LabRun::printProgress(double t) const {
-  const std::map<int, RobotView> robots = node_->robots();
-  int arrived = 0, with_goal = 0, links_up = 0, legs = 0;
-  std::uint64_t states = 0, commands = 0;
-  double closest = INFINITY;
-  std::string link_notes;
-  for (const config::RobotSpec& a : scenario_.robots) {
-    const RobotView& view = robots.at(a.id);
-    states += view.states;
-    for (const config::RobotSpec& b : scenario_.robots) {
-      if (b.id <= a.id) continue;
-      const RobotView& other = robots.at(b.id);
-      closest =
-          std::min(closest, std::hypot(view.x - other.x, view.y - other.y) - a.radius - b.radius);
-    }
-    if (!a.goal_W) continue;
-    ++with_goal;
-    commands += view.commands;
-    // A link counts as up only on fresh telemetry: a dead bridge's last word was "up".
-    const double telemetry_age = view.telemetry_arrival
-                                     ? secondsSince(*view.telemetry_arrival)
-                                     : std::numeric_limits<double>::infinity();
-    char note[64];
-    if (telemetry_age > lab_.telemetry_stale) {
-      std::snprintf(note, sizeof note, "  robot %d: telemetry %.1f s old", a.id, telemetry_age);
-      link_notes += note;
-    } else if (view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_NOT_OBEYING) {
-      std::snprintf(note, sizeof note, "  robot %d: NOT OBEYING", a.id);
-      link_notes += note;
-    } else if (view.link_state == hrvo_msgs::msg::RobotTelemetry_Constants::LINK_UP) {
-      ++links_up;
-    }
-    arrived += estimateReached(view, a, *a.goal_W);
-    if (legs_.count(a.id) != 0) legs += legs_.at(a.id);
-  }
-  char line[240];
-  if (options_.soak_duration) {
-    std::snprintf(line, sizeof line,
-                  "[%7.1f s of %.0f] goals reached %d  closest gap %.2f m  links up %d/%d  "
-                  "states %llu  commands %llu",
-                  t, *options_.soak_duration, legs, closest, links_up, with_goal,
-                  static_cast<unsigned long long>(states),
-                  static_cast<unsigned long long>(commands));
-  } else {
-    std::snprintf(line, sizeof line,
-                  "[%6.1f s] arrived %d/%d  closest gap %.2f m  links up %d/%d  states %llu  "
-                  "commands %llu",
-                  t, arrived, with_goal, closest, links_up, with_goal,
-                  static_cast<unsigned long long>(states),
-                  static_cast<unsigned long long>(commands));
-  }
-  const ForeignStates foreign = node_->foreignStates();
-  if (foreign.count > 0) {
-    char note[96];
-    std::snprintf(note, sizeof note, "  %llu states of ids not in the lab (last: %d)",
-                  static_cast<unsigned long long>(foreign.count), foreign.last_id);
-    link_notes += note;
-  }
-  progress(line + link_notes);
-}
-
-void LabRun::checkHealthSilence() const {
-  for (const auto& [instance, view] : node_->health()) {
-    if (expected_exits_.count(instance) != 0) continue;
-    const double silent = secondsSince(view.arrival);
-    if (silent > lab_.health_silence) {
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "%s has published no Health for %.1f s: dead or hung (a --prefix wrapper "
-                    "may hide its exit)", instance.c_str(), silent);
-      throw RunFailed(line);
-    }
-  }
+LabSnapshot LabRun::snapshot() const {
+  LabSnapshot lab;
+  lab.now = Clock::now();
+  lab.t = std::chrono::duration<double>(lab.now - *mission_start_).count();
+  lab.simulator_running = processes_.find("simulator")->running();
+  lab.robots = node_->robots();
+  lab.health = node_->health();
+  lab.foreign = node_->foreignStates();
+  return lab;
 }
 
 void LabRun::runMission() {
+  MissionSettings settings;
+  settings.max_time = scenario_.max_time;
+  settings.end_grace = lab_.startup_timeout;
+  settings.progress_period = lab_.progress_period;
+  settings.health_silence = lab_.health_silence;
+  settings.telemetry_stale = lab_.telemetry_stale;
+  settings.kill_agents = options_.kill_agents;
+  settings.soak_duration = options_.soak_duration;
+  settings.soak_sample_period = options_.soak_sample_period;
+  MissionLoop loop(scenario_, settings);
   if (options_.soak_duration) {
-    runSoak();
-    return;
+    sampleMemory(0.0);
+    soak_.start_health = node_->health();
   }
-  Clock::time_point last_progress = Clock::now();
-  std::map<int, bool> killed;
-  while (processes_.find("simulator")->running()) {
-    const double t = secondsSince(*mission_start_);
-    for (const auto& [robot_id, at] : options_.kill_agents) {
-      if (t < at || killed[robot_id]) continue;
-      killed[robot_id] = true;
+  for (;;) {
+    const LabSnapshot lab = snapshot();
+    const MissionStep step = loop.step(lab);
+    soak_.duration = lab.t;
+    for (const int robot_id : step.kill_agents) {
       const std::string name = agentInstance(robot_id);
       expected_exits_.insert(name);
       processes_.find(name)->signal(SIGKILL);
       char line[96];
-      std::snprintf(line, sizeof line, "[%6.1f s] fault: SIGKILL to %s", t, name.c_str());
+      std::snprintf(line, sizeof line, "[%6.1f s] fault: SIGKILL to %s", lab.t, name.c_str());
       progress(line);
     }
-    if (t > scenario_.max_time + lab_.startup_timeout) {
-      throw RunFailed("the simulator did not end the run by max_time");
+    for (const GoalOrder& goal : step.goals) {
+      if (!node_->publishGoal(goal.robot_id, goal.goal_W.x(), goal.goal_W.y())) {
+        throw RunFailed("DDS refused a Goal");
+      }
     }
-    checkHealthSilence();
-    if (secondsSince(last_progress) >= lab_.progress_period) {
-      last_progress = Clock::now();
-      printProgress(t);
-    }
-    double next = lab_.progress_period - secondsSince(last_progress);
-    for (const auto& [robot_id, at] : options_.kill_agents) {
-      if (!killed[robot_id]) next = std::min(next, at - t);
-    }
-    waitForEvents(std::max(0.001, next));
+    if (step.sample_memory) sampleMemory(lab.t);
+    if (step.progress) progress(*step.progress);
+    if (step.failure) throw RunFailed(*step.failure);
+    if (step.done) break;
+    waitForEvents(step.wait);
     node_->clearEvents();
+  }
+  soak_.legs = loop.legs();
+  if (options_.soak_duration) {
+    sampleMemory(soak_.duration);
+    soak_.final_health = node_->health();
   }
 }
 
@@ -701,128 +474,8 @@ void LabRun::sampleMemory(double t) {
   for (const ChildProcess& child : processes_.children()) {
     if (!child.running()) continue;
     const long kb = residentKb(child.pid());
-    if (kb >= 0) rss_kb_[child.name()].emplace_back(t, kb);
+    if (kb >= 0) soak_.rss_kb[child.name()].emplace_back(t, kb);
   }
-}
-
-// Every robot shuttles between its start and its goal: on reaching one (estimateReached), it
-// gets the other as its new goal. The simulator (--endless) moves the goal in the world too and
-// never ends the run itself: the launcher stops it after the duration.
-void LabRun::runSoak() {
-  const double duration = *options_.soak_duration;
-  const double progress_period = std::max(lab_.progress_period, 10.0);
-  std::map<int, bool> to_goal;
-  for (const config::RobotSpec& spec : scenario_.robots) {
-    if (!spec.goal_W) continue;
-    to_goal[spec.id] = true;
-    legs_[spec.id] = 0;
-  }
-  sampleMemory(0.0);
-  start_health_ = node_->health();
-  Clock::time_point last_progress = Clock::now();
-  double next_sample = options_.soak_sample_period;
-  while (processes_.find("simulator")->running()) {
-    const double t = secondsSince(*mission_start_);
-    soak_time_ = t;
-    if (t >= duration) break;
-    checkHealthSilence();
-    const std::map<int, RobotView> robots = node_->robots();
-    for (const config::RobotSpec& spec : scenario_.robots) {
-      if (!spec.goal_W) continue;
-      const Eigen::Vector2d target = to_goal[spec.id] ? *spec.goal_W : spec.start_W;
-      const RobotView& view = robots.at(spec.id);
-      if (!estimateReached(view, spec, target)) continue;
-      const Eigen::Vector2d next = to_goal[spec.id] ? spec.start_W : *spec.goal_W;
-      if (!node_->publishGoal(spec.id, next.x(), next.y())) throw RunFailed("DDS refused a Goal");
-      to_goal[spec.id] = !to_goal[spec.id];
-      ++legs_[spec.id];
-    }
-    if (t >= next_sample) {
-      sampleMemory(t);
-      next_sample += options_.soak_sample_period;
-    }
-    if (secondsSince(last_progress) >= progress_period) {
-      last_progress = Clock::now();
-      printProgress(t);
-    }
-    const double wait = std::min({progress_period - secondsSince(last_progress), next_sample - t,
-                                  duration - t});
-    waitForEvents(std::max(0.001, wait));
-    node_->clearEvents();
-  }
-  sampleMemory(soak_time_);
-  final_health_ = node_->health();
-}
-
-void LabRun::writeSoakReport(const YAML::Node& metrics) const {
-  std::ostringstream json;
-  json.precision(6);
-  json << "{\n  \"scenario\": " << world::jsonString(scenario_.name) << ",\n  \"duration_s\": " << soak_time_
-       << ",\n  \"collisions\": " << metrics["collisions"].as<int>()
-       << ",\n  \"min_clearance_m\": " << metrics["min_clearance_m"].as<double>()
-       << ",\n  \"goals_reached\": {";
-  int total_legs = 0;
-  for (auto it = legs_.begin(); it != legs_.end(); ++it) {
-    json << (it == legs_.begin() ? "" : ", ") << "\"" << it->first << "\": " << it->second;
-    total_legs += it->second;
-  }
-  json << "},\n  \"goals_reached_total\": " << total_legs << ",\n  \"memory_kb\": {";
-  // Growth is measured from the first sample after a warm-up of a tenth of the run (at least
-  // one sample period): start-up allocations (DDS discovery, first frames) are not a leak.
-  const double warm_up = std::max(options_.soak_sample_period, 0.1 * soak_time_);
-  bool first = true;
-  std::printf("hrvo-lab: soak %.0f s: %d goals reached, %d collisions, min clearance %.3f m\n",
-              soak_time_, total_legs, metrics["collisions"].as<int>(),
-              metrics["min_clearance_m"].as<double>());
-  std::printf("hrvo-lab: %-14s %10s %10s %10s %10s %12s\n", "process", "start kB", "warm kB",
-              "end kB", "max kB", "growth kB/h");
-  for (const auto& [name, samples] : rss_kb_) {
-    if (samples.empty()) continue;
-    const auto warm = std::find_if(samples.begin(), samples.end(),
-                                   [&](const auto& sample) { return sample.first >= warm_up; });
-    const auto& [warm_t, warm_kb] = warm != samples.end() ? *warm : samples.back();
-    const auto& [end_t, end_kb] = samples.back();
-    long max_kb = 0;
-    for (const auto& sample : samples) max_kb = std::max(max_kb, sample.second);
-    const double growth_per_hour =
-        end_t > warm_t ? 3600.0 * static_cast<double>(end_kb - warm_kb) / (end_t - warm_t) : 0.0;
-    json << (first ? "\n" : ",\n") << "    \"" << name << "\": {\"start\": " << samples.front().second
-         << ", \"warm\": " << warm_kb << ", \"end\": " << end_kb << ", \"max\": " << max_kb
-         << ", \"growth_kb_per_hour\": " << world::jsonNumber(growth_per_hour)
-         << ", \"samples\": " << samples.size() << "}";
-    first = false;
-    std::printf("hrvo-lab: %-14s %10ld %10ld %10ld %10ld %12.0f\n", name.c_str(),
-                samples.front().second, warm_kb, end_kb, max_kb, growth_per_hour);
-  }
-  // Counters over the soak: the last Health minus the one at its start (start-up, before
-  // every service locked on, is the lab run's business).
-  json << "\n  },\n  \"health\": {";
-  first = true;
-  std::printf("hrvo-lab: %-14s %12s %10s %10s %10s\n", "instance", "received", "dropped", "lost",
-              "deadline");
-  for (const auto& [instance, last] : final_health_) {
-    HealthView health = last;
-    const auto start = start_health_.find(instance);
-    if (start != start_health_.end()) {
-      health.samples_received -= start->second.samples_received;
-      health.dropped -= start->second.dropped;
-      health.samples_lost -= start->second.samples_lost;
-      health.deadline_misses -= start->second.deadline_misses;
-    }
-    json << (first ? "\n" : ",\n") << "    \"" << instance << "\": {\"service\": \""
-         << health.service << "\", \"samples_received\": " << health.samples_received
-         << ", \"dropped\": " << health.dropped << ", \"samples_lost\": " << health.samples_lost
-         << ", \"deadline_misses\": " << health.deadline_misses << "}";
-    first = false;
-    std::printf("hrvo-lab: %-14s %12llu %10llu %10llu %10llu\n", instance.c_str(),
-                static_cast<unsigned long long>(health.samples_received),
-                static_cast<unsigned long long>(health.dropped),
-                static_cast<unsigned long long>(health.samples_lost),
-                static_cast<unsigned long long>(health.deadline_misses));
-  }
-  json << "\n  }\n}\n";
-  writeFile(out_ / "soak.json", json.str());
-  std::printf("hrvo-lab: wrote %s\n", (out_ / "soak.json").c_str());
 }
 
 void LabRun::waitForEvents(double seconds, int extra_fd) {
@@ -896,12 +549,12 @@ int LabRun::report() {
                  (failure_.empty() ? "the simulator wrote no metrics" : failure_).c_str());
     return interrupted_ ? kExitInterrupted : kExitRunFailed;
   }
-  std::vector<std::pair<std::string, std::string>> fields;
+  LabMeasurements measured;
   const std::string truth = fs::exists(run_dir_ / "frame_truth.csv")
                                 ? readFile(run_dir_ / "frame_truth.csv")
                                 : std::string(kFrameTruthHeader) + "\n";
   const std::string truth_origin = (run_dir_ / "frame_truth.csv").string();
-  const Distribution localization = localizationError(truth, truth_origin, node_states_);
+  measured.localization = localizationError(truth, truth_origin, node_states_);
   const std::string commands = fs::exists(run_dir_ / "commands.csv")
                                    ? readFile(run_dir_ / "commands.csv")
                                    : std::string(kCommandLogHeader) + "\n";
@@ -909,36 +562,18 @@ int LabRun::report() {
   const std::int64_t first_frame = firstCaptureNs(truth, truth_origin);
   const std::int64_t since =
       first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max();
-  const CommandLatency command_latency =
-      commandLatency(commands, (run_dir_ / "commands.csv").string(), since);
-  const Distribution& latency = command_latency.to_bridge;
-  const Distribution state_latency = stateLatency(node_states_, since);
-  fields.emplace_back("localization_error_p50_m", world::jsonNumber(localization.p50));
-  fields.emplace_back("localization_error_p95_m", world::jsonNumber(localization.p95));
-  fields.emplace_back("localization_error_max_m", world::jsonNumber(localization.max));
-  fields.emplace_back("localization_samples", std::to_string(localization.samples));
-  fields.emplace_back("state_latency_p50_ms", world::jsonNumber(1e3 * state_latency.p50));
-  fields.emplace_back("state_latency_p99_ms", world::jsonNumber(1e3 * state_latency.p99));
-  fields.emplace_back("command_latency_p50_ms",
-                      world::jsonNumber(1e3 * command_latency.to_command.p50));
-  fields.emplace_back("command_latency_p99_ms",
-                      world::jsonNumber(1e3 * command_latency.to_command.p99));
-  fields.emplace_back("e2e_latency_p50_ms", world::jsonNumber(1e3 * latency.p50));
-  fields.emplace_back("e2e_latency_p99_ms", world::jsonNumber(1e3 * latency.p99));
-  fields.emplace_back("e2e_latency_max_ms", world::jsonNumber(1e3 * latency.max));
-  fields.emplace_back("latency_samples", std::to_string(latency.samples));
-  fields.emplace_back("shm_zombie_files_removed", std::to_string(shm_files_removed_));
-  fields.emplace_back("shm_zombie_files_left", std::to_string(shm_files_left_));
-  fields.emplace_back("interrupted", interrupted_ ? "true" : "false");
-  fields.emplace_back("foreign_states", std::to_string(foreign_states_.count));
-  std::string processes = "{";
+  measured.command_latency = commandLatency(commands, (run_dir_ / "commands.csv").string(), since);
+  measured.state_latency = stateLatency(node_states_, since);
+  measured.shm_files_removed = shm_files_removed_;
+  measured.shm_files_left = shm_files_left_;
+  measured.interrupted = interrupted_;
+  measured.foreign_states = foreign_states_.count;
   for (const ChildProcess& child : processes_.children()) {
-    processes += (processes.size() > 1 ? ", \"" : "\"") + child.name() + "\": \"" +
-                 child.describe() + "\"";
+    measured.processes.emplace_back(child.name(), child.describe());
   }
-  fields.emplace_back("processes", processes + "}");
-  const std::string metrics = appendJsonFields(readFile(simulator_metrics), fields);
-  writeFile(out_ / "metrics.json", metrics);
+  const nlohmann::ordered_json metrics =
+      labMetrics(readFile(simulator_metrics), simulator_metrics.string(), measured);
+  writeFile(out_ / "metrics.json", metrics.dump(2) + "\n");
 
   const std::vector<TraceRow> rows = [&] {
     std::ifstream trace(out_ / "trace.csv");
@@ -948,26 +583,15 @@ int LabRun::report() {
   figure.disc_period = lab_.figure_disc_period;
   writeTraceFigure(out_ / "trace.png", scenario_, rows, figure);
 
-  const YAML::Node m = YAML::Load(metrics);
-  const bool arrived = m["all_reached"].as<bool>();
-  const int collisions = m["collisions"].as<int>();
+  const bool arrived = metrics.value("all_reached", false);
+  const int collisions = metrics.value("collisions", 0);
   if (options_.soak_duration) {
-    writeSoakReport(m);
+    soak_.sample_period = options_.soak_sample_period;
+    const nlohmann::ordered_json soak = soakReport(scenario_.name, metrics, soak_);
+    writeFile(out_ / "soak.json", soak.dump(2) + "\n");
+    std::printf("%shrvo-lab: wrote %s\n", soakSummary(soak).c_str(), (out_ / "soak.json").c_str());
   } else {
-    std::printf(
-        "hrvo-lab: %s: %s, %d collisions, min clearance %.3f m, makespan %.1f s, time ratio "
-        "%.2f, path ratio %.3f, oscillations/robot %.2f\n"
-        "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%zu states); end-to-end "
-        "latency capture -> bridge p50 %.1f ms, p99 %.1f ms (%zu commands)\n"
-        "hrvo-lab: latency stages p50 / p99: capture -> state %.1f / %.1f ms, -> agent's "
-        "command %.1f / %.1f ms\n",
-        scenario_.name.c_str(), arrived ? "all arrived" : "NOT all arrived", collisions,
-        m["min_clearance_m"].as<double>(), m["makespan_s"].as<double>(),
-        m["mean_time_ratio"].as<double>(), m["mean_path_ratio"].as<double>(),
-        m["oscillations_per_robot"].as<double>(), 1e3 * localization.p50,
-        1e3 * localization.p95, localization.samples, 1e3 * latency.p50, 1e3 * latency.p99,
-        latency.samples, 1e3 * state_latency.p50, 1e3 * state_latency.p99,
-        1e3 * command_latency.to_command.p50, 1e3 * command_latency.to_command.p99);
+    std::printf("%s", missionSummary(metrics).c_str());
   }
   std::printf("hrvo-lab: wrote %s, %s, %s\n", (out_ / "trace.csv").c_str(),
               (out_ / "metrics.json").c_str(), (out_ / "trace.png").c_str());

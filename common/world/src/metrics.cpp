@@ -33,34 +33,6 @@ std::int64_t gridIndex(double offset, double inverse_cell_size) {
 
 }  // namespace
 
-std::string jsonNumber(double value) {
-  if (!std::isfinite(value)) return "null";
-  char buffer[64];
-  std::snprintf(buffer, sizeof buffer, "%.6g", value);
-  return buffer;
-}
-
-std::string jsonString(std::string_view value) {
-  std::string out = "\"";
-  for (const char c : value) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      case '\r': out += "\\r"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char escaped[8];
-          std::snprintf(escaped, sizeof escaped, "\\u%04x", static_cast<unsigned>(c));
-          out += escaped;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
 
 void MetricsRecorder::observe(const World& world) {
   const auto& robots = world.robots();
@@ -224,35 +196,37 @@ Metrics MetricsRecorder::finish(const World& world) const {
   return metrics;
 }
 
-void writeMetricsJson(const Metrics& m, std::ostream& out) {
-  out << "{\n";
-  out << "  \"scenario\": " << jsonString(m.scenario) << ",\n";
-  out << "  \"mode\": " << jsonString(m.mode) << ",\n";
-  out << "  \"all_reached\": " << (m.all_reached ? "true" : "false") << ",\n";
-  out << "  \"arrived\": " << m.arrived << ",\n";
-  out << "  \"robots\": " << m.robots << ",\n";
-  out << "  \"collisions\": " << m.collisions << ",\n";
-  out << "  \"collision_pairs\": [";
-  for (std::size_t i = 0; i < m.collision_pairs.size(); ++i) {
-    out << (i ? ", " : "") << "[" << m.collision_pairs[i].first << ", "
-        << m.collision_pairs[i].second << "]";
-  }
-  out << "],\n";
-  out << "  \"min_clearance_m\": " << jsonNumber(m.min_clearance_m) << ",\n";
-  out << "  \"makespan_s\": " << jsonNumber(m.makespan_s) << ",\n";
-  out << "  \"mean_time_ratio\": " << jsonNumber(m.mean_time_ratio) << ",\n";
-  out << "  \"mean_path_ratio\": " << jsonNumber(m.mean_path_ratio) << ",\n";
-  out << "  \"oscillations_per_robot\": " << jsonNumber(m.oscillations_per_robot) << ",\n";
-  out << "  \"solver_ns_per_agent_step\": " << jsonNumber(m.solver_ns_per_agent_step) << ",\n";
-  out << "  \"infeasible_agent_steps\": " << m.infeasible_agent_steps << ",\n";
-  out << "  \"unseen_neighbor_agent_steps\": " << m.unseen_neighbor_agent_steps << ",\n";
-  out << "  \"stale_stop_agent_steps\": " << m.stale_stop_agent_steps << ",\n";
-  out << "  \"dropouts\": " << m.dropouts << ",\n";
-  out << "  \"agent_steps\": " << m.agent_steps << ",\n";
-  out << "  \"steps\": " << m.steps << ",\n";
-  out << "  \"sim_time_s\": " << jsonNumber(m.sim_time_s) << "\n";
-  out << "}\n";
+nlohmann::ordered_json metricsJson(const Metrics& m) {
+  // Non-finite numbers (no pair, no arrival) are null in the object too, not only when written.
+  const auto number = [](double value) {
+    return std::isfinite(value) ? nlohmann::ordered_json(value) : nlohmann::ordered_json(nullptr);
+  };
+  nlohmann::ordered_json json;
+  json["scenario"] = m.scenario;
+  json["mode"] = m.mode;
+  json["all_reached"] = m.all_reached;
+  json["arrived"] = m.arrived;
+  json["robots"] = m.robots;
+  json["collisions"] = m.collisions;
+  json["collision_pairs"] = nlohmann::ordered_json::array();
+  for (const auto& [a, b] : m.collision_pairs) json["collision_pairs"].push_back({a, b});
+  json["min_clearance_m"] = number(m.min_clearance_m);
+  json["makespan_s"] = number(m.makespan_s);
+  json["mean_time_ratio"] = number(m.mean_time_ratio);
+  json["mean_path_ratio"] = number(m.mean_path_ratio);
+  json["oscillations_per_robot"] = number(m.oscillations_per_robot);
+  json["solver_ns_per_agent_step"] = number(m.solver_ns_per_agent_step);
+  json["infeasible_agent_steps"] = m.infeasible_agent_steps;
+  json["unseen_neighbor_agent_steps"] = m.unseen_neighbor_agent_steps;
+  json["stale_stop_agent_steps"] = m.stale_stop_agent_steps;
+  json["dropouts"] = m.dropouts;
+  json["agent_steps"] = m.agent_steps;
+  json["steps"] = m.steps;
+  json["sim_time_s"] = number(m.sim_time_s);
+  return json;
 }
+
+void writeMetricsJson(const Metrics& m, std::ostream& out) { out << metricsJson(m).dump(2) << '\n'; }
 
 void writeTraceHeader(std::ostream& out) { out << "t,id,x,y,theta,vx,vy\n"; }
 

@@ -281,12 +281,19 @@ TEST(Metrics, JsonHasTheRequiredKeys) {
   }
 }
 
-TEST(Json, NumbersAndStringsAreValidJsonWhateverTheirValue) {
-  EXPECT_EQ(jsonNumber(0.25), "0.25");
-  EXPECT_EQ(jsonNumber(std::nan("")), "null");
-  EXPECT_EQ(jsonNumber(-std::numeric_limits<double>::infinity()), "null");
-  EXPECT_EQ(jsonString("four_corners"), "\"four_corners\"");
-  EXPECT_EQ(jsonString("a\"b\\c\nd\x01"), "\"a\\\"b\\\\c\\nd\\u0001\"");
+TEST(Json, NonFiniteNumbersAreNull) {
+  World world(twoRobots(1.0));
+  MetricsRecorder recorder;
+  recorder.observe(world);
+  Metrics metrics = recorder.finish(world);
+  metrics.min_clearance_m = std::nan("");
+  metrics.makespan_s = -std::numeric_limits<double>::infinity();
+  const nlohmann::ordered_json json = metricsJson(metrics);
+  EXPECT_TRUE(json["min_clearance_m"].is_null());
+  EXPECT_TRUE(json["makespan_s"].is_null());
+  std::ostringstream out;
+  writeMetricsJson(metrics, out);
+  EXPECT_EQ(nlohmann::ordered_json::parse(out.str()), json);
 }
 
 TEST(Metrics, AScenarioNameWithQuotesStaysOneJsonString) {
@@ -297,6 +304,7 @@ TEST(Metrics, AScenarioNameWithQuotesStaysOneJsonString) {
   metrics.scenario = "say \"hi\"";
   std::ostringstream out;
   writeMetricsJson(metrics, out);
+  EXPECT_EQ(nlohmann::ordered_json::parse(out.str())["scenario"], "say \"hi\"") << out.str();
   EXPECT_NE(out.str().find("\"scenario\": \"say \\\"hi\\\"\",\n"), std::string::npos) << out.str();
 }
 

@@ -95,12 +95,5 @@ TEST(StateLatency, CaptureToReceiptOfTheMissionsStates) {
   EXPECT_NEAR(d.max, 0.009, 1e-12);
 }
 
-TEST(AppendJsonFields, AddsFieldsBeforeTheClosingBrace) {
-  EXPECT_EQ(appendJsonFields("{\n  \"a\": 1\n}\n", {{"b", "2"}, {"c", "\"x\""}}),
-            "{\n  \"a\": 1,\n  \"b\": 2,\n  \"c\": \"x\"\n}\n");
-  EXPECT_EQ(appendJsonFields("{}", {{"b", "2"}}), "{\n  \"b\": 2\n}\n");
-  EXPECT_THROW(appendJsonFields("[1]", {{"b", "2"}}), std::runtime_error);
-}
-
 }  // namespace
 }  // namespace hrvo::lab

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -86,13 +88,10 @@ class MetricsRecorder {
   std::vector<GridEntry> grid_;  ///< reused by every snapshot
 };
 
-/// Writes metrics as a JSON object.
+/// The metrics as a JSON object, keys in the order of Metrics (non-finite numbers are null).
+nlohmann::ordered_json metricsJson(const Metrics& metrics);
+/// Writes metricsJson(metrics), indented by two, and a newline.
 void writeMetricsJson(const Metrics& metrics, std::ostream& out);
-
-/// A number as JSON text, 6 significant digits (non-finite values become null).
-std::string jsonNumber(double value);
-/// A string as a quoted JSON string (quotes, backslashes and control characters escaped).
-std::string jsonString(std::string_view value);
 
 /// Writes the trace CSV header "t,id,x,y,theta,vx,vy".
 void writeTraceHeader(std::ostream& out);

@@ -1,0 +1,183 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "lab_staging.h"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+#include <utility>
+
+#include "hrvo/config/yaml_map.h"
+#include "hrvo/dds/participant.h"
+#include "hrvo/dds/shared_memory.h"
+#include "hrvo/world/output_file.h"
+
+namespace hrvo::lab {
+
+namespace fs = std::filesystem;
+
+std::string readFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void writeFile(const fs::path& path, const std::string& text) {
+  if (!world::writeFileAtomically(path, text)) {
+    throw std::runtime_error(path.string() + ": cannot write file");
+  }
+}
+
+fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
+  const fs::path copy = dir / name;
+  std::error_code error;
+  if (fs::exists(copy) && fs::equivalent(file, copy, error)) return copy;
+  if (!fs::copy_file(file, copy, fs::copy_options::overwrite_existing, error)) {
+    throw std::runtime_error(copy.string() + ": cannot copy " + file.string() +
+                             " there: " + error.message());
+  }
+  return copy;
+}
+
+YAML::Node loadYaml(const fs::path& path) {
+  try {
+    return YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& error) {
+    throw config::ConfigError(path.string() + ": " + error.what());
+  }
+}
+
+// Measured: four_corners 1085 trace rows, 56 kB (~60 bytes a row).
+std::uintmax_t resultBytes(const config::Scenario& scenario, std::optional<double> soak_duration) {
+  constexpr double kMaxFrameRate = 30.0;
+  constexpr double kBytesPerRobotFrame = 256.0;
+  constexpr std::uintmax_t kLogsAndFigure = 32u << 20;
+  const double seconds = soak_duration.value_or(scenario.max_time);
+  return kLogsAndFigure +
+         static_cast<std::uintmax_t>(static_cast<double>(scenario.robots.size()) * seconds *
+                                     kMaxFrameRate * kBytesPerRobotFrame);
+}
+
+void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
+  fs::path existing = dir;
+  while (!fs::exists(existing) && existing.has_parent_path() &&
+         existing != existing.parent_path()) {
+    existing = existing.parent_path();
+  }
+  std::error_code error;
+  const fs::space_info space = fs::space(existing, error);
+  if (error)
+    throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
+  if (space.available < needed) {
+    throw std::runtime_error(dir.string() + ": " + std::to_string(space.available >> 20) +
+                             " MiB free, the run's results need up to " +
+                             std::to_string((needed + (1u << 20) - 1) >> 20) +
+                             " MiB: free some space or choose another --out");
+  }
+}
+
+SharedMemoryNeed sharedMemoryNeed(std::uint64_t participant_bytes, std::uint64_t camera_bytes,
+                                  const std::map<std::string, std::vector<std::string>>& prefixes,
+                                  int agents) {
+  SharedMemoryNeed need{participant_bytes, 1};  // the launcher's own
+  const auto add = [&](const std::string& service, std::uint64_t bytes, int count) {
+    if (prefixes.count(service) != 0) return;
+    need.bytes += bytes * static_cast<std::uint64_t>(count);
+    need.participants += count;
+  };
+  add("simulator", camera_bytes, 1);
+  add("localization", participant_bytes, 1);
+  add("bridge", participant_bytes, 1);
+  add("agent", participant_bytes, agents);
+  return need;
+}
+
+void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
+                         const std::map<std::string, std::vector<std::string>>& prefixes,
+                         int agents) {
+  const auto small = dds::sharedMemoryBytes(dds);
+  if (!small) return;  // the profile uses no shared memory
+  dds::ParticipantConfig frames = dds;
+  frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
+  const SharedMemoryNeed need =
+      sharedMemoryNeed(*small, dds::sharedMemoryBytes(frames).value_or(*small), prefixes, agents);
+  const auto free = dds::freeBytes(dds::kShmDir);
+  if (!free) return;  // no /dev/shm: Fast DDS will say
+  const std::string who = "the lab's " + std::to_string(need.participants) + " DDS participants";
+  if (const auto shortage = dds::shmShortage(need.bytes, *free, who)) {
+    throw std::runtime_error(*shortage);
+  }
+}
+
+serial::UniqueFd claimDomain(int domain) {
+  const fs::path lock_file =
+      fs::temp_directory_path() / ("hrvo-lab-domain-" + std::to_string(domain) + ".lock");
+  serial::UniqueFd fd(::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  if (!fd) throw std::runtime_error(lock_file.string() + ": cannot open the domain's lock file");
+  if (::flock(fd.get(), LOCK_EX | LOCK_NB) != 0) {
+    std::ifstream holder(lock_file);
+    std::string pid;
+    holder >> pid;
+    throw std::runtime_error("domain " + std::to_string(domain) +
+                             " is in use by another hrvo-lab on this machine (pid " +
+                             (pid.empty() ? "?" : pid) + "): choose another --domain");
+  }
+  const std::string pid = std::to_string(::getpid()) + "\n";
+  if (::ftruncate(fd.get(), 0) != 0 || ::write(fd.get(), pid.data(), pid.size()) < 0) {
+    // The lock is what counts; the pid is only for the message.
+  }
+  return fd;
+}
+
+fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
+  std::vector<fs::path> candidates;
+  if (!bin_dir.empty()) {
+    candidates.push_back(bin_dir / name);
+  } else {
+    std::error_code error;
+    const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+    candidates.push_back(self / name);
+    candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
+  }
+  for (const fs::path& candidate : candidates) {
+    if (::access(candidate.c_str(), X_OK) == 0) return fs::absolute(candidate).lexically_normal();
+  }
+  throw config::ConfigError(name + ": not found (looked at " + candidates.front().string() +
+                            (candidates.size() > 1 ? ", " + candidates.back().string() : "") +
+                            "; --bin-dir DIR names the services' directory)");
+}
+
+std::vector<std::string> wrapCommand(const std::vector<std::string>* prefix, const std::string& id,
+                                     const std::string& name, const fs::path& out,
+                                     std::vector<std::string> argv) {
+  if (prefix == nullptr) return argv;
+  const std::pair<std::string, std::string> placeholders[] = {
+      {"{id}", id}, {"{name}", name}, {"{out}", out.string()}};
+  std::vector<std::string> command;
+  for (std::string word : *prefix) {
+    for (const auto& [placeholder, value] : placeholders) {
+      for (std::size_t at = 0; (at = word.find(placeholder, at)) != std::string::npos;
+           at += value.size()) {
+        word.replace(at, placeholder.size(), value);
+      }
+    }
+    command.push_back(word);
+  }
+  command.insert(command.end(), argv.begin(), argv.end());
+  return command;
+}
+
+std::vector<fs::path> earlierOutputs(const fs::path& out, const fs::path& run_dir) {
+  return {
+      out / "trace.csv",           out / "metrics.json",     out / "trace.png",
+      out / "soak.json",           run_dir / "ports.yaml",   run_dir / "camera.yaml",
+      run_dir / "frame_truth.csv", run_dir / "commands.csv", run_dir / "simulator_metrics.json"};
+}
+
+}  // namespace hrvo::lab
