@@ -114,8 +114,15 @@ class LabRunTest : public ::testing::Test {
   // status.
   int runLab(const fs::path& scenario, int domain, const std::vector<std::string>& extra = {},
              const std::vector<std::string>& prefix = {}, double timeout = 220.0) {
+    return launch("run", scenario, domain, extra, prefix, timeout);
+  }
+
+  // hrvo-lab `command` (run or soak) to the end.
+  int launch(const std::string& command, const fs::path& scenario, int domain,
+             const std::vector<std::string>& extra = {},
+             const std::vector<std::string>& prefix = {}, double timeout = 220.0) {
     std::vector<std::string> argv = prefix;
-    argv.insert(argv.end(), {HRVO_LAB_PATH, "run", scenario.string(), "--out", out_.string(),
+    argv.insert(argv.end(), {HRVO_LAB_PATH, command, scenario.string(), "--out", out_.string(),
                              "--domain", std::to_string(domain)});
     argv.insert(argv.end(), extra.begin(), extra.end());
     ProcessGroup group;
@@ -299,6 +306,44 @@ INSTANTIATE_TEST_SUITE_P(Starved, LabOverloadTest,
                          ::testing::Values(OverloadCase{"circle_8", 14, HRVO_LAB_CONFIG},
                                            OverloadCase{"circle_16", 15, HRVO_LAB_HD_CONFIG}),
                          [](const auto& test) { return std::string(test.param.scenario); });
+
+// A short soak through the whole lab: the robots shuttle between start and goal; soak.json
+// reports every process's memory and every service's Health over the soak; nothing collides.
+TEST_F(LabRunTest, ASoakShuttlesTheRobotsAndReportsMemoryAndHealth) {
+  // Domain 194 (offset 44): 170-179 belong to the simulator's tests.
+  ASSERT_EQ(launch("soak", fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domainFor(44),
+                   {"--duration", "45", "--sample-period", "5"}),
+            0)
+      << log_;
+  const YAML::Node soak = YAML::LoadFile((out_ / "soak.json").string());
+  EXPECT_EQ(soak["scenario"].as<std::string>(), "four_corners");
+  EXPECT_GE(soak["duration_s"].as<double>(), 45.0);
+  EXPECT_EQ(soak["collisions"].as<int>(), 0);
+  EXPECT_GT(soak["min_clearance_m"].as<double>(), 0.0);
+  int legs = 0;
+  for (const char* robot : {"1", "2", "3", "4"}) {
+    // Each robot reached its goal at least once (four_corners takes ~18 s one way).
+    EXPECT_GE(soak["goals_reached"][robot].as<int>(), 1) << "robot " << robot;
+    legs += soak["goals_reached"][robot].as<int>();
+  }
+  EXPECT_EQ(soak["goals_reached_total"].as<int>(), legs);
+  for (const char* process :
+       {"simulator", "localization", "bridge", "agent_1", "agent_2", "agent_3", "agent_4"}) {
+    const YAML::Node memory = soak["memory_kb"][process];
+    ASSERT_TRUE(memory) << process;
+    EXPECT_GE(memory["samples"].as<int>(), 9) << process << ": at 0, every 5 s and at the end";
+    EXPECT_GT(memory["start"].as<long>(), 1000) << process;
+    EXPECT_GE(memory["max"].as<long>(), memory["end"].as<long>()) << process;
+  }
+  for (const char* instance : {"localization", "bridge", "agent_1", "agent_4"}) {
+    EXPECT_GT(soak["health"][instance]["samples_received"].as<long>(), 0) << instance;
+  }
+  // A soak keeps no command log: no latency, said as null rather than 0 ms.
+  const YAML::Node m = metrics();
+  EXPECT_EQ(m["latency_samples"].as<int>(), 0);
+  EXPECT_TRUE(m["e2e_latency_p50_ms"].IsNull());
+  expectNothingLeft();
+}
 
 // A robot's tag hidden from the camera (a person's arm, glare) while the others cross where it
 // stands: its agent stops it (its own state goes stale), the localization keeps publishing it
