@@ -139,13 +139,34 @@ std::string ChildProcess::describe() const {
   return wait_status_ ? describeWaitStatus(*wait_status_) : "running";
 }
 
+namespace {
+
+// wait4 for `pid` (-1: any child) with `options`; the pid reaped (0 or -1: none) and its
+// status and CPU time.
+pid_t waitForExit(pid_t pid, int options, int& status, CpuTime& cpu) {
+  rusage usage{};
+  const pid_t reaped = ::wait4(pid, &status, options, &usage);
+  const auto seconds = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  cpu = {seconds(usage.ru_utime), seconds(usage.ru_stime)};
+  return reaped;
+}
+
+// SIGKILL and reap.
+void killAndReap(ChildProcess& child) {
+  ::kill(child.pid(), SIGKILL);
+  int status = 0;
+  CpuTime cpu;
+  waitForExit(child.pid(), 0, status, cpu);
+  child.setExited(status, cpu);
+}
+
+}  // namespace
+
 ProcessGroup::~ProcessGroup() {
   for (ChildProcess& child : children_) {
-    if (!child.running()) continue;
-    ::kill(child.pid(), SIGKILL);
-    int status = 0;
-    ::waitpid(child.pid(), &status, 0);
-    child.setExited(status);
+    if (child.running()) killAndReap(child);
   }
 }
 
@@ -158,11 +179,12 @@ std::vector<ChildProcess*> ProcessGroup::reap() {
   std::vector<ChildProcess*> exited;
   for (;;) {
     int status = 0;
-    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    CpuTime cpu;
+    const pid_t pid = waitForExit(-1, WNOHANG, status, cpu);
     if (pid <= 0) break;
     for (ChildProcess& child : children_) {
       if (child.pid() == pid && child.running()) {
-        child.setExited(status);
+        child.setExited(status, cpu);
         exited.push_back(&child);
       }
     }
@@ -230,10 +252,7 @@ std::vector<std::string> ProcessGroup::stopAll(const std::vector<std::string>& o
   for (ChildProcess& child : children_) {
     if (!child.running()) continue;
     killed.push_back(child.name());
-    ::kill(child.pid(), SIGKILL);
-    int status = 0;
-    ::waitpid(child.pid(), &status, 0);
-    child.setExited(status);
+    killAndReap(child);
   }
   return killed;
 }

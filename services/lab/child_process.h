@@ -12,6 +12,12 @@
 
 namespace hrvo::lab {
 
+/// [s] CPU time a process used (with the children it waited for).
+struct CpuTime {
+  double user = 0.0;
+  double system = 0.0;
+};
+
 /// What to start: argv[0] is a path or a name looked up in PATH.
 struct ProcessSpec {
   std::string name;                ///< for messages, e.g. "agent_3"
@@ -25,7 +31,7 @@ struct ProcessSpec {
 
 /// One child of the launcher. The child gets SIGTERM if the launcher dies (PR_SET_PDEATHSIG), an
 /// empty signal mask and default signal dispositions. Reaping is the owner's job (waitpid on
-/// SIGCHLD), reported back with setExited().
+/// SIGCHLD, wait4), reported back with setExited().
 class ChildProcess {
  public:
   /// fork + execve. Safe to call with other threads running: the child only calls
@@ -39,7 +45,10 @@ class ChildProcess {
   [[nodiscard]] bool running() const { return !wait_status_; }
   /// Sends `signal` if still running.
   void signal(int signal) const;
-  void setExited(int wait_status) { wait_status_ = wait_status; }
+  void setExited(int wait_status, const CpuTime& cpu) {
+    wait_status_ = wait_status;
+    cpu_ = cpu;
+  }
   /// The raw waitpid status once exited.
   [[nodiscard]] const std::optional<int>& waitStatus() const { return wait_status_; }
   /// True if it exited by itself with status 0.
@@ -48,6 +57,8 @@ class ChildProcess {
   [[nodiscard]] std::string describe() const;
   /// The child's nice value now (nullopt once it has exited).
   [[nodiscard]] std::optional<int> niceness() const;
+  /// What it used, once exited (a wrapper such as `podman run` counts only itself).
+  [[nodiscard]] const std::optional<CpuTime>& cpuTime() const { return cpu_; }
 
  private:
   ChildProcess(std::string name, pid_t pid) : name_(std::move(name)), pid_(pid) {}
@@ -55,6 +66,7 @@ class ChildProcess {
   std::string name_;
   pid_t pid_ = -1;
   std::optional<int> wait_status_;
+  std::optional<CpuTime> cpu_;
 };
 
 /// The launcher's children. The caller blocks SIGCHLD (so it queues until waited for).

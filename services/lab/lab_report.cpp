@@ -62,14 +62,20 @@ Json labMetrics(const std::string& simulator_metrics, const std::string& origin,
   metrics["interrupted"] = lab.interrupted;
   metrics["foreign_states"] = lab.foreign_states;
   Json& processes = metrics["processes"] = Json::object();
-  for (const auto& [name, end] : lab.processes) processes[name] = end;
+  Json& cpu = metrics["process_cpu_s"] = Json::object();
+  for (const LabMeasurements::Process& process : lab.processes) {
+    processes[process.name] = process.end;
+    if (process.cpu) {
+      cpu[process.name] = {{"user", process.cpu->user}, {"system", process.cpu->system}};
+    }
+  }
   return metrics;
 }
 
 std::string missionSummary(const Json& metrics) {
   const std::string scenario = metrics.value("scenario", std::string("?"));
   const bool arrived = metrics.value("all_reached", false);
-  return format(
+  std::string text = format(
       "hrvo-lab: %s: %s, %lld collisions, min clearance %.3f m, makespan %.1f s, time ratio "
       "%.2f, path ratio %.3f, oscillations/robot %.2f\n"
       "hrvo-lab: localization error p50 %.1f mm, p95 %.1f mm (%lld states); end-to-end "
@@ -85,6 +91,16 @@ std::string missionSummary(const Json& metrics) {
       (count(metrics, "latency_samples")), number(metrics, "state_latency_p50_ms"),
       number(metrics, "state_latency_p99_ms"), number(metrics, "command_latency_p50_ms"),
       number(metrics, "command_latency_p99_ms"));
+  const auto cpu = metrics.find("process_cpu_s");
+  if (cpu == metrics.end() || !cpu->is_object() || cpu->empty()) return text;
+  text += "hrvo-lab: CPU s (user + system):";
+  const char* separator = " ";
+  for (const auto& [name, used] : cpu->items()) {
+    text += format("%s%s %.1f + %.1f", separator, name.c_str(), number(used, "user"),
+                   number(used, "system"));
+    separator = ", ";
+  }
+  return text + "\n";
 }
 
 Json soakReport(const std::string& scenario, const Json& metrics, const SoakRecord& soak) {

@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "child_process.h"
 #include "lab_metrics.h"
 #include "lab_views.h"
 
@@ -23,18 +25,25 @@ struct LabMeasurements {
   int shm_files_left = 0;
   bool interrupted = false;
   std::uint64_t foreign_states = 0;
-  /// Every process of the run and how it ended ("exit status 0", "killed by SIGKILL", ...).
-  std::vector<std::pair<std::string, std::string>> processes;
+  /// Every process of the run: how it ended ("exit status 0", "killed by SIGKILL", ...) and the
+  /// CPU it used.
+  struct Process {
+    std::string name;
+    std::string end;
+    std::optional<CpuTime> cpu;  ///< absent: not reaped
+  };
+  std::vector<Process> processes;
 };
 
 /// metrics.json: the simulator's metrics (a JSON object, as world::metricsJson makes it) with
 /// the launcher's measurements added after them (latencies in ms; a quantile of no samples is
-/// null).
+/// null; `process_cpu_s`: user and system seconds per process).
 /// @throws std::runtime_error "<origin>: ..." if `simulator_metrics` is not a JSON object
 nlohmann::ordered_json labMetrics(const std::string& simulator_metrics, const std::string& origin,
                                   const LabMeasurements& lab);
 
-/// The lines printed at the end of a mission, from its metrics.json.
+/// The lines printed at the end of a mission, from its metrics.json (the CPU line when it has
+/// process_cpu_s).
 std::string missionSummary(const nlohmann::ordered_json& metrics);
 
 /// What a soak run recorded besides the world's metrics.

@@ -569,7 +569,7 @@ int LabRun::report() {
   measured.interrupted = interrupted_;
   measured.foreign_states = foreign_states_.count;
   for (const ChildProcess& child : processes_.children()) {
-    measured.processes.emplace_back(child.name(), child.describe());
+    measured.processes.push_back({child.name(), child.describe(), child.cpuTime()});
   }
   const nlohmann::ordered_json metrics =
       labMetrics(readFile(simulator_metrics), simulator_metrics.string(), measured);

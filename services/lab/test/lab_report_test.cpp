@@ -30,7 +30,9 @@ TEST(LabMetrics, TheLaunchersMeasurementsFollowTheSimulatorsMetrics) {
   lab.command_latency.to_bridge = of(50, 0.007, 0.015);
   lab.shm_files_removed = 2;
   lab.foreign_states = 3;
-  lab.processes = {{"simulator", "exit status 0"}, {"agent_1", "killed by SIGKILL"}};
+  lab.processes = {{"simulator", "exit status 0", CpuTime{3.5, 0.25}},
+                   {"agent_1", "killed by SIGKILL", CpuTime{0.5, 0.125}},
+                   {"bridge", "running", std::nullopt}};
   const Json m = labMetrics(R"({"scenario": "s \"q\"", "all_reached": true, "collisions": 0})",
                             "run/simulator_metrics.json", lab);
   auto key = m.begin();
@@ -45,6 +47,15 @@ TEST(LabMetrics, TheLaunchersMeasurementsFollowTheSimulatorsMetrics) {
   EXPECT_EQ(m["interrupted"], false);
   EXPECT_EQ(m["foreign_states"], 3);
   EXPECT_EQ(m["processes"]["agent_1"], "killed by SIGKILL");
+  EXPECT_EQ(m["processes"]["bridge"], "running");
+  EXPECT_DOUBLE_EQ(m["process_cpu_s"]["simulator"]["user"].get<double>(), 3.5);
+  EXPECT_DOUBLE_EQ(m["process_cpu_s"]["agent_1"]["system"].get<double>(), 0.125);
+  EXPECT_FALSE(m["process_cpu_s"].contains("bridge")) << "not reaped: unknown";
+  const std::string summary = missionSummary(m);
+  EXPECT_NE(
+      summary.find("hrvo-lab: CPU s (user + system): simulator 3.5 + 0.2, agent_1 0.5 + 0.1\n"),
+      std::string::npos)
+      << summary;
   // Round trip through text: what the tests and tools read back.
   EXPECT_EQ(Json::parse(m.dump(2)), m);
 }
