@@ -34,6 +34,8 @@ endif()
 
 # Core libraries (no DDS).
 add_subdirectory(common/base)
+add_subdirectory(common/log)
+add_subdirectory(common/cli)
 add_subdirectory(common/fuzz)
 add_subdirectory(common/hrvo)
 add_subdirectory(common/kinematics)

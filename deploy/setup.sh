@@ -11,6 +11,8 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   # Command lines and JSON (hrvo-ctl)
   libcli11-dev nlohmann-json3-dev
+  # Logging (hrvo::log): spdlog 1.10 on the external fmt
+  libspdlog-dev libfmt-dev
   # Tests and benchmarks
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   # Fuzzing (tests/fuzz/run_fuzzers.sh): clang and its libFuzzer runtime

@@ -74,6 +74,24 @@ if(HRVO_WITH_DDS)
   set_tests_properties(lab.hrvo_ctl PROPERTIES LABELS lab TIMEOUT 300)
 endif()
 
+# Every executable on bad arguments (unknown option, bad number, missing value or required
+# option): exit code 2 and one line naming the option and the value; --help exits 0.
+set(_cli_programs sim:hrvo-sim)
+if(HRVO_WITH_DDS)
+  list(APPEND _cli_programs agent:hrvo-agent bridge:hrvo-bridge localization:hrvo-localization
+                            calibrate:hrvo-localization-calibrate simulator:hrvo-simulator
+                            lab:hrvo-lab)
+endif()
+foreach(entry IN LISTS _cli_programs)
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 program)
+  list(GET entry 1 target)
+  add_test(NAME cli.${program}_bad_arguments
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_arguments_test.sh ${program}
+                   $<TARGET_FILE:${target}>)
+  set_tests_properties(cli.${program}_bad_arguments PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()
+
 # Every service on a bad settings file: exit code 2 and one line naming file, key and value.
 set(_cli_services sim:hrvo-sim)
 if(HRVO_WITH_DDS)

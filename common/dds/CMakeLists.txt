@@ -15,7 +15,7 @@ add_library(hrvo::dds ALIAS hrvo_dds)
 target_include_directories(hrvo_dds PUBLIC include PRIVATE src)
 target_link_libraries(hrvo_dds
   PUBLIC hrvo::msgs fastrtps hrvo::config
-  PRIVATE yaml-cpp hrvo::base
+  PRIVATE yaml-cpp hrvo::base hrvo::log
 )
 hrvo_target_warnings(hrvo_dds)
 

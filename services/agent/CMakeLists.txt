@@ -1,11 +1,12 @@
 # SPDX-License-Identifier: Apache-2.0
 add_library(agent_node agent_node.cpp agent_config.cpp)
 target_include_directories(agent_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(agent_node PUBLIC hrvo::agent_core hrvo::dds hrvo::config PRIVATE yaml-cpp)
+target_link_libraries(agent_node PUBLIC hrvo::agent_core hrvo::dds hrvo::config
+                                 PRIVATE yaml-cpp hrvo::log)
 hrvo_target_warnings(agent_node)
 
 add_executable(hrvo-agent main.cpp)
-target_link_libraries(hrvo-agent PRIVATE agent_node hrvo::base)
+target_link_libraries(hrvo-agent PRIVATE agent_node hrvo::base hrvo::cli hrvo::log)
 hrvo_target_warnings(hrvo-agent)
 
 hrvo_add_fuzz_checks(agent_fuzz_checks SOURCES fuzz/agent_fuzz_checks.cpp LIBS agent_node)

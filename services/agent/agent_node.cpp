@@ -7,8 +7,13 @@
 #include <limits>
 #include <string>
 
+#include "hrvo/log/log.h"
+
 namespace hrvo::agent {
 namespace {
+
+/// A new Health error goes to the log too, at most this often.
+constexpr auto kErrorLogPeriod = std::chrono::seconds(1);
 
 double seconds(dds::WallTime time) {
   return std::chrono::duration<double>(time.time_since_epoch()).count();
@@ -229,6 +234,7 @@ void AgentNode::publishHealth(double now) {
   if (!error.empty() && error != last_error_) {
     last_error_ = error;
     last_error_time_ = now;
+    log::logLimited(log::Level::kWarn, "health error", kErrorLogPeriod, error);
   }
   health.last_error(last_error_);
   if (last_error_time_ > 0.0) health.last_error_stamp(dds::toStamp(wallTime(last_error_time_)));

@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: Apache-2.0
-// hrvo-agent: one robot's HRVO agent. Usage: hrvo-agent --robot-id N --config agent.yaml
+// hrvo-agent: one robot's HRVO agent. Usage: hrvo-agent --help.
 #include <atomic>
 #include <csignal>
-#include <optional>
-#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
-#include <string_view>
 
 #include "agent_config.h"
 #include "agent_node.h"
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
+#include "hrvo/cli/validators.h"
+#include "hrvo/log/log.h"
 
 namespace {
 
@@ -19,58 +20,39 @@ std::atomic<bool> g_stop{false};
 
 void requestStop(int /*signal*/) { g_stop.store(true); }
 
-constexpr const char* kUsage = "usage: hrvo-agent --robot-id N --config agent.yaml\n";
-
 int run(int argc, char** argv) {
+  CLI::App app{
+      "One robot's HRVO agent: reads every RobotState, its own Goal and the "
+      "EmergencyStop over DDS, writes its WheelCommand and Health. Exit status: 0 after "
+      "SIGINT/SIGTERM, 1 DDS failed, 2 bad arguments or settings.",
+      "hrvo-agent"};
+  hrvo::cli::applyHouseConventions(app);
+  int robot_id = 0;
   std::string config_path;
-  std::optional<int> robot_id;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (i + 1 >= argc) {
-      std::cerr << "hrvo-agent: " << flag << ": missing value\n" << kUsage;
-      return 2;
-    }
-    const std::string value = argv[++i];
-    if (flag == "--config") {
-      config_path = value;
-    } else if (flag == "--robot-id") {
-      char* end = nullptr;
-      const long id = std::strtol(value.c_str(), &end, 10);
-      if (end == value.c_str() || *end != '\0' || id < 0 || id > 1000000) {
-        std::cerr << "hrvo-agent: --robot-id: expected a non-negative integer (got '" << value
-                  << "')\n";
-        return 2;
-      }
-      robot_id = static_cast<int>(id);
-    } else {
-      std::cerr << "hrvo-agent: unknown option '" << flag << "'\n" << kUsage;
-      return 2;
-    }
-  }
-  if (!robot_id || config_path.empty()) {
-    std::cerr << "hrvo-agent: --robot-id and --config are required\n" << kUsage;
-    return 2;
-  }
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  app.add_option("--robot-id", robot_id, "the robot this agent drives")
+      ->required()
+      ->check(hrvo::cli::integerIn(0, 1000000));
+  app.add_option("--config", config_path, "settings file (config/agent/agent.yaml)")->required();
+  hrvo::cli::addLogLevelOption(app, log_level);
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-agent", log_level);
 
   hrvo::agent::AgentSettings settings;
   try {
-    settings = hrvo::agent::loadAgentSettings(config_path, *robot_id);
+    settings = hrvo::agent::loadAgentSettings(config_path, robot_id);
     settings.dds = hrvo::dds::applyEnvironment(settings.dds);
   } catch (const std::exception& error) {
     std::cerr << error.what() << "\n";
-    return 2;
+    return hrvo::cli::kExitBadArguments;
   }
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   try {
     hrvo::agent::AgentNode node(settings);
-    std::cout << "hrvo-agent: robot " << *robot_id << " on DDS domain " << settings.dds.domain_id
-              << " (" << settings.dds.profile << ")" << std::endl;
+    hrvo::log::info("robot " + std::to_string(robot_id) + " on DDS domain " +
+                    std::to_string(settings.dds.domain_id) + " (" + settings.dds.profile + ")");
     node.run(g_stop);
   } catch (const std::exception& error) {
     std::cerr << "hrvo-agent: " << error.what() << "\n";

@@ -2,31 +2,24 @@
 // hrvo-sim: runs a scenario in one process as fast as it can and writes trace and metrics.
 #include <unistd.h>
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
-#include <string_view>
 
 #include "batch_sim_core.h"
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/validators.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/world/output_file.h"
 
 namespace {
 
 constexpr int kExitFailedRun = 1;
-constexpr int kExitBadInput = 2;
-
-constexpr const char* kUsage =
-    "usage: hrvo-sim --scenario FILE.yaml [--trace OUT.csv] [--metrics OUT.json]\n"
-    "                [--mode hrvo|rvo|vo] [--seed N] [--kinematics holonomic|differential_drive]\n"
-    "                [--safety-margin M] [--fallback-horizon S] [--quiet]\n"
-    "Exit status: 0 all robots arrived without collision, 1 the run failed, 2 bad input.\n";
+constexpr int kExitBadInput = hrvo::cli::kExitBadArguments;
 
 struct Arguments {
   std::string scenario;
@@ -36,74 +29,46 @@ struct Arguments {
   bool quiet = false;
 };
 
-[[noreturn]] void fail(const std::string& message) {
-  std::cerr << "hrvo-sim: " << message << "\n";
-  std::exit(kExitBadInput);
-}
-
-double parseNonNegative(std::string_view flag, const std::string& value) {
-  double number = 0.0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-  if (error != std::errc() || end != value.data() + value.size() || !(number >= 0.0) ||
-      !std::isfinite(number)) {
-    fail(std::string(flag) + ": expected a non-negative number (got '" + value + "')");
+/// Parses the command line into `args`; returns the exit status when the program is to end now
+/// (--help, bad arguments).
+std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
+  CLI::App app{
+      "Runs a scenario in one process as fast as it can and writes its trace and metrics. "
+      "Exit status: 0 all robots arrived without collision, 1 the run failed, 2 bad "
+      "arguments or scenario (nothing written).",
+      "hrvo-sim"};
+  hrvo::cli::applyHouseConventions(app);
+  std::string mode = hrvo::batch_sim::modeName(args.options.mode);
+  std::string kinematics;
+  app.add_option("--scenario", args.scenario, "scenario file (config/scenarios/*.yaml)")
+      ->required();
+  app.add_option("--trace", args.trace, "ground-truth trace CSV t,id,x,y,theta,vx,vy");
+  app.add_option("--metrics", args.metrics, "metrics JSON (also on stdout unless --quiet)");
+  app.add_option("--mode", mode, "obstacle for cooperative neighbours (default hrvo)")
+      ->check(hrvo::cli::oneOf({"hrvo", "rvo", "vo"}));
+  app.add_option("--seed", args.options.seed, "sensing noise and dropouts (default 1)")
+      ->check(hrvo::cli::nonNegativeInteger());
+  app.add_option("--kinematics", kinematics, "over the scenario's kinematics")
+      ->check(hrvo::cli::oneOf({"holonomic", "differential_drive"}));
+  app.add_option("--safety-margin", args.options.obstacle.safety_margin,
+                 "[m] added to every combined radius (default 0.08)")
+      ->check(hrvo::cli::numberAtLeast(0.0));
+  app.add_option("--fallback-horizon", args.options.fallback_time_horizon,
+                 "[s] collisions the fallback avoids when no velocity avoids all (default 10)")
+      ->check(hrvo::cli::numberAtLeast(0.0));
+  app.add_flag("--quiet", args.quiet, "no metrics on stdout, no progress");
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return exit_status;
+  args.options.mode = *hrvo::batch_sim::parseMode(mode);
+  if (kinematics == "holonomic") args.options.kinematics = hrvo::config::Kinematics::kHolonomic;
+  if (kinematics == "differential_drive") {
+    args.options.kinematics = hrvo::config::Kinematics::kDifferentialDrive;
   }
-  return number;
-}
-
-Arguments parseArguments(int argc, char** argv) {
-  Arguments args;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      std::exit(0);
-    }
-    if (flag == "--quiet") {
-      args.quiet = true;
-      continue;
-    }
-    if (i + 1 >= argc) fail(std::string(flag) + ": missing value\n" + kUsage);
-    const std::string value = argv[++i];
-    if (flag == "--scenario") {
-      args.scenario = value;
-    } else if (flag == "--trace") {
-      args.trace = value;
-    } else if (flag == "--metrics") {
-      args.metrics = value;
-    } else if (flag == "--mode") {
-      const auto mode = hrvo::batch_sim::parseMode(value);
-      if (!mode) fail("--mode: expected hrvo, rvo or vo (got '" + value + "')");
-      args.options.mode = *mode;
-    } else if (flag == "--seed") {
-      std::uint64_t seed = 0;
-      const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), seed);
-      if (error != std::errc() || end != value.data() + value.size()) {
-        fail("--seed: expected a non-negative integer (got '" + value + "')");
-      }
-      args.options.seed = seed;
-    } else if (flag == "--safety-margin") {
-      args.options.obstacle.safety_margin = parseNonNegative(flag, value);
-    } else if (flag == "--fallback-horizon") {
-      args.options.fallback_time_horizon = parseNonNegative(flag, value);
-    } else if (flag == "--kinematics") {
-      if (value == "holonomic") {
-        args.options.kinematics = hrvo::config::Kinematics::kHolonomic;
-      } else if (value == "differential_drive") {
-        args.options.kinematics = hrvo::config::Kinematics::kDifferentialDrive;
-      } else {
-        fail("--kinematics: expected holonomic or differential_drive (got '" + value + "')");
-      }
-    } else {
-      fail("unknown option '" + std::string(flag) + "'\n" + kUsage);
-    }
-  }
-  if (args.scenario.empty()) fail(std::string("--scenario is required\n") + kUsage);
-  return args;
+  return std::nullopt;
 }
 
 int run(int argc, char** argv) {
-  const Arguments args = parseArguments(argc, argv);
+  Arguments args;
+  if (const auto exit_status = parseArguments(argc, argv, args)) return *exit_status;
   hrvo::config::Scenario scenario;
   try {
     scenario = hrvo::config::loadScenario(args.scenario);

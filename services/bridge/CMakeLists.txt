@@ -16,7 +16,8 @@ hrvo_target_warnings(bridge_config)
 
 add_executable(hrvo-bridge main.cpp bridge_node.cpp)
 target_link_libraries(hrvo-bridge PRIVATE hrvo::bridge_core hrvo::bridge_config hrvo::dds
-                                          hrvo::serial hrvo::world hrvo::base Threads::Threads)
+                                          hrvo::serial hrvo::world hrvo::base hrvo::cli
+                                          hrvo::log Threads::Threads)
 hrvo_target_warnings(hrvo-bridge)
 
 hrvo_add_fuzz_checks(bridge_fuzz_checks SOURCES fuzz/bridge_fuzz_checks.cpp LIBS hrvo::bridge_config PRIVATE_INCLUDES test)

@@ -11,7 +11,6 @@
 #include <cerrno>
 #include <cmath>
 #include <csignal>
-#include <iostream>
 #include <limits>
 
 #include "hrvo/serial/serial_port.h"
@@ -28,7 +27,6 @@ constexpr std::size_t kMaxQueuedEvents = 1024;
 constexpr std::size_t kReadChunk = 512;
 constexpr int kMaxReadsPerWake = 8;  // 4 KiB per link per wake: one link cannot starve others
 constexpr auto kHealthPeriod = std::chrono::seconds(1);
-constexpr auto kLogBurstPeriod = std::chrono::milliseconds(200);  // at most 5 lines a second
 
 std::uint8_t oiModeConstant(std::optional<oi::OiMode> mode) {
   if (!mode) return msg::RobotTelemetry_Constants::OI_MODE_UNKNOWN;
@@ -216,14 +214,19 @@ void BridgeNode::drainEvents(Time now) {
         static constexpr const char* kWhy[] = {
             "", "unknown robot id", "speed not finite", "stamp unset",
             "stamp further than max_command_age from this clock", "stamp not moving forward"};
-        log("dropped a WheelCommand for robot " + std::to_string(command->robot_id) + ": " +
-            kWhy[static_cast<int>(verdict)]);
+        report(log::Level::kWarn, "dropped WheelCommand",
+               "dropped a WheelCommand for robot " + std::to_string(command->robot_id) + ": " +
+                   kWhy[static_cast<int>(verdict)]);
       }
     } else {
       const bool engaged = std::get<EstopEvent>(event).engaged;
       if (engaged != core_.emergencyStopEngaged()) {
-        log(engaged ? "emergency stop engaged: stopping every robot"
-                    : "emergency stop released");
+        if (engaged) {
+          report(log::Level::kWarn, "emergency stop engaged",
+                 "emergency stop engaged: stopping every robot");
+        } else {
+          report(log::Level::kInfo, "emergency stop released", "emergency stop released");
+        }
       }
       core_.setEmergencyStop(now, engaged);
     }
@@ -296,7 +299,7 @@ void BridgeNode::publishOutputs(Time now) {
   const WallTime wall_now = std::chrono::system_clock::now();
   for (RobotLink& link : core_.links()) {
     for (const std::string& message : link.takeMessages()) {
-      log(message);
+      report(log::Level::kWarn, "robot " + std::to_string(link.config().id), message);
     }
     for (const Telemetry& t : link.takeTelemetry()) {
       msg::RobotTelemetry out;
@@ -338,9 +341,10 @@ void BridgeNode::publishHealth() {
   const int robots = static_cast<int>(config_.robots.size());
   const int extra = std::max(0, command_writers_.load() - robots);
   if (extra > extra_writers_reported_) {
-    log(std::to_string(command_writers_.load()) + " WheelCommand writers for " +
-        std::to_string(robots) + " robot(s): " + std::to_string(extra) +
-        " more than one agent per robot is on the domain");
+    report(log::Level::kWarn, "extra writers",
+           std::to_string(command_writers_.load()) + " WheelCommand writers for " +
+               std::to_string(robots) + " robot(s): " + std::to_string(extra) +
+               " more than one agent per robot is on the domain");
   }
   extra_writers_reported_ = extra;
   health.extra_writers(static_cast<std::uint32_t>(extra));
@@ -355,25 +359,14 @@ void BridgeNode::logIncompatibleQos() {
   for (const std::string& message : incompatible_qos_.take()) {
     last_error_ = message;
     last_error_stamp_ = dds::nowStamp();
-    std::cerr << "hrvo-bridge: " << message << '\n';
+    log::warn(message);
   }
 }
 
-void BridgeNode::log(const std::string& message) {
+void BridgeNode::report(log::Level level, std::string_view key, const std::string& message) {
   last_error_ = message;
   last_error_stamp_ = dds::nowStamp();
-  const Time now = steady_clock::now();
-  if (now - last_log_ < kLogBurstPeriod) {
-    ++suppressed_logs_;
-    return;
-  }
-  last_log_ = now;
-  std::cerr << "hrvo-bridge: " << message;
-  if (suppressed_logs_ > 0) {
-    std::cerr << " (" << suppressed_logs_ << " more suppressed)";
-    suppressed_logs_ = 0;
-  }
-  std::cerr << '\n';
+  log::logLimited(level, key, kLogRepeatPeriod, message);
 }
 
 int BridgeNode::run() {
@@ -398,15 +391,16 @@ int BridgeNode::run() {
     const int ready = ::poll(poll_fds.data(), poll_fds.size(),
                              pollTimeoutMs(steady_clock::now(), next_tick));
     if (ready < 0 && errno != EINTR) {
-      log("poll: " + serial::errorText(errno));
+      report(log::Level::kError, "poll", "poll: " + serial::errorText(errno));
     }
     Time now = steady_clock::now();
 
     if ((poll_fds[0].revents & POLLIN) != 0) {
       signalfd_siginfo info{};
       [[maybe_unused]] const ssize_t n = ::read(signal_fd_.get(), &info, sizeof info);
-      log(std::string("signal ") + (info.ssi_signo == SIGINT ? "SIGINT" : "SIGTERM") +
-          ": stopping every robot");
+      report(log::Level::kInfo, "signal",
+             std::string("signal ") + (info.ssi_signo == SIGINT ? "SIGINT" : "SIGTERM") +
+                 ": stopping every robot");
       shutdown();
       return 0;
     }
@@ -458,14 +452,16 @@ void BridgeNode::shutdown() {
     now = steady_clock::now();
   }
   if (!core_.outputDrained()) {
-    log("shutdown: some stops could not be written within the drain timeout");
+    report(log::Level::kWarn, "shutdown",
+           "shutdown: some stops could not be written within the drain timeout");
   }
   publishOutputs(now);
   publishHealth();
   for (serial::UniqueFd& fd : fds_) fd.reset();
   if (!command_log_path_.empty() &&
       !world::writeFileAtomically(command_log_path_, command_log_.str())) {
-    log(command_log_path_.string() + ": cannot write the command log");
+    report(log::Level::kError, "command log",
+           command_log_path_.string() + ": cannot write the command log");
   }
 }
 

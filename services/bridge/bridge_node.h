@@ -11,6 +11,8 @@
 #include <mutex>
 #include <set>
 #include <sstream>
+#include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "bridge_core.h"
 #include "hrvo/dds/dds.h"
 #include "hrvo/dds/incompatible_qos.h"
+#include "hrvo/log/log.h"
 #include "hrvo/serial/unique_fd.h"
 
 namespace hrvo::bridge {
@@ -26,6 +29,8 @@ namespace hrvo::bridge {
 inline constexpr Duration kTickPeriod = std::chrono::milliseconds(10);
 /// Bound of the wait for the final stops to leave on SIGTERM.
 inline constexpr Duration kShutdownDrainTimeout = std::chrono::milliseconds(500);
+/// Lines of one kind of event (key) in the log at most once per this period: 5 a second.
+inline constexpr Duration kLogRepeatPeriod = std::chrono::milliseconds(200);
 /// Bytes a tty may hold unsent before the bridge writes more: keeps newer commands in the
 /// bridge (where they replace older ones) rather than queued behind stale ones in the driver.
 inline constexpr std::size_t kMaxDriverQueueBytes = 32;
@@ -66,7 +71,8 @@ class BridgeNode {
   void flushOutput(std::size_t index, Time now);
   void publishOutputs(Time now);
   void publishHealth();
-  void log(const std::string& message);
+  /// An event for the log (rate-limited per `key`: kLogRepeatPeriod) and Health's last_error.
+  void report(log::Level level, std::string_view key, const std::string& message);
   void logIncompatibleQos();
   void shutdown();
 
@@ -93,8 +99,6 @@ class BridgeNode {
   std::string last_error_;
   std::optional<builtin_interfaces::msg::Time> last_error_stamp_;
   Time last_health_{};
-  Time last_log_{};
-  std::uint64_t suppressed_logs_ = 0;
 
   /// Remote endpoints that do not match ours because of QoS; rings the loop. Before the
   /// endpoints: outlives their callbacks.

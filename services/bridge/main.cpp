@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // hrvo-bridge: owns the robots' serial links and speaks the iRobot Open Interface.
-// Usage: hrvo-bridge --config <bridge.yaml> [--command-log OUT.csv]
+// Usage: hrvo-bridge --help.
 
 #include <csignal>
-#include <cstring>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,31 +10,30 @@
 #include "bridge_config.h"
 #include "bridge_node.h"
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
+#include "hrvo/log/log.h"
 
 namespace {
 
 int run(int argc, char** argv) {
+  CLI::App app{
+      "Owns the robots' serial links and speaks the iRobot Open Interface: WheelCommand "
+      "and EmergencyStop in, RobotTelemetry and Health out. Exit status: 0 after "
+      "SIGINT/SIGTERM (every robot stopped), 1 DDS or the event loop failed, 2 bad "
+      "arguments or settings.",
+      "hrvo-bridge"};
+  hrvo::cli::applyHouseConventions(app);
   std::string config_path;
   std::string command_log;
-  for (int i = 1; i < argc; ++i) {
-    const std::string arg = argv[i];
-    if ((arg == "--config" || arg == "-c") && i + 1 < argc) {
-      config_path = argv[++i];
-    } else if (arg == "--command-log" && i + 1 < argc) {
-      command_log = argv[++i];
-    } else if (arg == "--help" || arg == "-h") {
-      std::cout << "usage: hrvo-bridge --config <bridge.yaml> [--command-log OUT.csv]\n";
-      return 0;
-    } else {
-      std::cerr << "hrvo-bridge: unknown argument '" << arg
-                << "' (usage: hrvo-bridge --config <bridge.yaml>)\n";
-      return 2;
-    }
-  }
-  if (config_path.empty()) {
-    std::cerr << "hrvo-bridge: missing --config <bridge.yaml>\n";
-    return 2;
-  }
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  app.add_option("-c,--config", config_path, "settings file (config/bridge/bridge.yaml)")
+      ->required();
+  app.add_option("--command-log", command_log,
+                 "CSV of every accepted WheelCommand, written at exit (latency end to end)");
+  hrvo::cli::addLogLevelOption(app, log_level);
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-bridge", log_level);
 
   hrvo::bridge::BridgeConfig config;
   try {
@@ -43,7 +41,7 @@ int run(int argc, char** argv) {
     config.dds = hrvo::dds::applyEnvironment(config.dds);
   } catch (const std::exception& e) {
     std::cerr << "hrvo-bridge: " << e.what() << '\n';
-    return 2;
+    return hrvo::cli::kExitBadArguments;
   }
 
   // SIGTERM/SIGINT go to the loop's signalfd: block them before any thread (DDS) starts.

@@ -15,16 +15,16 @@ hrvo_target_warnings(localization_core)
 add_library(localization_node localization_node.cpp localization_config.cpp)
 target_link_libraries(localization_node
   PUBLIC localization_core hrvo::dds hrvo::config
-  PRIVATE yaml-cpp opencv_videoio opencv_imgproc)
+  PRIVATE yaml-cpp opencv_videoio opencv_imgproc hrvo::log)
 hrvo_target_warnings(localization_node)
 
 add_executable(hrvo-localization main.cpp)
-target_link_libraries(hrvo-localization PRIVATE localization_node hrvo::base)
+target_link_libraries(hrvo-localization PRIVATE localization_node hrvo::base hrvo::cli hrvo::log)
 hrvo_target_warnings(hrvo-localization)
 
 add_executable(hrvo-localization-calibrate calibrate_main.cpp)
 target_link_libraries(hrvo-localization-calibrate
-  PRIVATE localization_node hrvo::base opencv_imgcodecs opencv_imgproc)
+  PRIVATE localization_node hrvo::base hrvo::cli hrvo::log opencv_imgcodecs opencv_imgproc)
 hrvo_target_warnings(hrvo-localization-calibrate)
 
 hrvo_add_fuzz_checks(localization_fuzz_checks SOURCES fuzz/localization_fuzz_checks.cpp LIBS localization_node)

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // hrvo-localization-calibrate: the camera-to-floor pose from images of floor tags at known poses.
-// Usage: hrvo-localization-calibrate --target target.yaml [--out camera.yaml] IMAGE...
+// Usage: hrvo-localization-calibrate --help.
 // target.yaml: camera {width, height, intrinsics, distortion} and
 //              tags [{tag_id, x, y, heading, height, size}] (schema in README.md).
 #include <opencv2/imgcodecs.hpp>
@@ -12,46 +12,42 @@
 #include <iostream>
 #include <optional>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include "calibration.h"
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
 #include "hrvo/config/yaml_map.h"
+#include "hrvo/log/log.h"
 #include "lighting_report.h"
 #include "localization_config.h"
 #include "tag_contrast.h"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: hrvo-localization-calibrate --target target.yaml [--out camera.yaml] IMAGE...\n";
-
 int run(int argc, char** argv) {
   using namespace hrvo::localization;
+  CLI::App app{
+      "The camera-to-floor pose from images of floor tags at known poses, and how "
+      "hrvo-localization's margin rule would judge the lighting in them. Exit status: 0 "
+      "calibrated, 1 no pose fits (or the output cannot be written), 2 bad arguments, "
+      "target file or image.",
+      "hrvo-localization-calibrate"};
+  hrvo::cli::applyHouseConventions(app);
   std::string target_path;
   std::string out_path;
   std::vector<std::string> image_paths;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if ((arg == "--target" || arg == "--out") && i + 1 < argc) {
-      (arg == "--target" ? target_path : out_path) = argv[++i];
-    } else if (!arg.empty() && arg[0] == '-') {
-      std::cerr << "hrvo-localization-calibrate: unknown option '" << arg << "'\n" << kUsage;
-      return 2;
-    } else {
-      image_paths.emplace_back(arg);
-    }
-  }
-  if (target_path.empty() || image_paths.empty()) {
-    std::cerr << "hrvo-localization-calibrate: --target and at least one image are required\n"
-              << kUsage;
-    return 2;
-  }
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  app.add_option("--target", target_path,
+                 "the camera {width, height, intrinsics, distortion} and the floor tags [{tag_id, "
+                 "x, y, heading, height, size}] (README.md)")
+      ->required();
+  app.add_option("--out", out_path, "write the calibrated camera here (default: on stdout)");
+  app.add_option("IMAGE", image_paths, "images of the floor tags, the camera's size")->required();
+  hrvo::cli::addLogLevelOption(app, log_level);
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-localization-calibrate", log_level);
   CameraConfig camera;
   std::vector<FloorTag> target;
   try {
@@ -118,7 +114,12 @@ int run(int argc, char** argv) {
   std::vector<bool> warning;
   const std::vector<std::string> lines = lighting.lines(target_ids, &warning);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    (warning[i] ? std::cerr : std::cout) << "  " << lines[i] << "\n";
+    if (warning[i]) {
+      hrvo::log::warn("lighting: " +
+                      lines[i]);  // poor light: a warning (stderr); the rest is the report
+    } else {
+      std::cout << "  " << lines[i] << "\n";
+    }
   }
   std::cout.flush();
   std::string error;

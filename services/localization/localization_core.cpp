@@ -5,18 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <set>
 
+#include "hrvo/base/check.h"
+
 namespace hrvo::localization {
 namespace {
-
-[[noreturn]] void programmerError(const char* what) {
-  std::fprintf(stderr, "hrvo::localization: %s\n", what);
-  std::abort();
-}
 
 bool finite(const Eigen::Vector2d& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
 
@@ -108,13 +103,12 @@ LocalizationCore::LocalizationCore(const LocalizationConfig& config)
   std::set<int> robots;
   const estimation::KalmanParams params = kalmanParams(config_.filter);
   for (const TagSpec& tag : tags) {
-    if (tag.tag_id < 0 || tag.tag_id >= detector_->family().codeCount()) {
-      programmerError("tag id out of range");
-    }
-    if (!robots.insert(tag.robot_id).second) programmerError("duplicate robot id");
-    if (!index_of_tag_.emplace(tag.tag_id, tracks_.size()).second) {
-      programmerError("duplicate tag id");
-    }
+    HRVO_CHECK(tag.tag_id >= 0 && tag.tag_id < detector_->family().codeCount(),
+               "tag id out of range");
+    const bool new_robot = robots.insert(tag.robot_id).second;
+    HRVO_CHECK(new_robot, "duplicate robot id");
+    const bool new_tag = index_of_tag_.emplace(tag.tag_id, tracks_.size()).second;
+    HRVO_CHECK(new_tag, "duplicate tag id");
     tracks_.push_back(Track{tag, estimation::ConstantVelocityKalmanFilter(params), 0.0, 0.0});
   }
   double largest = 0.0;
@@ -220,9 +214,8 @@ FrameResult LocalizationCore::processDetections(
 FrameResult LocalizationCore::processDetections(
     const std::vector<vision::TagDetection>& detections,
     const std::vector<std::optional<TagContrast>>& contrasts, double capture_time) {
-  if (!contrasts.empty() && contrasts.size() != detections.size()) {
-    programmerError("processDetections: one contrast per detection, or none");
-  }
+  HRVO_CHECK(contrasts.empty() || contrasts.size() == detections.size(),
+             "processDetections: one contrast per detection, or none");
   ++counters_.frames_received;
   FrameResult result;
   if (const auto rejected = rejectStamp(capture_time)) {

@@ -11,12 +11,14 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "hrvo/log/log.h"
+
 namespace hrvo::localization {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-/// Warnings on stderr at most this often.
+/// Warnings of one kind in the log at most this often.
 constexpr auto kWarningPeriod = std::chrono::seconds(1);
 /// The lighting report: first this long after the first frame with a known tag in it (enough
 /// frames for a minimum and maximum), then every kLightingPeriod, and once at exit.
@@ -128,7 +130,7 @@ void LocalizationNode::onCameraFrame(const hrvo_msgs::msg::CameraFrame& sample) 
         std::snprintf(text, sizeof text,
                       "frame %u dropped: capture stamp %.3f s %s this clock", sample.sequence_number(),
                       std::abs(offset.count()), offset.count() > 0.0 ? "ahead of" : "behind");
-        noteError(text);
+        noteError("frame untimely", text);
         return;
       }
     }
@@ -141,10 +143,11 @@ void LocalizationNode::onCameraFrame(const hrvo_msgs::msg::CameraFrame& sample) 
     if (sample.encoding() != "mono8" || sample.data().size() != expected ||
         sample.step() < sample.width()) {
       ++counters_.frames_bad_encoding;
-      noteError("frame " + std::to_string(sample.sequence_number()) + " dropped: encoding '" +
-                sample.encoding() + "', " + std::to_string(sample.width()) + "x" +
-                std::to_string(sample.height()) + " step " + std::to_string(sample.step()) +
-                ", " + std::to_string(sample.data().size()) + " bytes");
+      noteError("frame encoding",
+                "frame " + std::to_string(sample.sequence_number()) + " dropped: encoding '" +
+                    sample.encoding() + "', " + std::to_string(sample.width()) + "x" +
+                    std::to_string(sample.height()) + " step " + std::to_string(sample.step()) +
+                    ", " + std::to_string(sample.data().size()) + " bytes");
       return;
     }
     if (has_pending_) ++counters_.frames_superseded;
@@ -186,7 +189,7 @@ void LocalizationNode::captureLoop() {
       if (replay) break;  // end of the recording
       {
         const std::lock_guard lock(mutex_);
-        noteError("camera read failed");
+        noteError("camera read", "camera read failed");
       }
       std::this_thread::sleep_for(period);
       continue;
@@ -228,15 +231,11 @@ void LocalizationNode::captureLoop() {
   wake_.notify_one();
 }
 
-void LocalizationNode::noteError(const std::string& text) {
+void LocalizationNode::noteError(std::string_view key, const std::string& text) {
   // Called with mutex_ held or from the processing thread with it taken here.
   last_error_ = text;
   last_error_time_ = std::chrono::system_clock::now();
-  const auto now = SteadyClock::now();
-  if (now - last_warning_ >= kWarningPeriod) {
-    last_warning_ = now;
-    std::fprintf(stderr, "hrvo-localization: %s\n", text.c_str());
-  }
+  log::logLimited(log::Level::kWarn, key, kWarningPeriod, text);
 }
 
 void LocalizationNode::reportIncompatibleQos() {
@@ -246,7 +245,7 @@ void LocalizationNode::reportIncompatibleQos() {
     const std::lock_guard lock(mutex_);
     last_error_ = message;
     last_error_time_ = std::chrono::system_clock::now();
-    std::fprintf(stderr, "hrvo-localization: %s\n", message.c_str());
+    log::warn(message);
   }
 }
 
@@ -277,20 +276,20 @@ void LocalizationNode::process(const Frame& frame) {
       break;
     case FrameStatus::kBadImage: {
       const std::lock_guard lock(mutex_);
-      noteError("frame dropped: " + std::to_string(frame.width) + "x" +
-                std::to_string(frame.height) + " does not match the camera " +
-                std::to_string(core_.camera().width()) + "x" +
-                std::to_string(core_.camera().height()));
+      noteError("frame size", "frame dropped: " + std::to_string(frame.width) + "x" +
+                                  std::to_string(frame.height) + " does not match the camera " +
+                                  std::to_string(core_.camera().width()) + "x" +
+                                  std::to_string(core_.camera().height()));
       break;
     }
     case FrameStatus::kBadStamp: {
       const std::lock_guard lock(mutex_);
-      noteError("frame dropped: capture stamp unset or invalid");
+      noteError("frame stamp", "frame dropped: capture stamp unset or invalid");
       break;
     }
     case FrameStatus::kStale: {
       const std::lock_guard lock(mutex_);
-      noteError("frame dropped: capture stamp did not move forward");
+      noteError("frame stale", "frame dropped: capture stamp did not move forward");
       break;
     }
   }
@@ -300,12 +299,14 @@ void LocalizationNode::process(const Frame& frame) {
     const double unseen = state.capture_time - state.last_seen;
     if (state.status == TrackStatus::kLeftView) {
       const std::lock_guard lock(mutex_);
-      noteError("robot " + std::to_string(state.robot_id) + " left the camera's view");
+      const std::string robot = "robot " + std::to_string(state.robot_id);
+      noteError(robot + " view", robot + " left the camera's view");
     } else if (state.status == TrackStatus::kPredicted &&
                unseen > settings_.core.filter.lost_after) {
       const std::lock_guard lock(mutex_);
-      noteError("robot " + std::to_string(state.robot_id) + " unseen for " +
-                std::to_string(unseen) + " s inside the view: still published, held");
+      const std::string robot = "robot " + std::to_string(state.robot_id);
+      noteError(robot + " unseen", robot + " unseen for " + std::to_string(unseen) +
+                                       " s inside the view: still published, held");
     }
     hrvo_msgs::msg::RobotState sample;
     sample.robot_id(state.robot_id);
@@ -366,8 +367,9 @@ void LocalizationNode::publishHealth() {
   // One camera source writes CameraFrame: another writer may feed the localization a fake scene.
   const int extra = std::max(0, node.frame_writers - 1);
   if (extra > extra_writers_reported_) {
-    noteError(std::to_string(node.frame_writers) +
-              " CameraFrame writers on the domain: another camera or a tool publishes frames");
+    noteError("extra writers",
+              std::to_string(node.frame_writers) +
+                  " CameraFrame writers on the domain: another camera or a tool publishes frames");
   }
   extra_writers_reported_ = extra;
   health.extra_writers(static_cast<std::uint32_t>(extra));
@@ -385,11 +387,9 @@ void LocalizationNode::reportLighting(bool final) {
   lighting_.clear();
   std::string first_warning;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    std::fprintf(warning[i] ? stderr : stdout, "hrvo-localization: lighting: %s\n",
-                 lines[i].c_str());
+    log::log(warning[i] ? log::Level::kWarn : log::Level::kInfo, "lighting: " + lines[i]);
     if (warning[i] && first_warning.empty()) first_warning = lines[i];
   }
-  std::fflush(stdout);
   if (!first_warning.empty()) {
     const std::lock_guard lock(mutex_);
     last_error_ = "lighting: " + first_warning;

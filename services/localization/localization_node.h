@@ -11,6 +11,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <vector>
 
@@ -87,9 +88,11 @@ class LocalizationNode {
   void captureLoop();
   void process(const Frame& frame);
   void publishHealth();
-  void noteError(const std::string& text);
-  // The lighting report (LightingReport) when due: one line per tag on stdout, warnings on
-  // stderr (the first also in Health's last_error). Processing thread only.
+  /// Health's last_error, and a warning in the log (at most one a second per `key`).
+  void noteError(std::string_view key, const std::string& text);
+  // The lighting report (LightingReport) when due: one line per tag in the log, at info or, when
+  // the light is poor, warn (the first warning also in Health's last_error). Processing thread
+  // only.
   void reportLighting(bool final);
   void reportIncompatibleQos();
 
@@ -114,7 +117,6 @@ class LocalizationNode {
   std::string last_error_;
   int extra_writers_reported_ = 0;  // guarded by mutex_
   dds::WallTime last_error_time_{};
-  std::chrono::steady_clock::time_point last_warning_{};
 
   std::unique_ptr<cv::VideoCapture> capture_;
   std::atomic<bool> capture_stop_{false};

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: Apache-2.0
 // hrvo-localization: camera frames -> AprilTags -> floor poses -> Kalman filters -> RobotState.
-// Usage: hrvo-localization --config localization.yaml
+// Usage: hrvo-localization --help.
 #include <atomic>
 #include <csignal>
 #include <exception>
 #include <iostream>
 #include <string>
-#include <string_view>
 
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
+#include "hrvo/log/log.h"
 #include "localization_config.h"
 #include "localization_node.h"
 
@@ -18,28 +20,19 @@ std::atomic<bool> g_stop{false};
 
 void requestStop(int /*signal*/) { g_stop.store(true); }
 
-constexpr const char* kUsage = "usage: hrvo-localization --config localization.yaml\n";
-
 int run(int argc, char** argv) {
+  CLI::App app{
+      "The lab's ceiling camera to RobotState: AprilTags, a floor pose per tag, a Kalman "
+      "filter per robot, Health. Exit status: 0 after SIGINT/SIGTERM or at the end of a "
+      "replayed file, 1 DDS or the frame source failed, 2 bad arguments or settings.",
+      "hrvo-localization"};
+  hrvo::cli::applyHouseConventions(app);
   std::string config_path;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (flag == "--config" && i + 1 < argc) {
-      config_path = argv[++i];
-    } else {
-      std::cerr << "hrvo-localization: unknown option or missing value '" << flag << "'\n"
-                << kUsage;
-      return 2;
-    }
-  }
-  if (config_path.empty()) {
-    std::cerr << "hrvo-localization: --config is required\n" << kUsage;
-    return 2;
-  }
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  app.add_option("--config", config_path, "settings file (config/localization/*.yaml)")->required();
+  hrvo::cli::addLogLevelOption(app, log_level);
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-localization", log_level);
 
   hrvo::localization::LocalizationSettings settings;
   try {
@@ -47,17 +40,17 @@ int run(int argc, char** argv) {
     settings.dds = hrvo::dds::applyEnvironment(settings.dds);
   } catch (const std::exception& error) {
     std::cerr << error.what() << "\n";
-    return 2;
+    return hrvo::cli::kExitBadArguments;
   }
 
   std::signal(SIGINT, requestStop);
   std::signal(SIGTERM, requestStop);
   try {
     hrvo::localization::LocalizationNode node(settings);
-    std::cout << "hrvo-localization: " << settings.core.tags.size() << " tags on DDS domain "
-              << settings.dds.domain_id << " (" << settings.dds.profile << ")" << std::endl;
+    hrvo::log::info(std::to_string(settings.core.tags.size()) + " tags on DDS domain " +
+                    std::to_string(settings.dds.domain_id) + " (" + settings.dds.profile + ")");
     node.run(g_stop);
-    std::cout << "hrvo-localization: " << node.summary() << std::endl;
+    hrvo::log::info(node.summary());
   } catch (const std::exception& error) {
     std::cerr << "hrvo-localization: " << error.what() << "\n";
     return 1;

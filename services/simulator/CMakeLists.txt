@@ -15,11 +15,11 @@ target_link_libraries(simulator_core
 hrvo_target_warnings(simulator_core)
 
 add_library(simulator_node simulator_node.cpp pty_port.cpp)
-target_link_libraries(simulator_node PUBLIC simulator_core hrvo::dds)
+target_link_libraries(simulator_node PUBLIC simulator_core hrvo::dds PRIVATE hrvo::log)
 hrvo_target_warnings(simulator_node)
 
 add_executable(hrvo-simulator main.cpp)
-target_link_libraries(hrvo-simulator PRIVATE simulator_node hrvo::base)
+target_link_libraries(hrvo-simulator PRIVATE simulator_node hrvo::base hrvo::cli hrvo::log)
 target_compile_definitions(hrvo-simulator PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 hrvo_target_warnings(hrvo-simulator)
 

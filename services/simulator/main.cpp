@@ -1,19 +1,21 @@
 // SPDX-License-Identifier: Apache-2.0
 // hrvo-simulator: the lab on one machine. Emulated Create robots on pseudo-terminals, the world,
 // the simulated ceiling camera on DDS, ground-truth trace and metrics (README.md).
-#include <csignal>
-#include <charconv>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <string_view>
 
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
+#include "hrvo/cli/validators.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/error.h"
+#include "hrvo/log/log.h"
 #include "hrvo/world/metrics.h"
 #include "hrvo/world/output_file.h"
 #include "simulator_config.h"
@@ -23,21 +25,7 @@
 namespace {
 
 constexpr int kExitFailedRun = 1;
-constexpr int kExitBadInput = 2;
-
-constexpr const char* kUsage =
-    "usage: hrvo-simulator --config SIM.yaml [--scenario FILE.yaml] [--run-dir DIR]\n"
-    "                      [--trace OUT.csv] [--metrics OUT.json] [--latency S]\n"
-    "                      [--frame-rate HZ] [--real-time-factor X] [--fault SPEC]... [--quiet]\n"
-    "                      [--start-on-goals [--endless]] [--frame-truth OUT.csv]\n"
-    "  --start-on-goals: hold the world still until a Goal arrived over DDS for every robot;\n"
-    "                    mission time, trace, metrics, faults and max_time count from then.\n"
-    "  --endless: after the start, a Goal moves its robot's goal in the world too, and the\n"
-    "             run ends only on SIGINT/SIGTERM (max_time and arrivals do not end it).\n"
-    "  SPEC: link_drop:ROBOT:START:DURATION | camera_stall:START:DURATION |\n"
-    "        latency:ROBOT:START:DURATION:LATENCY | wheel_drop:ROBOT:START:DURATION\n"
-    "Exit status: 0 all robots arrived without collision, 1 max_time passed or collisions,\n"
-    "2 bad input.\n";
+constexpr int kExitBadInput = hrvo::cli::kExitBadArguments;
 
 hrvo::simulator::SimulatorNode* g_node = nullptr;
 
@@ -50,75 +38,63 @@ void onSignal(int /*signal*/) {
   std::exit(kExitBadInput);
 }
 
-double parseNumber(std::string_view flag, const std::string& value, double min, double max) {
-  double number = 0.0;
-  const auto [end, error] = std::from_chars(value.data(), value.data() + value.size(), number);
-  if (error != std::errc() || end != value.data() + value.size() || !std::isfinite(number) ||
-      number <= min || number > max) {
-    fail(std::string(flag) + ": expected a number in (" + std::to_string(min) + ", " +
-         std::to_string(max) + "] (got '" + value + "')");
-  }
-  return number;
-}
-
 int run(int argc, char** argv) {
   namespace sim = hrvo::simulator;
+  CLI::App app{
+      "The lab on one machine: emulated Create robots on pseudo-terminals, the world, "
+      "the simulated ceiling camera on DDS, the ground-truth trace and metrics. Exit "
+      "status: 0 all robots arrived without collision, 1 max_time passed or collisions, 2 "
+      "bad arguments or settings.",
+      "hrvo-simulator"};
+  hrvo::cli::applyHouseConventions(app);
+  app.footer(std::string("SPEC: ") + sim::kFaultSyntax + "; times in mission seconds.\n");
   std::string config_path;
   std::optional<std::filesystem::path> scenario_path, run_dir, trace, metrics;
   std::filesystem::path frame_truth;
   bool start_on_goals = false;
   bool endless = false;
   std::optional<double> latency, frame_rate, real_time_factor;
-  std::vector<sim::FaultSpec> faults;
+  std::vector<std::string> fault_specs;
   bool quiet = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view flag = argv[i];
-    if (flag == "--help" || flag == "-h") {
-      std::cout << kUsage;
-      return 0;
-    }
-    if (flag == "--quiet") {
-      quiet = true;
-      continue;
-    }
-    if (flag == "--start-on-goals") {
-      start_on_goals = true;
-      continue;
-    }
-    if (flag == "--endless") {
-      endless = true;
-      continue;
-    }
-    if (i + 1 >= argc) fail(std::string(flag) + ": missing value\n" + kUsage);
-    const std::string value = argv[++i];
-    if (flag == "--config") {
-      config_path = value;
-    } else if (flag == "--scenario") {
-      scenario_path = value;
-    } else if (flag == "--run-dir") {
-      run_dir = value;
-    } else if (flag == "--trace") {
-      trace = value;
-    } else if (flag == "--metrics") {
-      metrics = value;
-    } else if (flag == "--frame-truth") {
-      frame_truth = value;
-    } else if (flag == "--latency") {
-      latency = parseNumber(flag, value, -1e-300, 5.0);
-    } else if (flag == "--frame-rate") {
-      frame_rate = parseNumber(flag, value, 0.0, 100.0);
-    } else if (flag == "--real-time-factor") {
-      real_time_factor = parseNumber(flag, value, 0.0, 100.0);
-    } else if (flag == "--fault") {
-      const auto fault = sim::parseFault(value);
-      if (!fault) fail(std::string("--fault: expected ") + sim::kFaultSyntax + " (got '" + value + "')");
-      faults.push_back(*fault);
-    } else {
-      fail("unknown option '" + std::string(flag) + "'\n" + kUsage);
-    }
-  }
-  if (config_path.empty()) fail(std::string("--config is required\n") + kUsage);
-  if (endless && !start_on_goals) fail("--endless needs --start-on-goals");
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  app.add_option("--config", config_path, "settings file (config/simulator/*.yaml)")->required();
+  app.add_option("--scenario", scenario_path, "scenario file, over the settings' scenario");
+  app.add_option("--run-dir", run_dir,
+                 "directory of the ports and camera files, over the settings'");
+  app.add_option("--trace", trace, "ground-truth trace CSV, over the settings'");
+  app.add_option("--metrics", metrics, "metrics JSON, over the settings'");
+  app.add_option("--frame-truth", frame_truth,
+                 "CSV of the ground truth at every frame captured during the mission");
+  app.add_option("--latency", latency,
+                 "[s] serial link latency each way, over the settings' link.latency")
+      ->check(hrvo::cli::numberIn(0.0, 5.0));
+  app.add_option("--frame-rate", frame_rate, "[Hz] over the settings' camera.frame_rate")
+      ->check(hrvo::cli::numberAboveAtMost(0.0, 100.0));
+  app.add_option("--real-time-factor", real_time_factor,
+                 "simulator seconds per wall second, over the settings'")
+      ->check(hrvo::cli::numberAboveAtMost(0.0, 100.0));
+  app.add_option("--fault", fault_specs, "a fault to inject (SPEC below), any number of times")
+      ->check(CLI::Validator(
+          [](const std::string& spec) {
+            return sim::parseFault(spec)
+                       ? std::string()
+                       : std::string("expected ") + sim::kFaultSyntax + " (got '" + spec + "')";
+          },
+          "SPEC"));
+  app.add_flag("--quiet", quiet, "no metrics on stdout, no progress lines in the log");
+  CLI::Option* start_on_goals_flag = app.add_flag(
+      "--start-on-goals", start_on_goals,
+      "hold the world still until a Goal arrived over DDS for every robot; mission time, trace, "
+      "metrics, faults and max_time count from then");
+  app.add_flag("--endless", endless,
+               "after the start, a Goal moves its robot's goal in the world too, and the run "
+               "ends only on SIGINT/SIGTERM (max_time and arrivals do not end it)")
+      ->needs(start_on_goals_flag);
+  hrvo::cli::addLogLevelOption(app, log_level);
+  if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-simulator", log_level);
+  std::vector<sim::FaultSpec> faults;
+  for (const std::string& spec : fault_specs) faults.push_back(*sim::parseFault(spec));
 
   sim::SimulatorConfig config;
   hrvo::config::Scenario scenario;

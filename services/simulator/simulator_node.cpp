@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include "hrvo/dds/dds.h"
+#include "hrvo/log/log.h"
 #include "hrvo/world/output_file.h"
 #include "hrvo/world/run_logs.h"
 
@@ -18,6 +19,9 @@ namespace hrvo::simulator {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
+
+/// Warnings about one robot's goals in the log at most this often (Goals come from DDS).
+constexpr auto kGoalWarningPeriod = std::chrono::seconds(1);
 
 }  // namespace
 
@@ -94,8 +98,7 @@ SimulatorNode::~SimulatorNode() {
   if (dds_) dds_->goal_reader.reset();
   if (!options_.frame_truth.empty() &&
       !world::writeFileAtomically(options_.frame_truth, frame_truth_.str())) {
-    std::fprintf(stderr, "hrvo-simulator: %s: cannot write frame truth\n",
-                 options_.frame_truth.c_str());
+    log::error(options_.frame_truth.string() + ": cannot write frame truth");
   }
 }
 
@@ -113,10 +116,13 @@ void SimulatorNode::onGoal(int robot_id, double x, double y) {
                                   [&](const world::RobotTruth& r) { return r.spec.id == robot_id; });
   if (!std::isfinite(x) || !std::isfinite(y) ||
       (Eigen::Vector2d(x, y) - *robot->spec.goal_W).norm() > 1e-6) {
-    std::fprintf(stderr,
-                 "hrvo-simulator: goal of robot %d is not the scenario's goal (got '%g, %g'); "
-                 "the mission starts only with the scenario's goals\n",
-                 robot_id, x, y);
+    char text[200];
+    std::snprintf(text, sizeof text,
+                  "goal of robot %d is not the scenario's goal (got '%g, %g'); the mission "
+                  "starts only with the scenario's goals",
+                  robot_id, x, y);
+    log::logLimited(log::Level::kWarn, "goal of robot " + std::to_string(robot_id),
+                    kGoalWarningPeriod, text);
     return;
   }
   goals_received_.insert(robot_id);
@@ -131,8 +137,11 @@ void SimulatorNode::applyGoalChanges() {
   }
   for (const auto& [robot_id, goal_W] : changes) {
     if (!core_.setGoal(robot_id, goal_W)) {
-      std::fprintf(stderr, "hrvo-simulator: goal of robot %d dropped (got '%g, %g')\n", robot_id,
-                   goal_W.x(), goal_W.y());
+      char text[120];
+      std::snprintf(text, sizeof text, "goal of robot %d dropped (got '%g, %g')", robot_id,
+                    goal_W.x(), goal_W.y());
+      log::logLimited(log::Level::kWarn, "goal of robot " + std::to_string(robot_id),
+                      kGoalWarningPeriod, text);
     }
   }
 }
@@ -150,12 +159,12 @@ void SimulatorNode::serviceLinks() {
     if (!up && port.isOpen()) {
       port.close();
       core_.dropLink(i);
-      if (!options_.quiet) std::printf("hrvo-simulator: robot %d link down\n", core_.robotId(i));
+      if (!options_.quiet) log::info("robot " + std::to_string(core_.robotId(i)) + " link down");
     } else if (up && !port.isOpen()) {
       port.open();
       if (!options_.quiet) {
-        std::printf("hrvo-simulator: robot %d link up (%s)\n", core_.robotId(i),
-                    port.slavePath().c_str());
+        log::info("robot " + std::to_string(core_.robotId(i)) + " link up (" + port.slavePath() +
+                  ")");
       }
     }
     const std::vector<std::uint8_t> bytes = core_.toHost(i);
@@ -219,9 +228,10 @@ void SimulatorNode::run() {
       core_.startMission();
       if (options_.endless) core_.runEndlessly();
       if (!options_.quiet) {
-        std::printf("hrvo-simulator: every goal received: mission starts (clock %.3f s)\n",
-                    core_.time());
-        std::fflush(stdout);
+        char text[80];
+        std::snprintf(text, sizeof text, "every goal received: mission starts (clock %.3f s)",
+                      core_.time());
+        log::info(text);
       }
     }
     // Wait for host bytes until the next physics step is due.
@@ -269,16 +279,18 @@ void SimulatorNode::run() {
     }
   }
   if (!options_.quiet) {
-    std::printf("hrvo-simulator: mission t = %.3f s, %llu frames published, %llu refused, %llu "
-                "dropped late; %llu bytes to hosts dropped; fell behind the wall clock by up to "
-                "%.3f s; stood still %.3f s in %llu pauses (host too busy)\n",
-                core_.missionTime(), static_cast<unsigned long long>(frames_published_),
-                static_cast<unsigned long long>(frames_refused_),
-                static_cast<unsigned long long>(frames_dropped_late_),
-                static_cast<unsigned long long>(bytes_dropped_), max_lag_, paused_,
-                static_cast<unsigned long long>(pauses_));
+    char text[400];
+    std::snprintf(text, sizeof text,
+                  "mission t = %.3f s, %llu frames published, %llu refused, %llu dropped late; "
+                  "%llu bytes to hosts dropped; fell behind the wall clock by up to %.3f s; "
+                  "stood still %.3f s in %llu pauses (host too busy)",
+                  core_.missionTime(), static_cast<unsigned long long>(frames_published_),
+                  static_cast<unsigned long long>(frames_refused_),
+                  static_cast<unsigned long long>(frames_dropped_late_),
+                  static_cast<unsigned long long>(bytes_dropped_), max_lag_, paused_,
+                  static_cast<unsigned long long>(pauses_));
+    log::info(text);
   }
-  std::fflush(stdout);
 }
 
 }  // namespace hrvo::simulator

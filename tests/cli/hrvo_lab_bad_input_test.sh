@@ -41,15 +41,15 @@ scenario() {  # scenario NAME ROBOTS: DIR/NAME.yaml, a lab scenario with these r
 }
 
 # Flags.
-expect bad_fault "hrvo-lab: --fault: expected link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or tag_hidden:ROBOT:START:DURATION (got 'bogus')" \
+expect bad_fault "hrvo-lab: --fault: expected link_drop:ROBOT:START:DURATION, camera_stall:START:DURATION, latency:ROBOT:START:DURATION:LATENCY, wheel_drop:ROBOT:START:DURATION or tag_hidden:ROBOT:START:DURATION (got 'bogus') (hrvo-lab --help)" \
   "$four" --fault bogus
 expect fault_robot "hrvo-lab: --fault: $four has no robot 9 with a serial link (got 'link_drop:9:1:2')" \
   "$four" --fault link_drop:9:1:2
 expect hidden_tag_robot "hrvo-lab: --fault: $four has no robot or moving obstacle 9 (got 'tag_hidden:9:1:2')" \
   "$four" --fault tag_hidden:9:1:2
-expect kill_agent_nan "hrvo-lab: --kill-agent: expected ROBOT:SECONDS (got '1:nan')" "$four" --kill-agent 1:nan
+expect kill_agent_nan "hrvo-lab: --kill-agent: expected ROBOT:SECONDS (got '1:nan') (hrvo-lab --help)" "$four" --kill-agent 1:nan
 expect kill_agent_robot "hrvo-lab: --kill-agent: robot 9 has no agent in $four" "$four" --kill-agent 9:5
-expect domain "hrvo-lab: --domain: expected an integer in [0, 232] (got '233')" "$four" --domain 233
+expect domain "hrvo-lab: --domain: expected an integer in [0, 232] (got '233') (hrvo-lab --help)" "$four" --domain 233
 
 # Scenarios the lab cannot run.
 scenario tag_id '  - {id: 1, start: [-1.5, -1.5, 0.785], goal: [1.5, 1.5]}

@@ -35,8 +35,8 @@ expect negative_radius "$dir/negative_radius.yaml: robots[0].radius: must be > 0
   "${good/goal: \[1, 0\]\}/goal: [1, 0], radius: -0.1\}}"
 expect unknown_key "$dir/unknown_key.yaml: colour: unknown key (got 'red')" "$good
 colour: red"
-expect bad_mode "hrvo-sim: --mode: expected hrvo, rvo or vo (got 'orca')" "$good" --mode orca
-expect bad_seed "hrvo-sim: --seed: expected a non-negative integer (got '-3')" "$good" --seed -3
+expect bad_mode "hrvo-sim: --mode: expected hrvo, rvo or vo (got 'orca') (hrvo-sim --help)" "$good" --mode orca
+expect bad_seed "hrvo-sim: --seed: expected a non-negative integer (got '-3') (hrvo-sim --help)" "$good" --seed -3
 missing_stderr=$("$sim" --scenario "$dir/does_not_exist.yaml" 2>&1 >/dev/null)
 status=$?
 if [ "$status" -ne 2 ] || [ "$missing_stderr" != "$dir/does_not_exist.yaml: cannot open file" ]; then

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "endpoint_cores.h"
 
-#include <cstdio>
 #include <fastdds/dds/publisher/qos/DataWriterQos.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
@@ -10,6 +9,7 @@
 #include "hrvo/base/check.h"
 #include "hrvo/dds/error.h"
 #include "hrvo/dds/incompatible_qos.h"
+#include "hrvo/log/log.h"
 
 namespace hrvo::dds::detail {
 namespace {
@@ -54,7 +54,7 @@ IncompatibleQosStatus toIncompatible(const fdds::IncompatibleQosStatus& status,
 
 void reportIncompatible(const std::string& topic, RemoteEndpointKind remote,
                         const IncompatibleQosStatus& status) {
-  std::fprintf(stderr, "hrvo::dds: %s\n", incompatibleQosMessage(topic, remote, status).c_str());
+  log::warn(incompatibleQosMessage(topic, remote, status));
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <regex>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
@@ -61,10 +62,14 @@ std::filesystem::path writeConfig(const std::string& name, const std::string& so
   return path;
 }
 
-std::unique_ptr<ChildProcess> startLocalization(int domain, const std::filesystem::path& config) {
+/// `with_log`: its log (stderr) comes through readLine() too; only for a test that reads it all,
+/// or the pipe fills.
+std::unique_ptr<ChildProcess> startLocalization(int domain, const std::filesystem::path& config,
+                                                bool with_log = false) {
+  std::vector<std::string> argv{HRVO_LOCALIZATION_PATH, "--config", config.string()};
+  if (with_log) argv.insert(argv.begin(), {"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1"});
   return std::make_unique<ChildProcess>(
-      std::vector<std::string>{HRVO_LOCALIZATION_PATH, "--config", config.string()},
-      std::map<std::string, std::string>{{"HRVO_DDS_DOMAIN", std::to_string(domain)}});
+      argv, std::map<std::string, std::string>{{"HRVO_DDS_DOMAIN", std::to_string(domain)}});
 }
 
 bool sameStamp(const builtin_interfaces::msg::Time& a, const builtin_interfaces::msg::Time& b) {
@@ -381,15 +386,20 @@ TEST(LocalizationProcess, ReplaysAnImageSequence) {
   Lab lab(domain);
   // Started only once the test's reader is up, so that no replayed state is missed.
   auto process = startLocalization(
-      domain, writeConfig("localization_replay.yaml",
-                          "source: {kind: file, path: " + (dir / "frame_%02d.png").string() +
-                              ", frame_rate: 5}\n"));
+      domain,
+      writeConfig(
+          "localization_replay.yaml",
+          "source: {kind: file, path: " + (dir / "frame_%02d.png").string() + ", frame_rate: 5}\n"),
+      /*with_log=*/true);
   ASSERT_TRUE(lab.states_reader.waitForMatch(1, 20s));
   EXPECT_EQ(process->waitExit(30s), 0);
-  // The summary at exit: every frame processed, the first whole, the others in windows.
+  // The summary at exit, a line of its log: every frame processed, the first whole, the others
+  // in windows.
+  const std::regex summary_line(
+      R"(\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z hrvo-localization \[info\] frames: .*)");
   std::optional<std::string> summary;
   while (const auto line = process->readLine(5s)) {
-    if (line->find("hrvo-localization: frames:") != std::string::npos) summary = line;
+    if (std::regex_match(*line, summary_line)) summary = line;
   }
   ASSERT_TRUE(summary) << "no summary line";
   EXPECT_NE(summary->find("frames: 10 received, 10 processed (1 whole, 9 in windows)"),
