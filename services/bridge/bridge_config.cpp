@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "hrvo/oi/commands.h"
 
 namespace hrvo::bridge {
 namespace {
@@ -30,7 +31,7 @@ RobotConfig readRobot(const config::YamlMap& map) {
   robot.wheel_base = map.positive("wheel_base", nominalWheelBase(robot.model));
   if (robot.wheel_base > 1.0) map.fail("wheel_base", "must be <= 1 m");
   robot.max_wheel_speed = map.positive("max_wheel_speed", robot.max_wheel_speed);
-  if (robot.max_wheel_speed > 0.5) {
+  if (robot.max_wheel_speed > oi::kMaxWheelSpeed) {
     map.fail("max_wheel_speed", "must be <= 0.5 m/s (the Open Interface's limit)");
   }
   map.finish();

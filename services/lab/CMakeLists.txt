@@ -12,7 +12,7 @@ target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::simulator_core for the simulator's own reading of its settings, faults and camera, so
 # that the launcher refuses up front what the simulator would.
 target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world hrvo::simulator_core hrvo::serial
-                               PRIVATE yaml-cpp hrvo::vision)
+                               PRIVATE yaml-cpp hrvo::vision hrvo::oi hrvo::agent_core)
 hrvo_target_warnings(lab_core)
 
 add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)

@@ -12,7 +12,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "hrvo/agent/agent_core.h"
 #include "hrvo/config/yaml_map.h"
+#include "hrvo/oi/commands.h"
 #include "hrvo/vision/camera_model.h"
 #include "hrvo/vision/tag_detector.h"
 #include "hrvo/vision/tag_family.h"
@@ -358,7 +360,7 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
             .string();
     robot["model"] = link_model;
     robot["wheel_base"] = spec.wheel_base;
-    robot["max_wheel_speed"] = std::min(spec.max_speed, kCreateMaxWheelSpeed);
+    robot["max_wheel_speed"] = std::min(spec.max_speed, oi::kMaxWheelSpeed);
     robots.push_back(robot);
   }
   node["robots"] = robots;
@@ -371,15 +373,16 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
   node["dds"] = ddsSection(plan.dds, agentIdentity(robot.id));
   YAML::Node robot_node = section(node, "robot");
   robot_node["wheel_base"] = robot.wheel_base;
-  robot_node["max_wheel_speed"] = std::min(robot.max_speed, kCreateMaxWheelSpeed);
+  robot_node["max_wheel_speed"] = std::min(robot.max_speed, oi::kMaxWheelSpeed);
   robot_node["goal_radius"] = robot.goal_radius;
   YAML::Node avoidance = section(node, "avoidance");
   avoidance["neighbor_dist"] = robot.neighbor_dist;
   // No robot has more neighbours than the scenario's other robots (a scenario may say more to
-  // mean "all"), and the agent takes at most kAgentMaxNeighbors.
+  // mean "all"), and the agent takes at most AgentCore::kMaxTrackedRobots.
   const int others = static_cast<int>(plan.scenario.robots.size()) - 1;
   avoidance["max_neighbors"] =
-      std::clamp(robot.max_neighbors, 0, std::clamp(others, 0, kAgentMaxNeighbors));
+      std::clamp(robot.max_neighbors, 0,
+                 std::clamp(others, 0, static_cast<int>(agent::AgentCore::kMaxTrackedRobots)));
   // Every body the camera tracks (robots and moving obstacles): their states always get through.
   YAML::Node lab_ids(YAML::NodeType::Sequence);
   for (const config::RobotSpec& body : plan.scenario.robots) lab_ids.push_back(body.id);

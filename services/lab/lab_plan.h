@@ -126,10 +126,4 @@ std::string agentIdentity(int robot_id);
 /// The agent of a robot as a process of the run and as its Health.instance: agent_<id>.
 std::string agentInstance(int robot_id);
 
-/// [m/s] a Create wheel cannot go faster (Open Interface Drive Direct limit).
-inline constexpr double kCreateMaxWheelSpeed = 0.5;
-
-/// The most neighbours an agent takes (its avoidance.max_neighbors bound).
-inline constexpr int kAgentMaxNeighbors = 1000;
-
 }  // namespace hrvo::lab

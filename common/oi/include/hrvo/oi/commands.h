@@ -48,6 +48,8 @@ std::size_t streamSlotCapacityBytes(BaudCode code);
 
 /// Hardware limit of a wheel speed and of the Drive velocity.
 inline constexpr std::int16_t kMaxWheelSpeedMmS = 500;
+/// [m/s] The same limit in the units of the settings.
+inline constexpr double kMaxWheelSpeed = kMaxWheelSpeedMmS / 1000.0;
 /// Limits of the Drive (137) radius; beyond them use the special radii.
 inline constexpr std::int16_t kMaxDriveRadiusMm = 2000;
 inline constexpr std::int16_t kDriveRadiusStraight = -32768;           ///< 0x8000
