@@ -25,10 +25,8 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
     robot->finish();
   }
   if (const auto avoidance = root.optionalMap("avoidance")) {
-    const std::string mode = avoidance->oneOf("mode", {"hrvo", "rvo", "vo"}, "hrvo");
-    core.planner.mode = mode == "rvo" ? AvoidanceMode::kRvo
-                        : mode == "vo" ? AvoidanceMode::kVo
-                                       : AvoidanceMode::kHrvo;
+    core.planner.mode = *parseAvoidanceMode(avoidance->oneOf(
+        "mode", kAvoidanceModeNames, std::string(avoidanceModeName(core.planner.mode))));
     core.neighbor_dist = avoidance->positive("neighbor_dist", core.neighbor_dist);
     core.max_neighbors = avoidance->integerIn(
         "max_neighbors", 0, static_cast<int>(AgentCore::kMaxTrackedRobots), core.max_neighbors);

@@ -17,25 +17,6 @@ constexpr double kMinPositionSigma = 1e-4;
 
 }  // namespace
 
-std::optional<AvoidanceMode> parseMode(const std::string& text) {
-  if (text == "hrvo") return AvoidanceMode::kHrvo;
-  if (text == "rvo") return AvoidanceMode::kRvo;
-  if (text == "vo") return AvoidanceMode::kVo;
-  return std::nullopt;
-}
-
-std::string modeName(AvoidanceMode mode) {
-  switch (mode) {
-    case AvoidanceMode::kHrvo:
-      return "hrvo";
-    case AvoidanceMode::kRvo:
-      return "rvo";
-    case AvoidanceMode::kVo:
-      return "vo";
-  }
-  return "hrvo";
-}
-
 namespace {
 
 // [s] The virtual clock of the agents: mission time plus this (agents take stamps <= 0 as unset).
@@ -322,7 +303,7 @@ bool BatchSimulation::step() {
 world::Metrics BatchSimulation::metrics() const {
   world::Metrics metrics = recorder_.finish(world_);
   metrics.scenario = scenario_.name;
-  metrics.mode = modeName(options_.mode);
+  metrics.mode = avoidanceModeName(options_.mode);
   metrics.agent_steps = agent_steps_;
   metrics.infeasible_agent_steps = static_cast<int>(infeasible_);
   metrics.unseen_neighbor_agent_steps = unseen_neighbor_steps_;

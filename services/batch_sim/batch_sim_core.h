@@ -59,8 +59,6 @@ struct BatchOptions {
 };
 
 /// Parses "hrvo", "rvo" or "vo".
-std::optional<AvoidanceMode> parseMode(const std::string& text);
-std::string modeName(AvoidanceMode mode);
 
 /// The agent settings that robot `spec` of `scenario` runs with in the batch simulator.
 agent::AgentConfig agentConfigFor(const config::RobotSpec& spec, const config::Scenario& scenario,

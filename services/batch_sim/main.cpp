@@ -38,14 +38,15 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
       "arguments or scenario (nothing written).",
       "hrvo-sim"};
   hrvo::cli::applyHouseConventions(app);
-  std::string mode = hrvo::batch_sim::modeName(args.options.mode);
+  std::string mode(hrvo::avoidanceModeName(args.options.mode));
   std::string kinematics;
   app.add_option("--scenario", args.scenario, "scenario file (config/scenarios/*.yaml)")
       ->required();
   app.add_option("--trace", args.trace, "ground-truth trace CSV t,id,x,y,theta,vx,vy");
   app.add_option("--metrics", args.metrics, "metrics JSON (also on stdout unless --quiet)");
   app.add_option("--mode", mode, "obstacle for cooperative neighbours (default hrvo)")
-      ->check(hrvo::cli::oneOf({"hrvo", "rvo", "vo"}));
+      ->check(
+          hrvo::cli::oneOf({hrvo::kAvoidanceModeNames.begin(), hrvo::kAvoidanceModeNames.end()}));
   app.add_option("--seed", args.options.seed, "sensing noise and dropouts (default 1)")
       ->check(hrvo::cli::nonNegativeInteger());
   app.add_option("--kinematics", kinematics, "over the scenario's kinematics")
@@ -58,7 +59,7 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
       ->check(hrvo::cli::numberAtLeast(0.0));
   app.add_flag("--quiet", args.quiet, "no metrics on stdout, no progress");
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return exit_status;
-  args.options.mode = *hrvo::batch_sim::parseMode(mode);
+  args.options.mode = *hrvo::parseAvoidanceMode(mode);
   if (kinematics == "holonomic") args.options.kinematics = hrvo::config::Kinematics::kHolonomic;
   if (kinematics == "differential_drive") {
     args.options.kinematics = hrvo::config::Kinematics::kDifferentialDrive;

@@ -231,6 +231,22 @@ std::string YamlMap::string(std::string_view key, const std::string& fallback) c
 
 std::string YamlMap::oneOf(std::string_view key,
                            std::initializer_list<std::string_view> choices) const {
+  return oneOf(key, std::span(choices.begin(), choices.size()), std::nullopt);
+}
+
+std::string YamlMap::oneOf(std::string_view key, std::initializer_list<std::string_view> choices,
+                           const std::string& fallback) const {
+  return oneOf(key, std::span(choices.begin(), choices.size()), fallback);
+}
+
+std::string YamlMap::oneOf(std::string_view key, std::span<const std::string_view> choices,
+                           const std::string& fallback) const {
+  return oneOf(key, choices, std::optional<std::string>(fallback));
+}
+
+std::string YamlMap::oneOf(std::string_view key, std::span<const std::string_view> choices,
+                           const std::optional<std::string>& fallback) const {
+  if (fallback && !has(key)) return *fallback;
   const YAML::Node& node = impl_->require(key).entry.value;
   const std::string key_path = pathOf(key);
   std::string text = impl_->reader.string(node, key_path);
@@ -247,11 +263,6 @@ std::string YamlMap::oneOf(std::string_view key,
     impl_->reader.fail(key_path, rule, node);
   }
   return text;
-}
-
-std::string YamlMap::oneOf(std::string_view key, std::initializer_list<std::string_view> choices,
-                           const std::string& fallback) const {
-  return has(key) ? oneOf(key, choices) : fallback;
 }
 
 std::vector<double> YamlMap::numbers(std::string_view key, std::size_t count) const {

@@ -5,6 +5,17 @@
 
 namespace hrvo {
 
+std::optional<AvoidanceMode> parseAvoidanceMode(std::string_view name) {
+  for (std::size_t i = 0; i < kAvoidanceModeNames.size(); ++i) {
+    if (name == kAvoidanceModeNames[i]) return static_cast<AvoidanceMode>(i);
+  }
+  return std::nullopt;
+}
+
+std::string_view avoidanceModeName(AvoidanceMode mode) {
+  return kAvoidanceModeNames.at(static_cast<std::size_t>(mode));
+}
+
 ObstacleKind obstacleKindFor(AvoidanceMode mode, bool neighbor_cooperative) {
   if (!neighbor_cooperative) return ObstacleKind::kVo;
   switch (mode) {

@@ -225,9 +225,11 @@ TEST(BatchSimulation, PreselectedNeighboursAreTheAgentsOwnChoice) {
 
 TEST(BatchSimulation, ModeNamesRoundTrip) {
   for (const auto mode : {AvoidanceMode::kHrvo, AvoidanceMode::kRvo, AvoidanceMode::kVo}) {
-    EXPECT_EQ(parseMode(modeName(mode)), mode);
+    EXPECT_EQ(parseAvoidanceMode(avoidanceModeName(mode)), mode);
   }
-  EXPECT_FALSE(parseMode("orca"));
+  EXPECT_EQ(avoidanceModeName(AvoidanceMode::kRvo), "rvo");
+  EXPECT_FALSE(parseAvoidanceMode("orca"));
+  EXPECT_FALSE(parseAvoidanceMode("HRVO"));
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <initializer_list>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -113,6 +114,9 @@ class YamlMap {
   [[nodiscard]] std::string oneOf(std::string_view key,
                                   std::initializer_list<std::string_view> choices,
                                   const std::string& fallback) const;
+  /// The same for a list of names kept elsewhere (e.g. hrvo::kAvoidanceModeNames).
+  [[nodiscard]] std::string oneOf(std::string_view key, std::span<const std::string_view> choices,
+                                  const std::string& fallback) const;
   /// A sequence of exactly `count` numbers (e.g. [x, y]), else "expected a sequence of N
   /// numbers"; a bad element is reported as `key[i]`.
   [[nodiscard]] std::vector<double> numbers(std::string_view key, std::size_t count) const;
@@ -163,6 +167,9 @@ class YamlMap {
  private:
   struct Impl;
   explicit YamlMap(std::shared_ptr<Impl> impl);
+  // Without a fallback the key is required.
+  [[nodiscard]] std::string oneOf(std::string_view key, std::span<const std::string_view> choices,
+                                  const std::optional<std::string>& fallback) const;
   std::shared_ptr<Impl> impl_;
 };
 

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <array>
+#include <optional>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "hrvo/hrvo/velocity_obstacle.h"
@@ -12,6 +15,12 @@ namespace hrvo {
 /// Scene-wide choice of the obstacle for cooperative neighbours (for comparisons); non-cooperative
 /// neighbours always induce a plain VO (Section V-B).
 enum class AvoidanceMode { kHrvo, kRvo, kVo };
+
+/// The modes' names in settings and on command lines, in the order of AvoidanceMode.
+inline constexpr std::array<std::string_view, 3> kAvoidanceModeNames = {"hrvo", "rvo", "vo"};
+/// The mode called `name` (one of kAvoidanceModeNames), if any.
+std::optional<AvoidanceMode> parseAvoidanceMode(std::string_view name);
+std::string_view avoidanceModeName(AvoidanceMode mode);
 
 /// A neighbour as the planner sees it.
 struct NeighborDisc {
