@@ -8,7 +8,7 @@ add_library(localization_core localization_core.cpp calibration.cpp scan_plan.cp
 add_library(hrvo::localization_core ALIAS localization_core)
 target_include_directories(localization_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(localization_core
-  PUBLIC hrvo::base hrvo::vision hrvo::estimation Eigen3::Eigen
+  PUBLIC hrvo::base hrvo::vision hrvo::estimation hrvo::kinematics Eigen3::Eigen
   PRIVATE opencv_calib3d)
 hrvo_target_warnings(localization_core)
 

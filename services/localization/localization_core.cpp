@@ -9,6 +9,7 @@
 #include <set>
 
 #include "hrvo/base/check.h"
+#include "hrvo/kinematics/differential_drive.h"
 
 namespace hrvo::localization {
 namespace {
@@ -38,13 +39,6 @@ MarginVerdict judgeMargin(const DetectionRules& rules, double decision_margin,
   if (contrast && !(*contrast > 0.0 && std::isfinite(*contrast))) return MarginVerdict::kNoContrast;
   if (!(decision_margin >= requiredMargin(rules, contrast))) return MarginVerdict::kBelowRelative;
   return MarginVerdict::kAccepted;
-}
-
-double wrapAngle(double angle) {
-  if (!std::isfinite(angle)) return angle;
-  double wrapped = std::remainder(angle, 2.0 * std::numbers::pi);  // [-pi, pi]
-  if (wrapped <= -std::numbers::pi) wrapped += 2.0 * std::numbers::pi;
-  return wrapped;
 }
 
 std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
@@ -84,7 +78,7 @@ std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
   }
   FloorPose pose;
   pose.p_W = centroid;
-  pose.heading = wrapAngle(theta);
+  pose.heading = kinematics::wrapAngle(theta);
   pose.residual = std::sqrt(squared / 4.0);
   if (!finite(pose.p_W) || !std::isfinite(pose.heading) || !std::isfinite(pose.residual)) {
     return std::nullopt;

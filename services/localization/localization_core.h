@@ -212,9 +212,6 @@ std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
                                         const std::array<Eigen::Vector2d, 4>& corners,
                                         double height, double size);
 
-/// Angle wrapped to (-pi, pi].
-double wrapAngle(double angle);
-
 class LocalizationCore {
  public:
   /// The config must be valid (loadLocalizationSettings checks it); aborts on a tag id out of

@@ -16,9 +16,10 @@ constexpr double kStraightTurnRate = 1e-9;
 }  // namespace
 
 double wrapAngle(double angle) {
-  if (!std::isfinite(angle)) return 0.0;
-  angle = std::remainder(angle, 2.0 * std::numbers::pi);
-  return angle;
+  if (!std::isfinite(angle)) return angle;
+  double wrapped = std::remainder(angle, 2.0 * std::numbers::pi);  // [-pi, pi]
+  if (wrapped <= -std::numbers::pi) wrapped += 2.0 * std::numbers::pi;
+  return wrapped;
 }
 
 WheelCommandResult wheelSpeedsFor(const Eigen::Vector2d& v_new, double theta, double tau,
@@ -28,6 +29,8 @@ WheelCommandResult wheelSpeedsFor(const Eigen::Vector2d& v_new, double theta, do
 
   const double v_max = params.max_wheel_speed;
   const double delta_theta = wrapAngle(std::atan2(v_new.y(), v_new.x()) - theta);
+  // A heading nobody knows gives no direction to drive in.
+  if (!std::isfinite(delta_theta)) return {{0.0, 0.0}, WheelBranch::kStopped};
   const double difference = params.wheel_base * delta_theta / tau;  // eq. (6)
   const double sum = 2.0 * speed;                                   // eq. (7)
 

@@ -94,11 +94,22 @@ TEST(HolonomicVelocity, ReachesNewVelocityOverTau) {
   EXPECT_EQ(holonomicVelocityFor(v, v_new, 0.1, 0.05), v_new);
 }
 
-TEST(WrapAngle, IntoMinusPiPi) {
+TEST(WrapAngle, IntoMinusPiToPi) {
   EXPECT_NEAR(wrapAngle(3.0 * kPi / 2), -kPi / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(-3.0 * kPi / 2), kPi / 2, 1e-12);
   EXPECT_NEAR(wrapAngle(0.25), 0.25, 1e-15);
-  EXPECT_EQ(wrapAngle(NAN), 0.0);
+  EXPECT_EQ(wrapAngle(kPi), kPi);
+  EXPECT_EQ(wrapAngle(-kPi), kPi) << "the half-open end";
+  EXPECT_EQ(wrapAngle(3.0 * kPi), kPi);
+  EXPECT_TRUE(std::isnan(wrapAngle(NAN)));
+}
+
+TEST(WheelSpeeds, AnUnknownHeadingStopsTheRobot) {
+  DifferentialDriveParams params;
+  const WheelCommandResult result = wheelSpeedsFor({0.2, 0.0}, NAN, 0.2, params);
+  EXPECT_EQ(result.branch, WheelBranch::kStopped);
+  EXPECT_EQ(result.wheels.left, 0.0);
+  EXPECT_EQ(result.wheels.right, 0.0);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <vector>
 
+#include "hrvo/kinematics/differential_drive.h"
 #include "localization_core.h"
 #include "test_scenes.h"
 
@@ -161,7 +162,7 @@ TEST(LocalizationFilter, VelocityOfARobotAtQuarterMetrePerSecond) {
       x += r * (std::sin(heading + omega * dt) - std::sin(heading));
       y -= r * (std::cos(heading + omega * dt) - std::cos(heading));
     }
-    heading = wrapAngle(heading + omega * dt);
+    heading = kinematics::wrapAngle(heading + omega * dt);
   }
   double mean_nees = 0.0;
   for (const double value : nees) mean_nees += value;

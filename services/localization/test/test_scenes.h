@@ -14,6 +14,7 @@
 #include <random>
 #include <vector>
 
+#include "hrvo/kinematics/differential_drive.h"
 #include "hrvo/vision/frame_renderer.h"
 #include "localization_core.h"
 
@@ -96,6 +97,6 @@ inline FrameView viewOf(const cv::Mat& image) {
   return view;
 }
 
-inline double angleError(double a, double b) { return std::abs(wrapAngle(a - b)); }
+inline double angleError(double a, double b) { return std::abs(kinematics::wrapAngle(a - b)); }
 
 }  // namespace hrvo::localization::test

@@ -164,7 +164,7 @@ TEST(LocalizationProcess, RobotStatesCarryFrameStampsAndTruePoses) {
       ASSERT_LT(index, 4);
       const auto& truth = robots[static_cast<std::size_t>(index)];
       const double position = std::hypot(state.x() - truth.x, state.y() - truth.y);
-      const double heading = std::abs(loc::wrapAngle(state.heading() - truth.heading));
+      const double heading = std::abs(hrvo::kinematics::wrapAngle(state.heading() - truth.heading));
       worst_position = std::max(worst_position, position);
       worst_heading = std::max(worst_heading, heading);
       EXPECT_LT(position, 0.003) << "robot " << state.robot_id() << " frame " << k;
@@ -448,8 +448,8 @@ TEST(LocalizationProcess, FindsTheSimulatorsRobotsAtTheirStarts) {
     ASSERT_NE(found, starts.end()) << "robot " << entry.sample.robot_id();
     const auto& [x, y, heading] = found->second;
     worst_position = std::max(worst_position, std::hypot(entry.sample.x() - x, entry.sample.y() - y));
-    worst_heading =
-        std::max(worst_heading, std::abs(loc::wrapAngle(entry.sample.heading() - heading)));
+    worst_heading = std::max(
+        worst_heading, std::abs(hrvo::kinematics::wrapAngle(entry.sample.heading() - heading)));
   }
   std::printf("simulator -> localization: %zu states, worst position error %.2f mm, heading %.3f "
               "deg\n",

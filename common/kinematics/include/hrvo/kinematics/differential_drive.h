@@ -55,7 +55,8 @@ Eigen::Vector2d bodyVelocity(const WheelSpeeds& wheels, double theta);
 Eigen::Vector2d holonomicVelocityFor(const Eigen::Vector2d& v, const Eigen::Vector2d& v_new,
                                      double dt, double tau);
 
-/// Angle wrapped to [-pi, pi].
+/// Angle wrapped to (-pi, pi]; a non-finite angle stays what it is (the one wrap of the
+/// project: headings of the controller, the localization and the metrics).
 double wrapAngle(double angle);
 
 }  // namespace hrvo::kinematics
