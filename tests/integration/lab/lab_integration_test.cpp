@@ -8,9 +8,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <condition_variable>
 #include <csignal>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -641,7 +642,9 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
   dds::Writer<hrvo_msgs::msg::Goal> goals(stranger);
   std::mutex mutex;
   std::condition_variable stopped;
-  bool stop = false;
+  // Checked before every write: once the lab's readers are gone a reliable write may block for
+  // its max_blocking_time, and 2,048 of them outlasted the test's timeout once (CI).
+  std::atomic<bool> stop{false};
   std::thread flood([&] {
     hrvo_msgs::msg::RobotState state;
     state.radius(0.17);
@@ -651,7 +654,7 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
     std::unique_lock lock(mutex);
     while (!stop) {
       lock.unlock();
-      for (std::int32_t id = 1000; id < 2024; ++id) {
+      for (std::int32_t id = 1000; id < 2024 && !stop.load(); ++id) {
         // Far from the lab (100 m away), so that they are no neighbour of anyone.
         state.robot_id(id);
         state.x(100.0 + id % 32);
@@ -666,13 +669,14 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
         goals.write(goal);
       }
       lock.lock();
-      stopped.wait_for(lock, std::chrono::milliseconds(500), [&] { return stop; });  // pacing
+      stopped.wait_for(lock, std::chrono::milliseconds(500),
+                       [&] { return stop.load(); });  // pacing
     }
   });
   const int status = runLab(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml", domain);
   {
     const std::lock_guard lock(mutex);
-    stop = true;
+    stop.store(true);
   }
   stopped.notify_all();
   flood.join();
