@@ -203,16 +203,19 @@ void AgentNode::publishHealth(double now) {
   const std::string robot = std::to_string(settings_.core.robot_id);
   std::string error;
   char text[160];
-  if (extra_state_writers > 0) {
-    // Only the localization writes states: another writer may place robots anywhere.
-    error = std::to_string(extra_state_writers + 1) +
-            " RobotState writers on the domain: another localization or a tool publishes states";
-  } else if (reason == StopReason::kNoOwnState) {
+  // Why the wheels stand still comes first: it is what an operator looks for.
+  if (reason == StopReason::kNoOwnState) {
     error = "robot " + robot + " is not in the states: waiting, wheels stopped";
   } else if (reason == StopReason::kStaleState) {
     std::snprintf(text, sizeof text, "robot %s last measured %.2f s ago: wheels stopped",
                   robot.c_str(), age.own);
     error = text;
+  } else if (reason == StopReason::kNoGoal) {
+    error = "robot " + robot + " has no goal: waiting, wheels stopped";
+  } else if (extra_state_writers > 0) {
+    // Only the localization writes states: another writer may place robots anywhere.
+    error = std::to_string(extra_state_writers + 1) +
+            " RobotState writers on the domain: another localization or a tool publishes states";
   } else if (age.speed_scale < 1.0) {
     std::snprintf(text, sizeof text,
                   "robot %s acts on a state %.0f ms old: speed limited to %.0f %%", robot.c_str(),
@@ -265,7 +268,13 @@ void AgentNode::run(const std::atomic<bool>& stop) {
       emergency_stop.swap(emergency_stop_);
     }
     const double now = nowSeconds();
-    if (goal) core_.onGoal(*goal);
+    if (goal) {
+      core_.onGoal(*goal);
+      char line[96];
+      std::snprintf(line, sizeof line, "goal (%.3f, %.3f) m at %.2f m/s", goal->goal_W.x(),
+                    goal->goal_W.y(), goal->preferred_speed);
+      log::logLimited(log::Level::kInfo, "goal", kErrorLogPeriod, line);
+    }
     if (emergency_stop) core_.onEmergencyStop(*emergency_stop);
     // Within one batch the other robots' states go first, so that the own state of a frame is
     // planned against the same frame's neighbours when they arrived together.

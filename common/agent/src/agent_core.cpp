@@ -14,8 +14,11 @@ namespace {
 // tau vanish).
 constexpr double kMinCycle = 0.005;
 constexpr double kMaxCycle = 1.0;
-// A robot coming to its goal rests once within this fraction of goal_radius.
+// A robot coming to its goal rests once within this fraction of goal_radius, and drives back once
+// beyond the second: a robot at rest is then well inside goal_radius, where the world counts it
+// as arrived, also with its estimate a few millimetres off.
 constexpr double kRestWithin = 0.5;
+constexpr double kReturnBeyond = 0.8;
 
 // Square root of the larger eigenvalue of the symmetric 2x2 block [[a, b], [b, c]].
 double largestSigma(double a, double b, double c) {
@@ -311,11 +314,11 @@ WheelOutput AgentCore::plan(double now, std::span<const ObservedState> others) {
   if (last_speed_scale_ < 1.0) ++counters_.slowed_commands;
   // At the goal the robot wants to stay (zero), not to creep onto the exact point: turning a
   // differential drive towards an offset of a few millimetres would spin it in place. It comes to
-  // rest within half the goal radius and drives back only once beyond the whole of it, so that
-  // the noise of its own estimate does not walk it in and out at the edge.
+  // rest within half the goal radius and drives back only once beyond most of it, so that the
+  // noise of its own estimate does not walk it in and out at an edge.
   const double to_goal = (own.p_W - goal_->goal_W).norm();
   if (to_goal <= kRestWithin * config_.goal_radius) at_goal_ = true;
-  if (to_goal > config_.goal_radius) at_goal_ = false;
+  if (to_goal > kReturnBeyond * config_.goal_radius) at_goal_ = false;
   output.at_goal = at_goal_;
   const DiscState self = discOf(own, own.p_W);
   if (at_goal_ && !contactWithin(self, config_.rest_horizon)) {

@@ -165,11 +165,17 @@ TEST(AgentCore, AtTheGoalItStandsStillAndDrivesBackWhenPushedOff) {
   const auto back = core.onState(stateOf(1, kT0 + 0.3, {0.99, 0.0}, 0, {0, 0}), kT0 + 0.3);
   ASSERT_TRUE(back);
   EXPECT_TRUE(back->at_goal);
-  // At rest, 4 cm off (within goal_radius) it stays.
-  const auto resting = core.onState(stateOf(1, kT0 + 0.4, {0.96, 0.0}, 0, {0, 0}), kT0 + 0.4);
+  // At rest, 3.5 cm off it stays.
+  const auto resting = core.onState(stateOf(1, kT0 + 0.4, {0.965, 0.0}, 0, {0, 0}), kT0 + 0.4);
   ASSERT_TRUE(resting);
   EXPECT_TRUE(resting->at_goal);
   EXPECT_EQ(resting->left, 0.0);
+  // Pushed to 4.5 cm, inside goal_radius but near its edge (where a few millimetres of estimate
+  // error would put it outside in truth), it drives back.
+  const auto edge = core.onState(stateOf(1, kT0 + 0.5, {0.955, 0.0}, 0, {0, 0}), kT0 + 0.5);
+  ASSERT_TRUE(edge);
+  EXPECT_FALSE(edge->at_goal);
+  EXPECT_GT(edge->left, 0.0);
 }
 
 TEST(AgentCore, AtTheGoalItStepsAsideForARobotComingThrough) {

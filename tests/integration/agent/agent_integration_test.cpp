@@ -342,16 +342,28 @@ TEST(AgentProcesses, AnExtraRobotStateWriterIsReported) {
   Participant intruder(testConfig(domain), "intruder");
   Writer<RobotState> phantom(intruder);
   ASSERT_TRUE(phantom.waitForMatch(1, 20s));
-  ASSERT_TRUE(lab.health.waitUntil(
-      [](const auto& entries) {
-        return std::any_of(entries.begin(), entries.end(), [](const auto& entry) {
-          return entry.sample.extra_writers() == 1 &&
-                 entry.sample.last_error() ==
-                     "2 RobotState writers on the domain: another localization or a tool "
-                     "publishes states";
-        });
-      },
-      5s));
+  const auto reports = [&](const std::string& error) {
+    return [error](const auto& entries) {
+      return std::any_of(entries.begin(), entries.end(), [&](const auto& entry) {
+        return entry.sample.extra_writers() == 1 && entry.sample.last_error() == error;
+      });
+    };
+  };
+  // Why the wheels stand still comes first: first no state, then no goal.
+  ASSERT_TRUE(
+      lab.health.waitUntil(reports("robot 1 is not in the states: waiting, wheels stopped"), 5s));
+  // Frames at the camera's rate until Health tells the next reason (at most 10 s of them).
+  const auto framesUntil = [&](const std::string& error) {
+    for (int frame = 0; frame < 150; ++frame) {
+      lab.states.write(stateOf(1, std::chrono::system_clock::now(), 0.0, 0.0, 0.0, 0.0, 0.0));
+      if (lab.health.waitUntil(reports(error), 66ms)) return true;
+    }
+    return false;
+  };
+  ASSERT_TRUE(framesUntil("robot 1 has no goal: waiting, wheels stopped"));
+  lab.goals.write(goalOf(1, 3.0, 0.0));
+  ASSERT_TRUE(framesUntil(
+      "2 RobotState writers on the domain: another localization or a tool publishes states"));
 }
 
 // An agent whose robot is not in the states: it publishes zero wheels and says so in Health.
