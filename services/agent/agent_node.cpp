@@ -134,15 +134,25 @@ AgentNode::AgentNode(const AgentSettings& settings)
   // Only its own goal: goals of other ids (a flood) cannot take the slot of its own.
   dds::ReaderOptions own_goal;
   own_goal.only_ids = std::vector<std::int32_t>{id};
+  dds::ReaderEvents goal_events;
+  goal_events.on_matched = [this](const dds::MatchedStatus& status) {
+    const std::lock_guard lock(mutex_);
+    goal_writers_ = status.current_count;
+  };
   goal_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::Goal>>(
-      *participant_, [this, id](const hrvo_msgs::msg::Goal& sample, const dds::SampleInfo&) {
-        if (sample.robot_id() != id) return;  // the filter already keeps only its own
+      *participant_,
+      [this, id](const hrvo_msgs::msg::Goal& sample, const dds::SampleInfo&) {
         {
           const std::lock_guard lock(mutex_);
+          if (sample.robot_id() != id) {
+            ++foreign_goals_;  // the filter keeps them out: this counts a filter that did not
+            return;
+          }
           goal_ = GoalInput{sample.robot_id(), {sample.x(), sample.y()}, sample.preferred_speed()};
         }
         wake_.notify_one();
-      });
+      },
+      goal_events, own_goal);
   estop_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::EmergencyStop>>(
       *participant_, [this](const hrvo_msgs::msg::EmergencyStop& sample, const dds::SampleInfo&) {
         {
@@ -181,6 +191,7 @@ void AgentNode::publishHealth(double now) {
   const AgentCounters& counters = core_.counters();
   hrvo_msgs::msg::Health health;
   int extra_state_writers = 0;
+  int goal_writers = 0;
   health.instance("agent_" + std::to_string(settings_.core.robot_id));
   health.service("agent");
   health.stamp(dds::toStamp(wallTime(now)));
@@ -192,9 +203,10 @@ void AgentNode::publishHealth(double now) {
   {
     const std::lock_guard lock(mutex_);
     health.samples_lost(samples_lost_ + superseded_);
-    health.dropped_unknown_id(inbox_refused_);
+    health.dropped_unknown_id(inbox_refused_ + foreign_goals_);
     health.deadline_misses(deadline_misses_);
     extra_state_writers = std::max(0, state_writers_ - 1);
+    goal_writers = goal_writers_;
   }
   health.extra_writers(static_cast<std::uint32_t>(extra_state_writers));
   health.degraded(counters.slowed_commands + counters.unseen_neighbor_plans);
@@ -211,7 +223,10 @@ void AgentNode::publishHealth(double now) {
                   robot.c_str(), age.own);
     error = text;
   } else if (reason == StopReason::kNoGoal) {
-    error = "robot " + robot + " has no goal: waiting, wheels stopped";
+    // The writers matched tell "nobody sends goals" from "goals sent do not arrive".
+    error = "robot " + robot + " has no goal (" + std::to_string(goal_writers) +
+            (goal_writers == 1 ? " Goal writer" : " Goal writers") +
+            " matched): waiting, wheels stopped";
   } else if (extra_state_writers > 0) {
     // Only the localization writes states: another writer may place robots anywhere.
     error = std::to_string(extra_state_writers + 1) +

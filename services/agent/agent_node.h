@@ -55,6 +55,8 @@ class AgentNode {
   double last_error_time_ = 0.0;
   std::uint64_t untimely_reported_ = 0;  // dropped_untimely at the last Health
   int state_writers_ = 0;  // RobotState writers matched now (guarded by mutex_)
+  int goal_writers_ = 0;   // Goal writers matched now (guarded by mutex_)
+  std::uint64_t foreign_goals_ = 0;  // goals for other robots that reached it (guarded by mutex_)
 
   // Declared last: destroyed first, so no callback runs into a destroyed inbox.
   std::unique_ptr<dds::Participant> participant_;

@@ -360,10 +360,51 @@ TEST(AgentProcesses, AnExtraRobotStateWriterIsReported) {
     }
     return false;
   };
-  ASSERT_TRUE(framesUntil("robot 1 has no goal: waiting, wheels stopped"));
+  ASSERT_TRUE(framesUntil("robot 1 has no goal (1 Goal writer matched): waiting, wheels stopped"));
   lab.goals.write(goalOf(1, 3.0, 0.0));
   ASSERT_TRUE(framesUntil(
       "2 RobotState writers on the domain: another localization or a tool publishes states"));
+}
+
+// A stranger floods goals for 1,024 other ids, as many as a reader holds instances
+// (max_instances 1024), before the agent starts and all the while: its own goal still gets
+// through (its Goal reader keeps only its id) and it drives.
+TEST(AgentProcesses, AFloodOfStrangeGoalsDoesNotHideItsOwn) {
+  const int domain = agentDomain(6);
+  const auto config = writeAgentConfig("agent_goal_flood.yaml");
+  Participant stranger(testConfig(domain), "stranger");
+  Writer<Goal> strange_goals(stranger);
+  const auto flood = [&] {
+    for (std::int32_t id = 1000; id < 2024; ++id) strange_goals.write(goalOf(id, 100.0, 100.0));
+  };
+  flood();
+  Lab lab(domain);
+  auto agent = startAgent(1, domain, config);
+  ASSERT_TRUE(lab.matched(1));
+  ASSERT_TRUE(strange_goals.waitForMatch(1, 20s));
+  std::atomic<bool> stop{false};
+  std::thread flooding([&] {
+    while (!stop.load()) flood();
+  });
+  lab.goals.write(goalOf(1, 3.0, 0.0));
+  bool driving = false;
+  for (int frame = 0; frame < 75 && !driving; ++frame) {
+    const WallTime capture = std::chrono::system_clock::now();
+    lab.states.write(stateOf(1, capture, 0.0, 0.0, 0.0, 0.0, 0.0));
+    const auto command = lab.commandFor(1, toStamp(capture), 2s);
+    driving = command && command->left_speed() > 0.0;
+    std::this_thread::sleep_for(66ms);  // the camera's frame period, not synchronisation
+  }
+  stop.store(true);
+  flooding.join();
+  EXPECT_TRUE(driving) << "robot 1 never drove towards its goal";
+  // None of the strangers' goals reached the agent: they cannot take the place of its own.
+  ASSERT_TRUE(lab.health.waitUntil(
+      [](const auto& entries) {
+        return !entries.empty() && entries.back().sample.samples_received() > 0;
+      },
+      5s));
+  EXPECT_EQ(lab.health.entries().back().sample.dropped_unknown_id(), 0U);
 }
 
 // An agent whose robot is not in the states: it publishes zero wheels and says so in Health.
