@@ -84,12 +84,13 @@ TEST_F(BridgeIntegration, StopsWithinTheDeadlineAfterCommandsCease) {
     const Clock::time_point begun = Clock::now();
     agents_[0]->start(0.2, 0.2);
     ASSERT_TRUE(robots_[0]->waitFor(driveAfter(200, 200, begun), 5s));
-    const Clock::time_point driven = *firstDrive(*robots_[0], 200, 200, begun);
     const Clock::time_point last = agents_[0]->stop();  // the agent dies
-    // The stop that follows the drive: a stop the bridge repeated while it still waited for the
-    // first command can reach the robot after that command was written (CI once measured such
-    // a stop 2 ms after the only command).
-    const Clock::time_point after = std::max(last, driven);
+    // The stop that follows the last drive the robot obeyed: a stop the bridge sent earlier (it
+    // still waited for the first command, or a command reached it late on a busy machine) can
+    // reach the robot after the agent's last command was written, and the drive after it too (CI
+    // once measured such a stop 2 ms after the only command; a loaded machine 0.05 ms).
+    ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, last), 5s));
+    const Clock::time_point after = std::max(last, *lastDrive(*robots_[0], 200, 200, begun));
     ASSERT_TRUE(robots_[0]->waitFor(driveAfter(0, 0, after), 5s));
     const double stop_ms = msBetween(last, *firstDrive(*robots_[0], 0, 0, after));
     const double gap_ms = std::chrono::duration<double, std::milli>(agents_[0]->longestGap()).count();

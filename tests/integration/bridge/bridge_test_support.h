@@ -267,6 +267,17 @@ inline std::optional<Clock::time_point> firstDrive(const EmulatedRobot& robot, s
   return std::nullopt;
 }
 
+/// The time of the last Drive Direct (right, left) after `since`.
+inline std::optional<Clock::time_point> lastDrive(const EmulatedRobot& robot, std::int16_t right,
+                                                  std::int16_t left, Clock::time_point since) {
+  std::optional<Clock::time_point> last;
+  for (const auto& r : robot.commands()) {
+    const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
+    if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) last = r.time;
+  }
+  return last;
+}
+
 inline void BridgeFixture::startTwoRobotsDriving(int domain_offset) {
   start(domain_offset, {{1, oi::Model::kCreate2}, {2, oi::Model::kCreate1}});
   ASSERT_NO_FATAL_FAILURE(waitUntilSafe(0, 1));
