@@ -208,7 +208,8 @@ void BridgeNode::drainEvents(Time now) {
         command_log_ << command->robot_id << ',' << command->sequence_number << ','
                      << received->state_capture_ns << ','
                      << (command->stamp ? dds::nanosSinceEpoch(*command->stamp) : 0) << ','
-                     << received->received_ns << '\n';
+                     << received->received_ns << ',' << command->left_speed << ','
+                     << command->right_speed << '\n';
       }
       if (verdict != CommandVerdict::kAccepted) {
         static constexpr const char* kWhy[] = {

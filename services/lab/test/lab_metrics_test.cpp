@@ -66,12 +66,13 @@ TEST(LocalizationError, MalformedTruthNamesFileLineAndValue) {
 
 TEST(CommandLatency, CountsCommandsFromStatesOfTheMissionOnly) {
   const std::string log =
-      "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns\n"
-      "1,1,1000000000,1010000000,1012000000\n"   // 12 ms, the agent's command after 10
-      "1,2,1000000000,0,1070000000\n"   // the same state again 58 ms later: a repeat, ignored
-      "1,3,0,0,1050000000\n"            // a stop without a state: ignored
-      "2,1,900000000,0,905000000\n"     // before the mission's first frame: ignored
-      "2,2,1100000000,1103000000,1104000000\n";  // 4 ms, the agent's command after 3
+      "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns,left_speed,"
+      "right_speed\n"
+      "1,1,1000000000,1010000000,1012000000,0.2,0.25\n"  // 12 ms, the agent's command after 10
+      "1,2,1000000000,0,1070000000,0.2,0.25\n"  // the same state 58 ms later: a repeat, ignored
+      "1,3,0,0,1050000000,0,0\n"                // a stop without a state: ignored
+      "2,1,900000000,0,905000000,0,0\n"         // before the mission's first frame: ignored
+      "2,2,1100000000,1103000000,1104000000,0.1,0.1\n";  // 4 ms, the agent's command after 3
   const CommandLatency latency = commandLatency(log, "commands.csv", 1000000000);
   const Distribution& d = latency.to_bridge;
   EXPECT_EQ(d.samples, 2u);

@@ -9,8 +9,9 @@ namespace hrvo::world {
 /// hrvo-simulator --frame-truth: one row per robot and camera frame (t = mission time).
 inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
 
-/// hrvo-bridge --command-log: one row per WheelCommand taken (received = the bridge's wall clock).
+/// hrvo-bridge --command-log: one row per WheelCommand taken (received = the bridge's wall clock;
+/// the wheel speeds in m/s as commanded, before the bridge's limits).
 inline constexpr const char* kCommandLogHeader =
-    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
+    "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns,left_speed,right_speed";
 
 }  // namespace hrvo::world
