@@ -631,20 +631,41 @@ TEST_F(LabRunTest, ASecondLabOnTheSameDomainIsRefused) {
 }
 
 // A stranger on the domain publishes RobotStates and Goals for 1024 ids the lab does not have,
-// from before the lab starts to its end (as many ids as a reader holds instances): the lab's own
-// robots still get through their readers of their own. It starts, every robot arrives, and the
-// strangers are counted.
+// from before the lab starts until its robots have arrived (as many ids as a reader holds
+// instances): the lab's own robots still get through their readers of their own. It starts, every
+// robot arrives, and the strangers are counted.
 TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
   const int domain = domainFor(12);
-  dds::Participant stranger(dds::ParticipantConfig{HRVO_DDS_QOS_FILE, "hrvo_default", domain},
-                            "stranger");
-  dds::Writer<hrvo_msgs::msg::RobotState> states(stranger);
-  dds::Writer<hrvo_msgs::msg::Goal> goals(stranger);
+  struct Stranger {
+    explicit Stranger(int domain)
+        : participant(dds::ParticipantConfig{HRVO_DDS_QOS_FILE, "hrvo_default", domain},
+                      "stranger"),
+          states(participant),
+          goals(participant) {}
+    dds::Participant participant;
+    dds::Writer<hrvo_msgs::msg::RobotState> states;
+    dds::Writer<hrvo_msgs::msg::Goal> goals;
+  };
+  std::optional<Stranger> stranger(std::in_place, domain);
   std::mutex mutex;
   std::condition_variable stopped;
   // Checked before every write: once the lab's readers are gone a reliable write may block for
   // its max_blocking_time, and 2,048 of them outlasted the test's timeout once (CI).
   std::atomic<bool> stop{false};
+  // The stranger stops and leaves 10 s into the mission, well before the lab's participants do
+  // (four_corners takes at least 17 s: 4.24 m at 0.25 m/s): writing on while they left
+  // deadlocked Fast DDS 2.9 in this process once (a write against
+  // PDP::remove_remote_participant), and an agent stopping beside the stranger once aborted in
+  // Fast DDS's lease check (PDP::check_remote_participant_liveliness).
+  const fs::path lab_log = out_ / "hrvo-lab.log";
+  std::optional<std::chrono::steady_clock::time_point> mission_start;
+  const auto floodIsOver = [&] {
+    if (!mission_start && readText(lab_log).find("mission starts") != std::string::npos) {
+      mission_start = std::chrono::steady_clock::now();
+    }
+    return mission_start &&
+           std::chrono::steady_clock::now() - *mission_start > std::chrono::seconds(10);
+  };
   std::thread flood([&] {
     hrvo_msgs::msg::RobotState state;
     state.radius(0.17);
@@ -661,12 +682,16 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
         state.y(100.0 + id / 32);
         state.capture_stamp(dds::nowStamp());
         state.last_seen_stamp(state.capture_stamp());
-        states.write(state);
+        stranger->states.write(state);
         goal.robot_id(id);
         goal.x(100.0);
         goal.y(100.0);
         goal.stamp(state.capture_stamp());
-        goals.write(goal);
+        stranger->goals.write(goal);
+      }
+      if (floodIsOver()) {
+        stranger.reset();
+        break;
       }
       lock.lock();
       stopped.wait_for(lock, std::chrono::milliseconds(500),
