@@ -80,7 +80,7 @@ set(_cli_programs sim:hrvo-sim)
 if(HRVO_WITH_DDS)
   list(APPEND _cli_programs agent:hrvo-agent bridge:hrvo-bridge localization:hrvo-localization
                             calibrate:hrvo-localization-calibrate simulator:hrvo-simulator
-                            lab:hrvo-lab)
+                            lab:hrvo-lab ctl:hrvo-ctl)
 endif()
 foreach(entry IN LISTS _cli_programs)
   string(REPLACE ":" ";" entry ${entry})

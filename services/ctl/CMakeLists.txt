@@ -2,7 +2,6 @@
 # hrvo-ctl: the operator's tool (estop, goal, status, echo). ctl_core is what needs no DDS
 # participant (settings, the status table, samples as JSON); ctl_commands and main the DDS side.
 
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 
 add_library(ctl_core ctl_config.cpp ctl_json.cpp lab_status.cpp)
@@ -13,7 +12,7 @@ target_link_libraries(ctl_core PUBLIC hrvo::dds hrvo::msgs nlohmann_json::nlohma
 hrvo_target_warnings(ctl_core)
 
 add_executable(hrvo-ctl main.cpp ctl_commands.cpp)
-target_link_libraries(hrvo-ctl PRIVATE hrvo::ctl_core hrvo::dds hrvo::base CLI11::CLI11
+target_link_libraries(hrvo-ctl PRIVATE hrvo::ctl_core hrvo::dds hrvo::base hrvo::cli
                                        Threads::Threads)
 hrvo_target_warnings(hrvo-ctl)
 

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "ctl_commands.h"
 
+#include <algorithm>
 #include <condition_variable>
 #include <cstdio>
 #include <functional>
 #include <mutex>
 #include <ostream>
+#include <string_view>
 #include <thread>
 
 #include "ctl_json.h"
@@ -195,6 +197,18 @@ int showStatus(dds::Participant& participant, milliseconds listen, bool watch,
 std::vector<std::string> echoTopics() {
   return {"robot_state", "wheel_command",   "goal",  "emergency_stop",
           "robot_telemetry", "health", "camera_frame"};
+}
+
+bool isEchoTopic(const std::string& topic) {
+  using dds::TopicTraits;
+  const std::vector<std::string_view> dds_names = {
+      TopicTraits<msg::RobotState>::kTopic,     TopicTraits<msg::WheelCommand>::kTopic,
+      TopicTraits<msg::Goal>::kTopic,           TopicTraits<msg::EmergencyStop>::kTopic,
+      TopicTraits<msg::RobotTelemetry>::kTopic, TopicTraits<msg::Health>::kTopic,
+      TopicTraits<msg::CameraFrame>::kTopic};
+  const std::vector<std::string> names = echoTopics();
+  return std::find(names.begin(), names.end(), topic) != names.end() ||
+         std::find(dds_names.begin(), dds_names.end(), topic) != dds_names.end();
 }
 
 int echoTopic(dds::Participant& participant, const std::string& topic, std::optional<long> count,

@@ -46,8 +46,12 @@ int showStatus(dds::Participant& participant, std::chrono::milliseconds listen, 
 /// health, camera_frame (or their DDS names, rt/hrvo/...).
 std::vector<std::string> echoTopics();
 
+/// Whether `echo` knows `topic` (one of echoTopics() or its DDS name).
+bool isEchoTopic(const std::string& topic);
+
 /// Prints every sample of `topic` as one JSON line until `count` samples (if given) or an
-/// interrupt; 1 if none arrived within the timeout. An unknown topic is an error (exit 2).
+/// interrupt; 1 if none arrived within the timeout. An unknown topic (not isEchoTopic) is an
+/// error (exit 2).
 int echoTopic(dds::Participant& participant, const std::string& topic,
               std::optional<long> count, const Timing& timing, std::ostream& out,
               std::ostream& err);

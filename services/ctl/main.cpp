@@ -2,43 +2,46 @@
 // hrvo-ctl: operate a running lab over DDS: the emergency stop, goals, the lab's status, and any
 // topic as JSON lines. Usage: hrvo-ctl --help.
 
-#include <CLI/CLI.hpp>
 #include <cmath>
 #include <csignal>
+#include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 
 #include "ctl_commands.h"
 #include "ctl_config.h"
 #include "hrvo/base/guarded_main.h"
+#include "hrvo/cli/command_line.h"
+#include "hrvo/cli/validators.h"
 #include "hrvo/dds/dds.h"
 
 namespace {
 
 namespace ctl = hrvo::ctl;
+namespace cli = hrvo::cli;
 using std::chrono::milliseconds;
-
-constexpr int kExitBadArguments = 2;
 
 milliseconds toMilliseconds(double seconds) {
   return milliseconds(static_cast<long long>(std::llround(seconds * 1000.0)));
 }
 
-// CLI11's Range lets NaN through (every comparison with it is false).
-const CLI::Validator kFinite(
-    [](const std::string& text) {
-      double value = 0.0;
-      return CLI::detail::lexical_cast(text, value) && std::isfinite(value)
-                 ? std::string()
-                 : "must be a finite number (got '" + text + "')";
-    },
-    "FINITE");
+/// One of echoTopics() or its DDS name (rt/hrvo/...); the short names when neither.
+CLI::Validator echoTopicCheck() {
+  const CLI::Validator short_names = cli::oneOf(ctl::echoTopics());
+  return CLI::Validator(
+      [short_names](std::string& text) {
+        return ctl::isEchoTopic(text) ? std::string() : short_names(text);
+      },
+      short_names.get_description());
+}
 
 int run(int argc, char** argv) {
   CLI::App app{"Operate a running HRVO lab over DDS: the emergency stop, goals, the lab's status, "
                "and any topic as JSON lines. Exit status: 0 done, 1 nothing answered within the "
                "timeout (or DDS failed), 2 bad arguments or settings.",
                "hrvo-ctl"};
+  cli::applyHouseConventions(app);
   app.require_subcommand(1);
   app.fallthrough();  // the global options may also follow the subcommand
   std::string config_file;
@@ -48,16 +51,16 @@ int run(int argc, char** argv) {
                  "settings file with a dds: section (default " + ctl::kInstalledConfig.string() +
                      "; a simulated lab writes OUT/config/ctl.yaml)");
   app.add_option("--domain", domain, "DDS domain id, over the file and HRVO_DDS_DOMAIN")
-      ->check(CLI::Range(0, hrvo::dds::kMaxDomainId));
+      ->check(cli::integerIn(0, hrvo::dds::kMaxDomainId));
   app.add_option("--timeout", timeout, "[s] how long to wait for the lab to answer (default 5)")
-      ->check(CLI::Range(0.1, 600.0));
+      ->check(cli::numberIn(0.1, 600.0));
 
   CLI::App* estop = app.add_subcommand("estop", "engage or release every robot's emergency stop");
   std::string action;
   std::string reason = "operator";
-  estop->add_option("action", action, "engage | release")
+  estop->add_option("ACTION", action, "engage | release")
       ->required()
-      ->check(CLI::IsMember({"engage", "release"}));
+      ->check(cli::oneOf({"engage", "release"}));
   estop->add_option("--reason", reason, "why, for the logs (default 'operator')");
 
   CLI::App* goal = app.add_subcommand("goal", "give one robot a new goal on the floor");
@@ -65,11 +68,13 @@ int run(int argc, char** argv) {
   double x = 0.0;
   double y = 0.0;
   double speed = 0.25;
-  goal->add_option("robot", robot, "robot id")->required()->check(CLI::NonNegativeNumber);
-  goal->add_option("x", x, "[m] goal x in the floor frame")->required()->check(kFinite);
-  goal->add_option("y", y, "[m] goal y in the floor frame")->required()->check(kFinite);
+  goal->add_option("ROBOT", robot, "robot id")
+      ->required()
+      ->check(cli::integerIn(0, std::numeric_limits<std::int32_t>::max()));
+  goal->add_option("X", x, "[m] goal x in the floor frame")->required()->check(cli::finiteNumber());
+  goal->add_option("Y", y, "[m] goal y in the floor frame")->required()->check(cli::finiteNumber());
   goal->add_option("--speed", speed, "[m/s] preferred speed on the way (default 0.25)")
-      ->check(kFinite & CLI::Range(0.01, 0.5));
+      ->check(cli::numberIn(0.01, 0.5));
 
   CLI::App* status = app.add_subcommand("status", "every robot's state, link, mode and battery, "
                                                   "and every service's Health");
@@ -77,31 +82,25 @@ int run(int argc, char** argv) {
   double listen = 2.0;
   status->add_flag("--watch", watch, "print again every second until Ctrl-C");
   status->add_option("--listen", listen, "[s] listen this long before printing (default 2)")
-      ->check(CLI::Range(0.0, 60.0));
+      ->check(cli::numberIn(0.0, 60.0));
 
   CLI::App* echo = app.add_subcommand("echo", "print a topic's samples as JSON lines");
   std::string topic;
   std::optional<long> count;
-  std::string topics;
-  for (const std::string& name : ctl::echoTopics()) topics += (topics.empty() ? "" : ", ") + name;
-  echo->add_option("topic", topic, topics)->required();
-  echo->add_option("--count", count, "exit after this many samples")->check(CLI::Range(1L, 1L << 40));
-
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    if (error.get_exit_code() == 0) return app.exit(error);  // --help
-    std::cerr << "hrvo-ctl: " << error.what() << " (hrvo-ctl --help)\n";
-    return kExitBadArguments;
-  }
+  echo->add_option("TOPIC", topic, "the topic, or its DDS name (rt/hrvo/...)")
+      ->required()
+      ->check(echoTopicCheck());
+  echo->add_option("--count", count, "exit after this many samples")
+      ->check(cli::integerIn(1, 1LL << 40));
+  if (const auto exit_status = cli::parse(app, argc, argv)) return *exit_status;
 
   ctl::CtlConfig config;
   try {
     if (config_file.empty()) {
       if (!std::filesystem::exists(ctl::kInstalledConfig)) {
-        std::cerr << "hrvo-ctl: no " << ctl::kInstalledConfig.string()
-                  << " (the systemd deployment installs it): give --config FILE\n";
-        return kExitBadArguments;
+        return cli::reportBadArgument(app, "no " + ctl::kInstalledConfig.string() +
+                                               " (the systemd deployment installs it): give "
+                                               "--config FILE");
       }
       config_file = ctl::kInstalledConfig.string();
     }
@@ -110,7 +109,7 @@ int run(int argc, char** argv) {
     if (domain) config.dds.domain_id = *domain;
   } catch (const std::exception& error) {
     std::cerr << "hrvo-ctl: " << error.what() << '\n';
-    return kExitBadArguments;
+    return cli::kExitBadArguments;
   }
 
   std::signal(SIGINT, [](int) { ctl::g_interrupted = true; });

@@ -5,7 +5,7 @@
 # "<program>: <what is wrong> (<program> --help)"; --help: the usage on stdout, exit code 0.
 # Every case fails while parsing, so nothing starts.
 # usage: bad_arguments_test.sh PROGRAM BINARY
-#   PROGRAM: agent, bridge, localization, calibrate, simulator, sim or lab
+#   PROGRAM: agent, bridge, localization, calibrate, simulator, sim, lab or ctl
 set -u
 program=$1
 bin=$2
@@ -100,6 +100,22 @@ case $program in
     expect missing_required "--out is required" run "$config"
     expect missing_scenario "SCENARIO is required" run --out /nonexistent/out
     expect missing_value "--domain: missing value" run "$config" --out /nonexistent/out --domain
+    ;;
+  ctl)
+    expect missing_command "missing command (estop, goal, status or echo)"
+    expect unknown_command "unknown command 'stop' (estop, goal, status or echo)" stop --config "$config"
+    expect unknown_option "unknown option '--timout'" status --config "$config" --timout 1
+    expect bad_action "ACTION: expected engage or release (got 'on')" estop on --config "$config"
+    expect nan_goal "X: expected a finite number (got 'nan')" goal 1 nan 2 --config "$config"
+    expect bad_robot "ROBOT: expected an integer in [0, 2147483647] (got 'one')" goal one 1 2 --config "$config"
+    expect missing_coordinate "Y is required" goal 1 2 --config "$config"
+    expect fast_goal "--speed: expected a number in [0.01, 0.5] (got '2')" goal 1 1 2 --speed 2 --config "$config"
+    expect bad_domain "--domain: expected an integer in [0, 232] (got '300')" --domain 300 status --config "$config"
+    expect short_timeout "--timeout: expected a number in [0.1, 600] (got '0')" --timeout 0 status --config "$config"
+    expect long_listen "--listen: expected a number in [0, 60] (got '61')" status --listen 61 --config "$config"
+    expect unknown_topic "TOPIC: expected robot_state, wheel_command, goal, emergency_stop, robot_telemetry, health or camera_frame (got 'pose')" echo pose --config "$config"
+    expect zero_count "--count: expected an integer in [1, 1099511627776] (got '0')" echo health --count 0 --config "$config"
+    expect missing_value "--config: missing value" status --config
     ;;
   *) echo "unknown program '$program'"; exit 2 ;;
 esac

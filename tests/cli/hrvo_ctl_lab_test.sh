@@ -87,5 +87,5 @@ status=$?
 bad=$(run_ctl goal 1 nan 2 2>&1)
 status=$?
 [ "$status" -eq 2 ] || fail "goal with NaN: exit $status, want 2"
-[[ "$bad" == "hrvo-ctl: x: must be a finite number (got 'nan') (hrvo-ctl --help)" ]] || fail "goal with NaN said \"$bad\""
+[[ "$bad" == "hrvo-ctl: X: expected a finite number (got 'nan') (hrvo-ctl --help)" ]] || fail "goal with NaN said \"$bad\""
 exit $failures

@@ -72,6 +72,8 @@ CLI::Validator number(std::optional<Bound> low, std::optional<Bound> high) {
 
 }  // namespace
 
+CLI::Validator finiteNumber() { return number(std::nullopt, std::nullopt); }
+
 CLI::Validator numberAtLeast(double min) { return number(Bound{min, true}, std::nullopt); }
 
 CLI::Validator numberAbove(double min) { return number(Bound{min, false}, std::nullopt); }

@@ -42,6 +42,8 @@ TEST(Validators, NumbersMustBeFiniteDecimals) {
     EXPECT_NE(check(any, text).first, "") << text;
   }
   EXPECT_EQ(check(any, "1e3").first, "");
+  EXPECT_EQ(check(finiteNumber(), "-1e300").first, "");
+  EXPECT_EQ(check(finiteNumber(), "nan").first, "expected a finite number (got 'nan')");
 }
 
 TEST(Validators, IntegersAreDecimalAndHandedOnAsRead) {

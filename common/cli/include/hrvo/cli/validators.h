@@ -11,6 +11,8 @@
 
 namespace hrvo::cli {
 
+/// Any finite number (a coordinate).
+CLI::Validator finiteNumber();
 /// A number >= min.
 CLI::Validator numberAtLeast(double min);
 /// A number > min.
