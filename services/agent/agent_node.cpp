@@ -96,41 +96,29 @@ AgentNode::AgentNode(const AgentSettings& settings)
     state_writers_ = status.current_count;
   };
   // `listed`: the lane of settings_.lab_ids, which the inbox never refuses (it is as long as the
-  // list); the other lane is capped at kMaxInboxRobots ids.
-  const auto on_state = [this](bool listed) {
-    return [this, listed](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&) {
-      {
-        const std::lock_guard lock(mutex_);
-        // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
-        // instead of working through a queue of old frames.
-        ObservedState state = toObservedState(sample);
-        if (!listed && states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
-          ++inbox_refused_;  // the core tracks fewer than this anyway
-          return;
+  // list); the other lane is capped at kMaxInboxRobots ids. Robots the settings do not list are
+  // still avoided: they come through the other lane, which a flood of strange ids may fill
+  // without touching the lab's own.
+  state_lanes_ = std::make_unique<dds::IdLanes<hrvo_msgs::msg::RobotState>>(
+      *participant_, settings_.lab_ids,
+      [this](const hrvo_msgs::msg::RobotState& sample, const dds::SampleInfo&, bool listed) {
+        {
+          const std::lock_guard lock(mutex_);
+          // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
+          // instead of working through a queue of old frames.
+          ObservedState state = toObservedState(sample);
+          if (!listed && states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
+            ++inbox_refused_;  // the core tracks fewer than this anyway
+            return;
+          }
+          auto& slot = states_[state.robot_id];
+          if (slot) ++superseded_;
+          slot = std::move(state);
+          ++pending_states_;
         }
-        auto& slot = states_[state.robot_id];
-        if (slot) ++superseded_;
-        slot = std::move(state);
-        ++pending_states_;
-      }
-      wake_.notify_one();
-    };
-  };
-  dds::ReaderOptions lab_lane;
-  lab_lane.only_ids = settings_.lab_ids;
-  state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
-      *participant_, on_state(settings_.lab_ids.has_value()), state_events, lab_lane);
-  if (settings_.lab_ids) {
-    // Robots the settings do not list are still avoided: they share this second reader, which
-    // a flood of strange ids may fill without touching the lab's own.
-    dds::ReaderOptions others;
-    others.except_ids = settings_.lab_ids;
-    dds::ReaderEvents other_events;  // writers, deadlines and QoS: the first reader's to tell
-    other_events.on_sample_lost = state_events.on_sample_lost;
-    other_events.on_incompatible_qos = [](const dds::IncompatibleQosStatus&) {};
-    other_state_reader_ = std::make_unique<dds::Reader<hrvo_msgs::msg::RobotState>>(
-        *participant_, on_state(false), other_events, others);
-  }
+        wake_.notify_one();
+      },
+      state_events);
   // Only its own goal: goals of other ids (a flood) cannot take the slot of its own.
   dds::ReaderOptions own_goal;
   own_goal.only_ids = std::vector<std::int32_t>{id};
@@ -157,8 +145,7 @@ AgentNode::~AgentNode() {
   // Readers first: after this no callback touches the inbox.
   estop_reader_.reset();
   goal_reader_.reset();
-  other_state_reader_.reset();
-  state_reader_.reset();
+  state_lanes_.reset();
 }
 
 void AgentNode::publish(const WheelOutput& output, double now) {

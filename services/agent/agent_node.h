@@ -60,8 +60,7 @@ class AgentNode {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::WheelCommand>> command_writer_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::Health>> health_writer_;
-  std::unique_ptr<dds::Reader<hrvo_msgs::msg::RobotState>> state_reader_;  // lab_ids, or all
-  std::unique_ptr<dds::Reader<hrvo_msgs::msg::RobotState>> other_state_reader_;  // the rest
+  std::unique_ptr<dds::IdLanes<hrvo_msgs::msg::RobotState>> state_lanes_;  // lab_ids and the rest
   std::unique_ptr<dds::Reader<hrvo_msgs::msg::Goal>> goal_reader_;
   std::unique_ptr<dds::Reader<hrvo_msgs::msg::EmergencyStop>> estop_reader_;
 };

@@ -113,21 +113,12 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
     // flood) cannot fill; those come through a second reader, to be counted and dropped.
     std::vector<std::int32_t> ids;
     for (const RobotConfig& robot : config_.robots) ids.push_back(robot.id);
-    dds::ReaderOptions own;
-    own.only_ids = ids;
-    dds::ReaderOptions others;
-    others.except_ids = ids;
-    // Writers, deadlines and QoS are the first reader's to count; both count losses.
-    dds::ReaderEvents other_events;
-    other_events.on_sample_lost = command_events.on_sample_lost;
-    other_events.on_incompatible_qos = [](const dds::IncompatibleQosStatus&) {};
-    const auto on_command = [this](const msg::WheelCommand& sample, const dds::SampleInfo&) {
-      onWheelCommand(sample);
-    };
-    command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
-        *participant_, on_command, command_events, own));
-    command_readers_.push_back(std::make_unique<dds::Reader<msg::WheelCommand>>(
-        *participant_, on_command, other_events, others));
+    command_lanes_ = std::make_unique<dds::IdLanes<msg::WheelCommand>>(
+        *participant_, ids,
+        [this](const msg::WheelCommand& sample, const dds::SampleInfo&, bool) {
+          onWheelCommand(sample);
+        },
+        command_events);
   }
   dds::ReaderEvents estop_events;
   estop_events.on_sample_lost = command_events.on_sample_lost;
@@ -142,6 +133,7 @@ BridgeNode::~BridgeNode() {
   // Endpoints first: no callback may run once the members they touch are gone.
   estop_reader_.reset();
   command_readers_.clear();
+  command_lanes_.reset();
   health_writer_.reset();
   telemetry_writer_.reset();
   participant_.reset();

@@ -108,7 +108,9 @@ class BridgeNode {
   std::unique_ptr<dds::Participant> participant_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::RobotTelemetry>> telemetry_writer_;
   std::unique_ptr<dds::Writer<hrvo_msgs::msg::Health>> health_writer_;
-  /// One reader for all robots; with DDS Security one per robot, in partition robot_<id>.
+  /// The robots' lane and the others' (without DDS Security)...
+  std::unique_ptr<dds::IdLanes<hrvo_msgs::msg::WheelCommand>> command_lanes_;
+  /// ... or with DDS Security one reader per robot, in partition robot_<id>.
   std::vector<std::unique_ptr<dds::Reader<hrvo_msgs::msg::WheelCommand>>> command_readers_;
   std::unique_ptr<dds::Reader<hrvo_msgs::msg::EmergencyStop>> estop_reader_;
 };

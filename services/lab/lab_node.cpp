@@ -40,8 +40,7 @@ struct LabNode::Dds {
       : participant(config, "lab_launcher"), goal_writer(participant) {}
   dds::Participant participant;
   dds::Writer<msg::Goal> goal_writer;
-  std::unique_ptr<dds::Reader<msg::RobotState>> state_reader;          // the lab's ids
-  std::unique_ptr<dds::Reader<msg::RobotState>> foreign_state_reader;  // every other id
+  std::unique_ptr<dds::IdLanes<msg::RobotState>> state_lanes;  // the lab's ids and the others
   std::unique_ptr<dds::Reader<msg::RobotTelemetry>> telemetry_reader;
   std::unique_ptr<dds::Reader<msg::WheelCommand>> command_reader;
   std::unique_ptr<dds::Reader<msg::Health>> health_reader;
@@ -58,20 +57,16 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
   for (const config::RobotSpec& robot : scenario_.robots) lab_ids.push_back(robot.id);
   dds::ReaderOptions own;
   own.only_ids = lab_ids;
-  dds::ReaderOptions foreign;
-  foreign.except_ids = lab_ids;
-  dds_->foreign_state_reader = std::make_unique<dds::Reader<msg::RobotState>>(
-      dds_->participant,
-      [this](const msg::RobotState& state, const dds::SampleInfo&) {
-        const std::lock_guard lock(mutex_);
-        ++foreign_states_;  // not a robot of this lab: a phantom, or another lab's
-        last_foreign_id_ = state.robot_id();
-      },
-      dds::ReaderEvents{}, foreign);
-  dds_->state_reader = std::make_unique<dds::Reader<msg::RobotState>>(
-      dds_->participant, [this](const msg::RobotState& state, const dds::SampleInfo&) {
+  dds_->state_lanes = std::make_unique<dds::IdLanes<msg::RobotState>>(
+      dds_->participant, lab_ids,
+      [this](const msg::RobotState& state, const dds::SampleInfo&, bool listed) {
         {
           const std::lock_guard lock(mutex_);
+          if (!listed) {
+            ++foreign_states_;  // not a robot of this lab: a phantom, or another lab's
+            last_foreign_id_ = state.robot_id();
+            return;
+          }
           const auto robot = robots_.find(state.robot_id());
           if (robot == robots_.end()) return;  // the filter keeps only the lab's
           if (!dds::isValidStamp(state.capture_stamp())) return;
@@ -90,8 +85,7 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
                                         dds::nanosSinceEpoch(std::chrono::system_clock::now())});
         }
         ring();
-      },
-      dds::ReaderEvents{}, own);
+      });
   dds_->telemetry_reader = std::make_unique<dds::Reader<msg::RobotTelemetry>>(
       dds_->participant, [this](const msg::RobotTelemetry& telemetry, const dds::SampleInfo&) {
         {
@@ -147,8 +141,7 @@ LabNode::~LabNode() {
   dds_->health_reader.reset();
   dds_->command_reader.reset();
   dds_->telemetry_reader.reset();
-  dds_->state_reader.reset();
-  dds_->foreign_state_reader.reset();
+  dds_->state_lanes.reset();
 }
 
 void LabNode::ring() {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // ReaderOptions::only_ids: the filter's reading of the serialized id, and a flood of strange ids
-// that fills a plain reader's instances while the filtered reader still gets the lab's robots.
+// that fills a plain reader's instances while the filtered reader still gets the lab's robots;
+// IdLanes, both readers behind one callback.
 
 #include "id_filter.h"
 
@@ -19,6 +20,7 @@ using namespace std::chrono_literals;
 using hrvo_msgs::msg::RobotState;
 
 constexpr int kFilterTestDomain = 232;
+constexpr int kLanesTestDomain = 228;
 
 std::vector<unsigned char> payload(std::int32_t id, bool little_endian) {
   std::vector<unsigned char> bytes = {0x00, static_cast<unsigned char>(little_endian ? 1 : 0), 0, 0};
@@ -150,6 +152,67 @@ TEST(IdFilter, AFloodOfStrangeIdsDoesNotCrowdOutTheLabsRobots) {
                                      [](std::int32_t id) { return id >= 1 && id <= 4; });
   std::cout << "unfiltered reader: " << plain_ids.size() << " ids, " << lab_ids
             << " of the lab's 4; filtered reader: " << filtered_ids.size() << " ids\n";
+}
+
+// Ids seen by IdLanes, by lane.
+class SeenLanes {
+ public:
+  auto callback() {
+    return [this](const RobotState& state, const SampleInfo&, bool listed) {
+      {
+        const std::lock_guard lock(mutex_);
+        (listed ? listed_ : unlisted_).insert(state.robot_id());
+      }
+      changed_.notify_all();
+    };
+  }
+  bool waitForCount(std::size_t count, std::chrono::milliseconds timeout) {
+    std::unique_lock lock(mutex_);
+    return changed_.wait_for(lock, timeout,
+                             [&] { return listed_.size() + unlisted_.size() >= count; });
+  }
+  std::set<std::int32_t> listed() {
+    const std::lock_guard lock(mutex_);
+    return listed_;
+  }
+  std::set<std::int32_t> unlisted() {
+    const std::lock_guard lock(mutex_);
+    return unlisted_;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::set<std::int32_t> listed_;
+  std::set<std::int32_t> unlisted_;
+};
+
+TEST(IdLanes, ListedIdsComeThroughTheirLaneAndTheRestThroughTheOther) {
+  const ParticipantConfig config{HRVO_DDS_QOS_FILE, std::string(kDefaultParticipantProfile),
+                                 kLanesTestDomain};
+  Participant lab(config, "lab_reader");
+  SeenLanes with_list;
+  SeenLanes without_list;
+  const IdLanes<RobotState> lanes(lab, std::vector<std::int32_t>{1, 2}, with_list.callback());
+  const IdLanes<RobotState> one_lane(lab, std::nullopt, without_list.callback());
+
+  Participant localization(config, "localization");
+  Writer<RobotState> states(localization);
+  ASSERT_TRUE(states.waitForMatch(3, 20s));  // the two lanes and the one reader
+  RobotState state;
+  state.radius(0.17);
+  for (const std::int32_t id : {1, 2, 7, 8}) {
+    state.robot_id(id);
+    ASSERT_TRUE(states.write(state));
+  }
+  ASSERT_TRUE(states.waitForAcknowledgments(20s));
+  ASSERT_TRUE(with_list.waitForCount(4, 10s));
+  ASSERT_TRUE(without_list.waitForCount(4, 10s));
+  EXPECT_EQ(with_list.listed(), (std::set<std::int32_t>{1, 2}));
+  EXPECT_EQ(with_list.unlisted(), (std::set<std::int32_t>{7, 8}));
+  // No list: one reader, and nothing is listed.
+  EXPECT_TRUE(without_list.listed().empty());
+  EXPECT_EQ(without_list.unlisted(), (std::set<std::int32_t>{1, 2, 7, 8}));
 }
 
 }  // namespace

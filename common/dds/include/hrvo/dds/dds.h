@@ -13,6 +13,7 @@
 #include <hrvo_msgs/msg/WheelCommand.h>
 
 #include "hrvo/dds/error.h"
+#include "hrvo/dds/id_lanes.h"
 #include "hrvo/dds/participant.h"
 #include "hrvo/dds/participant_config.h"
 #include "hrvo/dds/reader.h"
