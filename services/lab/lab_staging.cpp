@@ -71,11 +71,11 @@ void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
     existing = existing.parent_path();
   }
   std::error_code error;
-  const fs::space_info space = fs::space(existing, error);
-  if (error)
+  const std::optional<std::uint64_t> available = dds::freeBytes(existing, &error);
+  if (!available)
     throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
-  if (space.available < needed) {
-    throw std::runtime_error(dir.string() + ": " + std::to_string(space.available >> 20) +
+  if (*available < needed) {
+    throw std::runtime_error(dir.string() + ": " + std::to_string(*available >> 20) +
                              " MiB free, the run's results need up to " +
                              std::to_string((needed + (1u << 20) - 1) >> 20) +
                              " MiB: free some space or choose another --out");

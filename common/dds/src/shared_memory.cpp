@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hrvo/dds/shared_memory.h"
 
-#include <sys/statvfs.h>
-
 #include <algorithm>
 #include <cstdio>
 
@@ -37,10 +35,14 @@ std::uint64_t shmParticipantBytes(std::uint64_t segment_bytes) {
   return roundUp(segment_bytes + kSegmentHeaderBytes, kPageBytes) + kPageBytes + kPortFiles * port;
 }
 
-std::optional<std::uint64_t> freeBytes(const std::filesystem::path& dir) {
-  struct statvfs stats {};
-  if (::statvfs(dir.c_str(), &stats) != 0) return std::nullopt;
-  return static_cast<std::uint64_t>(stats.f_bavail) * stats.f_frsize;
+std::optional<std::uint64_t> freeBytes(const std::filesystem::path& dir, std::error_code* why) {
+  std::error_code error;
+  const std::filesystem::space_info space = std::filesystem::space(dir, error);  // statvfs
+  if (error) {
+    if (why != nullptr) *why = error;
+    return std::nullopt;
+  }
+  return static_cast<std::uint64_t>(space.available);
 }
 
 std::string mebibytes(std::uint64_t bytes) {

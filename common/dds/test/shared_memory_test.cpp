@@ -58,6 +58,9 @@ TEST(SharedMemory, FreeBytesOfADirectoryAndNothingForNoDirectory) {
   ASSERT_TRUE(free);
   EXPECT_GT(*free, 0u);
   EXPECT_FALSE(freeBytes("/no/such/directory/here"));
+  std::error_code why;
+  EXPECT_FALSE(freeBytes("/no/such/directory/here", &why));
+  EXPECT_EQ(why, std::errc::no_such_file_or_directory) << why.message();
 }
 
 TEST(SharedMemory, TheProfilesSizeEachParticipantForWhatItWrites) {
