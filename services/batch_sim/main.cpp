@@ -19,7 +19,6 @@
 namespace {
 
 constexpr int kExitFailedRun = 1;
-constexpr int kExitBadInput = hrvo::cli::kExitBadArguments;
 
 struct Arguments {
   std::string scenario;
@@ -75,7 +74,7 @@ int run(int argc, char** argv) {
     scenario = hrvo::config::loadScenario(args.scenario);
   } catch (const hrvo::config::ScenarioError& error) {
     std::cerr << error.what() << "\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
 
   hrvo::batch_sim::BatchSimulation simulation(scenario, args.options);
@@ -102,11 +101,11 @@ int run(int argc, char** argv) {
   hrvo::world::writeMetricsJson(metrics, json);
   if (tracing && !hrvo::world::writeFileAtomically(args.trace, trace.str())) {
     std::cerr << "hrvo-sim: " << args.trace << ": cannot write trace\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
   if (!args.metrics.empty() && !hrvo::world::writeFileAtomically(args.metrics, json.str())) {
     std::cerr << "hrvo-sim: " << args.metrics << ": cannot write metrics\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
   if (!args.quiet) std::cout << json.str();
   return metrics.all_reached && metrics.collisions == 0 ? 0 : kExitFailedRun;

@@ -24,6 +24,7 @@
 
 #include "child_process.h"
 #include "fastdds_shm.h"
+#include "hrvo/cli/command_line.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/dds.h"
 #include "hrvo/lab/trace_figure.h"
@@ -616,7 +617,7 @@ int LabRun::run() {
     prepare();
   } catch (const std::exception& error) {  // bad input, or an output directory it cannot use
     std::fprintf(stderr, "hrvo-lab: %s\n", error.what());
-    return kExitBadInput;
+    return cli::kExitBadArguments;
   }
   try {
     startSimulator();

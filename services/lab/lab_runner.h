@@ -42,7 +42,6 @@ inline constexpr const char* kPrefixableServices[] = {"simulator", "localization
 
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitRunFailed = 1;  ///< a robot did not arrive, a collision, a service died
-inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;
 
 /// Runs the scenario through every service and writes out_dir/{trace.csv, metrics.json,

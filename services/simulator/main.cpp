@@ -25,7 +25,6 @@
 namespace {
 
 constexpr int kExitFailedRun = 1;
-constexpr int kExitBadInput = hrvo::cli::kExitBadArguments;
 
 hrvo::simulator::SimulatorNode* g_node = nullptr;
 
@@ -35,7 +34,7 @@ void onSignal(int /*signal*/) {
 
 [[noreturn]] void fail(const std::string& message) {
   std::cerr << "hrvo-simulator: " << message << "\n";
-  std::exit(kExitBadInput);
+  std::exit(hrvo::cli::kExitBadArguments);
 }
 
 int run(int argc, char** argv) {

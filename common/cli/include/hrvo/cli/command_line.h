@@ -13,7 +13,8 @@
 
 namespace hrvo::cli {
 
-/// Exit status after a bad argument (nothing was started).
+/// Exit status after a bad argument or bad input it names (a settings or scenario file that does
+/// not load): nothing was started. Every hrvo executable's one status for both.
 inline constexpr int kExitBadArguments = 2;
 
 /// Call on a new app before adding options: an option given twice counts once, the last time
