@@ -48,8 +48,10 @@ std::string missionSummary(const nlohmann::ordered_json& metrics);
 
 /// What a soak run recorded besides the world's metrics.
 struct SoakRecord {
+  /// `period` [s] between memory samples: the warm-up is at least one.
+  explicit SoakRecord(double period) : sample_period(period) {}
+  double sample_period;         ///< [s] between memory samples
   double duration = 0.0;        ///< [s] of mission time
-  double sample_period = 10.0;  ///< [s] between memory samples
   std::map<int, int> legs;      ///< goals reached per robot
   /// VmRSS samples per process: (mission time [s], kB).
   std::map<std::string, std::vector<std::pair<double, long>>> rss_kb;

@@ -132,7 +132,10 @@ class LabRun {
   /// `first_start`: listen for another lab on the domain (a start again would hear its own
   /// last start's participants until their leases end).
   LabRun(const LabOptions& options, bool may_start_again, bool first_start)
-      : options_(options), may_start_again_(may_start_again), first_start_(first_start) {}
+      : options_(options),
+        may_start_again_(may_start_again),
+        first_start_(first_start),
+        soak_(options.soak_sample_period) {}
 
   int run();
 
@@ -587,7 +590,6 @@ int LabRun::report() {
   const bool arrived = metrics.value("all_reached", false);
   const int collisions = metrics.value("collisions", 0);
   if (options_.soak_duration) {
-    soak_.sample_period = options_.soak_sample_period;
     const nlohmann::ordered_json soak = soakReport(scenario_.name, metrics, soak_);
     writeFile(out_ / "soak.json", soak.dump(2) + "\n");
     std::printf("%shrvo-lab: wrote %s\n", soakSummary(soak).c_str(), (out_ / "soak.json").c_str());

@@ -96,9 +96,8 @@ TEST(MissionSummary, PrintsTheMetricsItReadsAndNanForNull) {
 }
 
 TEST(SoakReport, GrowthAfterTheWarmUpAndHealthOverTheSoak) {
-  SoakRecord soak;
+  SoakRecord soak(60.0);
   soak.duration = 3600.0;
-  soak.sample_period = 60.0;
   soak.legs = {{1, 40}, {2, 38}};
   // Warm-up: a tenth of the run (360 s). 10 MB at start-up, then 1 MB more by the end.
   soak.rss_kb["agent_1"] = {{0.0, 1000}, {300.0, 11000}, {360.0, 12000}, {3600.0, 13000}};
