@@ -216,9 +216,11 @@ std::map<std::string, HealthView> LabNode::health() const {
   return health_;
 }
 
-std::map<int, RobotView> LabNode::robots() const {
+void LabNode::copyViewsInto(LabSnapshot& lab) const {
   const std::lock_guard lock(mutex_);
-  return robots_;
+  copyReusingNodes(robots_, lab.robots);
+  copyReusingNodes(health_, lab.health);
+  lab.foreign = {foreign_states_, last_foreign_id_};
 }
 
 std::vector<StateSample> LabNode::states() const {

@@ -16,6 +16,7 @@
 #include "hrvo/serial/unique_fd.h"
 #include "lab_metrics.h"
 #include "lab_views.h"
+#include "mission_loop.h"
 
 namespace hrvo::lab {
 
@@ -48,7 +49,10 @@ class LabNode {
   /// it or the robot has no goal in the scenario.
   bool publishGoal(int robot_id, double x, double y);
 
-  [[nodiscard]] std::map<int, RobotView> robots() const;
+  /// Copies the robots', the services' and the foreign views into `lab` under one lock, in the
+  /// nodes its maps already have (copyReusingNodes): the launcher's loop does this on every DDS
+  /// wake, with one LabSnapshot for the whole mission.
+  void copyViewsInto(LabSnapshot& lab) const;
   /// The last Health of every instance that published one, by instance name.
   [[nodiscard]] std::map<std::string, HealthView> health() const;
   [[nodiscard]] ForeignStates foreignStates() const;

@@ -145,7 +145,8 @@ class LabRun {
   void startServices();
   void waitUntilReady();
   void runMission();
-  [[nodiscard]] LabSnapshot snapshot() const;
+  /// Updates `lab` to now (in the nodes it has: called on every DDS wake).
+  void takeSnapshot(LabSnapshot& lab) const;
   void sampleMemory(double t);
   void shutdown();
   int report();
@@ -417,15 +418,11 @@ void LabRun::waitUntilReady() {
   progress(line);
 }
 
-LabSnapshot LabRun::snapshot() const {
-  LabSnapshot lab;
+void LabRun::takeSnapshot(LabSnapshot& lab) const {
   lab.now = Clock::now();
   lab.t = std::chrono::duration<double>(lab.now - *mission_start_).count();
   lab.simulator_running = processes_.find("simulator")->running();
-  lab.robots = node_->robots();
-  lab.health = node_->health();
-  lab.foreign = node_->foreignStates();
-  return lab;
+  node_->copyViewsInto(lab);
 }
 
 void LabRun::runMission() {
@@ -443,8 +440,9 @@ void LabRun::runMission() {
     sampleMemory(0.0);
     soak_.start_health = node_->health();
   }
+  LabSnapshot lab;  // one for the mission: each wake copies into the nodes of its maps
   for (;;) {
-    const LabSnapshot lab = snapshot();
+    takeSnapshot(lab);
     const MissionStep step = loop.step(lab);
     soak_.duration = lab.t;
     for (const int robot_id : step.kill_agents) {

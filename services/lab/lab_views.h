@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <iterator>
 #include <optional>
 #include <string>
 
@@ -44,5 +45,16 @@ struct ForeignStates {
   std::uint64_t count = 0;
   int last_id = -1;
 };
+
+/// Makes `to` equal to `from` (std::map or the like) in the nodes `to` already has: once it holds
+/// every key, which the scenario's robots and the services' instances soon are, a copy allocates
+/// nothing (a value's strings keep their buffers when they fit).
+template <typename Map>
+void copyReusingNodes(const Map& from, Map& to) {
+  for (auto it = to.begin(); it != to.end();) {
+    it = from.count(it->first) != 0 ? std::next(it) : to.erase(it);
+  }
+  for (const auto& [key, value] : from) to[key] = value;
+}
 
 }  // namespace hrvo::lab

@@ -6,6 +6,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <string>
 
 namespace hrvo::lab {
 namespace {
@@ -168,6 +170,28 @@ TEST(EstimateReached, WithinTheGoalRadiusPlusTheEstimatesNoise) {
   EXPECT_TRUE(estimateReached(view, spec, {1.0, 0.0}));
   view.x = 1.071;
   EXPECT_FALSE(estimateReached(view, spec, {1.0, 0.0}));
+}
+
+TEST(LabSnapshot, ACopyReusesTheNodesItHas) {
+  std::map<std::string, HealthView> from;
+  from["agent_1"].service = "agent";
+  from["bridge"].service = "bridge";
+  std::map<std::string, HealthView> to;
+  to["gone"].service = "x";
+  copyReusingNodes(from, to);
+  ASSERT_EQ(to.size(), 2u);
+  EXPECT_EQ(to.at("agent_1").service, "agent");
+  EXPECT_EQ(to.at("bridge").service, "bridge");
+  const HealthView* agent_node = &to.at("agent_1");
+  from["agent_1"].samples_received = 7;
+  from["agent_1"].last_error = "a longer error than the small-string buffer holds, on the heap";
+  copyReusingNodes(from, to);
+  EXPECT_EQ(&to.at("agent_1"), agent_node) << "the node is the one it had";
+  EXPECT_EQ(to.at("agent_1").samples_received, 7u);
+  EXPECT_EQ(to.at("agent_1").last_error, from.at("agent_1").last_error);
+  from.erase("bridge");
+  copyReusingNodes(from, to);
+  EXPECT_EQ(to.size(), 1u);
 }
 
 }  // namespace
