@@ -12,8 +12,10 @@
 #include "batch_sim_core.h"
 #include "hrvo/base/guarded_main.h"
 #include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
 #include "hrvo/cli/validators.h"
 #include "hrvo/config/scenario.h"
+#include "hrvo/log/log.h"
 #include "hrvo/world/output_file.h"
 
 namespace {
@@ -26,6 +28,7 @@ struct Arguments {
   std::string metrics;
   hrvo::batch_sim::BatchOptions options;
   bool quiet = false;
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
 };
 
 /// Parses the command line into `args`; returns the exit status when the program is to end now
@@ -57,6 +60,7 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
                  "[s] collisions the fallback avoids when no velocity avoids all (default 10)")
       ->check(hrvo::cli::numberAtLeast(0.0));
   app.add_flag("--quiet", args.quiet, "no metrics on stdout, no progress");
+  hrvo::cli::addLogLevelOption(app, args.log_level);
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return exit_status;
   args.options.mode = *hrvo::parseAvoidanceMode(mode);
   if (kinematics == "holonomic") args.options.kinematics = hrvo::config::Kinematics::kHolonomic;
@@ -69,6 +73,7 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
 int run(int argc, char** argv) {
   Arguments args;
   if (const auto exit_status = parseArguments(argc, argv, args)) return *exit_status;
+  hrvo::log::configure("hrvo-sim", args.log_level);
   hrvo::config::Scenario scenario;
   try {
     scenario = hrvo::config::loadScenario(args.scenario);

@@ -17,7 +17,7 @@ hrvo_target_warnings(lab_core)
 
 add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)
 target_link_libraries(hrvo-lab PRIVATE hrvo::lab_core hrvo::lab_figure hrvo::dds hrvo::world
-                                       hrvo::serial hrvo::base hrvo::cli yaml-cpp Threads::Threads)
+                                       hrvo::serial hrvo::base hrvo::cli hrvo::log yaml-cpp Threads::Threads)
 target_compile_definitions(hrvo-lab PRIVATE
   HRVO_LAB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
 hrvo_target_warnings(hrvo-lab)

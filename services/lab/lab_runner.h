@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "hrvo/log/log.h"
+
 namespace hrvo::lab {
 
 /// `hrvo-lab run` arguments.
@@ -32,6 +34,8 @@ struct LabOptions {
   std::optional<double> soak_duration;
   double soak_sample_period = 10.0;  ///< [s] between memory samples of every process
   bool quiet = false;             ///< no progress lines
+  /// --log-level of every service it starts; nothing: their own default (info).
+  std::optional<log::Level> log_level;
   /// DDS Security on whatever the lab file says (its security.tool makes the identities).
   bool secure = false;
 };

@@ -13,8 +13,10 @@
 
 #include "hrvo/base/guarded_main.h"
 #include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
 #include "hrvo/cli/validators.h"
 #include "hrvo/config/yaml_map.h"
+#include "hrvo/log/log.h"
 #include "lab_plan.h"
 #include "lab_runner.h"
 
@@ -124,6 +126,11 @@ int run(int argc, char** argv) {
                "DDS Security on (identities made under DIR/security unless the lab file's "
                "security.dir names a lab's own)");
   app.add_flag("--quiet", options.quiet, "no progress lines");
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
+  CLI::Option* log_level_option = hrvo::cli::addLogLevelOption(app, log_level);
+  log_level_option->description(
+      "events at this level and above go to stderr, the launcher's "
+      "and every service's it starts; off: none (default info)");
 
   CLI::App* run_command = app.add_subcommand("run", "run the scenario once");
   run_command->add_option("SCENARIO", options.scenario, "scenario file")->required();
@@ -140,6 +147,9 @@ int run(int argc, char** argv) {
                    "[s] between memory samples of every process (default 10)")
       ->check(hrvo::cli::numberAboveAtMost(0.0, 1e6));
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
+  hrvo::log::configure("hrvo-lab", log_level);
+  // Only when given: the services keep their own default otherwise.
+  if (log_level_option->count() > 0) options.log_level = log_level;
 
   for (const std::string& fault : options.simulator_faults) {
     try {

@@ -88,6 +88,7 @@ case $program in
     expect bad_kinematics "--kinematics: expected holonomic or differential_drive (got 'ackermann')" --scenario "$config" --kinematics ackermann
     expect missing_required "--scenario is required" --quiet
     expect missing_value "--mode: missing value" --scenario "$config" --mode
+    expect bad_log_level "--log-level: expected trace, debug, info, warn, error or off (got 'verbose')" --scenario "$config" --log-level verbose
     ;;
   lab)
     expect missing_command "missing command (run or soak)"
@@ -100,6 +101,7 @@ case $program in
     expect missing_required "--out is required" run "$config"
     expect missing_scenario "SCENARIO is required" run --out /nonexistent/out
     expect missing_value "--domain: missing value" run "$config" --out /nonexistent/out --domain
+    expect bad_log_level "--log-level: expected trace, debug, info, warn, error or off (got 'verbose')" run "$config" --out /nonexistent/out --log-level verbose
     ;;
   ctl)
     expect missing_command "missing command (estop, goal, status or echo)"
