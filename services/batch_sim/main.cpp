@@ -12,14 +12,15 @@
 #include "batch_sim_core.h"
 #include "hrvo/base/guarded_main.h"
 #include "hrvo/cli/command_line.h"
+#include "hrvo/cli/log_level_option.h"
 #include "hrvo/cli/validators.h"
 #include "hrvo/config/scenario.h"
+#include "hrvo/log/log.h"
 #include "hrvo/world/output_file.h"
 
 namespace {
 
 constexpr int kExitFailedRun = 1;
-constexpr int kExitBadInput = hrvo::cli::kExitBadArguments;
 
 struct Arguments {
   std::string scenario;
@@ -27,6 +28,7 @@ struct Arguments {
   std::string metrics;
   hrvo::batch_sim::BatchOptions options;
   bool quiet = false;
+  hrvo::log::Level log_level = hrvo::log::Level::kInfo;
 };
 
 /// Parses the command line into `args`; returns the exit status when the program is to end now
@@ -58,6 +60,7 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
                  "[s] collisions the fallback avoids when no velocity avoids all (default 10)")
       ->check(hrvo::cli::numberAtLeast(0.0));
   app.add_flag("--quiet", args.quiet, "no metrics on stdout, no progress");
+  hrvo::cli::addLogLevelOption(app, args.log_level);
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return exit_status;
   args.options.mode = *hrvo::parseAvoidanceMode(mode);
   if (kinematics == "holonomic") args.options.kinematics = hrvo::config::Kinematics::kHolonomic;
@@ -70,12 +73,13 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
 int run(int argc, char** argv) {
   Arguments args;
   if (const auto exit_status = parseArguments(argc, argv, args)) return *exit_status;
+  hrvo::log::configure("hrvo-sim", args.log_level);
   hrvo::config::Scenario scenario;
   try {
     scenario = hrvo::config::loadScenario(args.scenario);
   } catch (const hrvo::config::ScenarioError& error) {
     std::cerr << error.what() << "\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
 
   hrvo::batch_sim::BatchSimulation simulation(scenario, args.options);
@@ -102,11 +106,11 @@ int run(int argc, char** argv) {
   hrvo::world::writeMetricsJson(metrics, json);
   if (tracing && !hrvo::world::writeFileAtomically(args.trace, trace.str())) {
     std::cerr << "hrvo-sim: " << args.trace << ": cannot write trace\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
   if (!args.metrics.empty() && !hrvo::world::writeFileAtomically(args.metrics, json.str())) {
     std::cerr << "hrvo-sim: " << args.metrics << ": cannot write metrics\n";
-    return kExitBadInput;
+    return hrvo::cli::kExitBadArguments;
   }
   if (!args.quiet) std::cout << json.str();
   return metrics.all_reached && metrics.collisions == 0 ? 0 : kExitFailedRun;

@@ -24,6 +24,7 @@
 
 #include "child_process.h"
 #include "fastdds_shm.h"
+#include "hrvo/cli/command_line.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/dds.h"
 #include "hrvo/lab/trace_figure.h"
@@ -131,7 +132,10 @@ class LabRun {
   /// `first_start`: listen for another lab on the domain (a start again would hear its own
   /// last start's participants until their leases end).
   LabRun(const LabOptions& options, bool may_start_again, bool first_start)
-      : options_(options), may_start_again_(may_start_again), first_start_(first_start) {}
+      : options_(options),
+        may_start_again_(may_start_again),
+        first_start_(first_start),
+        soak_(options.soak_sample_period) {}
 
   int run();
 
@@ -141,7 +145,8 @@ class LabRun {
   void startServices();
   void waitUntilReady();
   void runMission();
-  [[nodiscard]] LabSnapshot snapshot() const;
+  /// Updates `lab` to now (in the nodes it has: called on every DDS wake).
+  void takeSnapshot(LabSnapshot& lab) const;
   void sampleMemory(double t);
   void shutdown();
   int report();
@@ -155,6 +160,8 @@ class LabRun {
   [[nodiscard]] std::vector<std::string> wrapped(const std::string& service,
                                                  const std::string& name, const std::string& id,
                                                  std::vector<std::string> argv) const;
+  /// Appends the launcher's --log-level, if it was given, to a service's command line.
+  void addLogLevel(std::vector<std::string>& argv) const;
   [[nodiscard]] RunPlan plan() const { return {scenario_, scenario_file_, run_dir_, lab_.dds}; }
 
   LabOptions options_;
@@ -197,6 +204,11 @@ void LabRun::progress(const std::string& line) const {
   if (options_.quiet) return;
   std::printf("hrvo-lab: %s\n", line.c_str());
   std::fflush(stdout);
+}
+
+void LabRun::addLogLevel(std::vector<std::string>& argv) const {
+  if (!options_.log_level) return;
+  argv.insert(argv.end(), {"--log-level", std::string(log::levelName(*options_.log_level))});
 }
 
 std::vector<std::string> LabRun::wrapped(const std::string& service, const std::string& name,
@@ -297,6 +309,7 @@ void LabRun::startSimulator() {
     argv.push_back("--fault");
     argv.push_back(fault);
   }
+  addLogLevel(argv);
   // inotify before the start, so the ports file cannot appear unseen.
   const serial::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
   if (!inotify) throw std::runtime_error("inotify_init1 failed");
@@ -344,10 +357,12 @@ void LabRun::startServices() {
             bridgeSettings(plan(), loadYaml(lab_.bridge_template), link_model));
   const YAML::Node agent_template = loadYaml(lab_.agent_template);
 
+  std::vector<std::string> localization = {
+      findBinary("hrvo-localization", options_.bin_dir).string(), "--config",
+      (config_dir_ / "localization.yaml").string()};
+  addLogLevel(localization);
   processes_.start({"localization",
-                    wrapped("localization", "localization", "",
-                            {findBinary("hrvo-localization", options_.bin_dir).string(),
-                             "--config", (config_dir_ / "localization.yaml").string()}),
+                    wrapped("localization", "localization", "", localization),
                     log_dir_ / "localization.log",
                     {}});
   std::vector<std::string> bridge = {findBinary("hrvo-bridge", options_.bin_dir).string(),
@@ -355,6 +370,7 @@ void LabRun::startServices() {
   if (!options_.soak_duration) {
     bridge.insert(bridge.end(), {"--command-log", (run_dir_ / "commands.csv").string()});
   }
+  addLogLevel(bridge);
   processes_.start({"bridge",
                     wrapped("bridge", "bridge", "", bridge),
                     log_dir_ / "bridge.log",
@@ -366,12 +382,10 @@ void LabRun::startServices() {
     const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
     writeFile(settings, agentSettings(plan(), agent_template, robot));
     const std::string name = agentInstance(robot.id);
-    processes_.start({name,
-                      wrapped("agent", name, id,
-                              {agent_binary.string(), "--robot-id", id, "--config",
-                               settings.string()}),
-                      log_dir_ / (name + ".log"),
-                      {}});
+    std::vector<std::string> agent = {agent_binary.string(), "--robot-id", id, "--config",
+                                      settings.string()};
+    addLogLevel(agent);
+    processes_.start({name, wrapped("agent", name, id, agent), log_dir_ / (name + ".log"), {}});
     services_order_.push_back(name);
   }
   services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
@@ -413,15 +427,11 @@ void LabRun::waitUntilReady() {
   progress(line);
 }
 
-LabSnapshot LabRun::snapshot() const {
-  LabSnapshot lab;
+void LabRun::takeSnapshot(LabSnapshot& lab) const {
   lab.now = Clock::now();
   lab.t = std::chrono::duration<double>(lab.now - *mission_start_).count();
   lab.simulator_running = processes_.find("simulator")->running();
-  lab.robots = node_->robots();
-  lab.health = node_->health();
-  lab.foreign = node_->foreignStates();
-  return lab;
+  node_->copyViewsInto(lab);
 }
 
 void LabRun::runMission() {
@@ -439,8 +449,9 @@ void LabRun::runMission() {
     sampleMemory(0.0);
     soak_.start_health = node_->health();
   }
+  LabSnapshot lab;  // one for the mission: each wake copies into the nodes of its maps
   for (;;) {
-    const LabSnapshot lab = snapshot();
+    takeSnapshot(lab);
     const MissionStep step = loop.step(lab);
     soak_.duration = lab.t;
     for (const int robot_id : step.kill_agents) {
@@ -586,7 +597,6 @@ int LabRun::report() {
   const bool arrived = metrics.value("all_reached", false);
   const int collisions = metrics.value("collisions", 0);
   if (options_.soak_duration) {
-    soak_.sample_period = options_.soak_sample_period;
     const nlohmann::ordered_json soak = soakReport(scenario_.name, metrics, soak_);
     writeFile(out_ / "soak.json", soak.dump(2) + "\n");
     std::printf("%shrvo-lab: wrote %s\n", soakSummary(soak).c_str(), (out_ / "soak.json").c_str());
@@ -616,7 +626,7 @@ int LabRun::run() {
     prepare();
   } catch (const std::exception& error) {  // bad input, or an output directory it cannot use
     std::fprintf(stderr, "hrvo-lab: %s\n", error.what());
-    return kExitBadInput;
+    return cli::kExitBadArguments;
   }
   try {
     startSimulator();
