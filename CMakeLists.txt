@@ -32,15 +32,23 @@ if(HRVO_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
+# Test support shared by the unit tests and the libFuzzer targets beside each component (their
+# fuzz checks link it), so before the components.
+if(HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS)
+  add_subdirectory(tests/support/fuzz)
+endif()
+
 # Core libraries (no DDS).
 add_subdirectory(common/base)
+add_subdirectory(common/sys)
+add_subdirectory(common/run_logs)
 add_subdirectory(common/log)
 add_subdirectory(common/cli)
-add_subdirectory(common/fuzz)
 add_subdirectory(common/hrvo)
 add_subdirectory(common/kinematics)
 add_subdirectory(common/estimation)
 add_subdirectory(common/config)
+add_subdirectory(common/dds_settings)
 add_subdirectory(common/world)
 add_subdirectory(common/agent)
 

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
-# End-to-end tests of the executables. Unit tests live beside each component.
+# End-to-end tests of the executables. Unit tests live beside each component; support/fuzz (the
+# fuzz checks' library) is added by the top-level CMakeLists.txt before the components.
 
 if(HRVO_WITH_DDS)
   add_subdirectory(integration/dds)

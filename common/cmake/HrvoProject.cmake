@@ -27,12 +27,12 @@ if(HRVO_BUILD_FUZZERS)
 endif()
 
 # The dictionary of every fuzzer whose input is YAML.
-set(HRVO_FUZZ_YAML_DICT ${PROJECT_SOURCE_DIR}/common/fuzz/yaml.dict)
+set(HRVO_FUZZ_YAML_DICT ${PROJECT_SOURCE_DIR}/tests/support/fuzz/yaml.dict)
 
 # hrvo_add_fuzz_checks(<name> SOURCES ... LIBS ... [PRIVATE_LIBS ...] [PRIVATE_INCLUDES ...]):
 # the checks a component's seeded fuzz test and its libFuzzer targets share: a library with the
-# component's fuzz/ directory public, hrvo::fuzz, and HRVO_CONFIG_DIR for the shipped seeds.
-# Only when tests or fuzzers are built.
+# component's fuzz/ directory public, hrvo::fuzz_support (tests/support/fuzz), and
+# HRVO_CONFIG_DIR for the shipped seeds. Only when tests or fuzzers are built.
 function(hrvo_add_fuzz_checks name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PRIVATE_LIBS;PRIVATE_INCLUDES" ${ARGN})
   if(NOT (HRVO_BUILD_TESTS OR HRVO_BUILD_FUZZERS))
@@ -43,7 +43,7 @@ function(hrvo_add_fuzz_checks name)
   if(ARG_PRIVATE_INCLUDES)
     target_include_directories(${name} PRIVATE ${ARG_PRIVATE_INCLUDES})
   endif()
-  target_link_libraries(${name} PUBLIC ${ARG_LIBS} hrvo::fuzz)
+  target_link_libraries(${name} PUBLIC ${ARG_LIBS} hrvo::fuzz_support)
   if(ARG_PRIVATE_LIBS)
     target_link_libraries(${name} PRIVATE ${ARG_PRIVATE_LIBS})
   endif()

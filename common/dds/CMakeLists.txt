@@ -6,7 +6,6 @@ add_library(hrvo_dds
   src/endpoint_cores.cpp
   src/id_filter.cpp
   src/participant.cpp
-  src/participant_config.cpp
   src/shared_memory.cpp
   src/time.cpp
   src/typed_endpoints.cpp
@@ -14,16 +13,16 @@ add_library(hrvo_dds
 add_library(hrvo::dds ALIAS hrvo_dds)
 target_include_directories(hrvo_dds PUBLIC include PRIVATE src)
 target_link_libraries(hrvo_dds
-  PUBLIC hrvo::msgs fastrtps hrvo::config
-  PRIVATE yaml-cpp hrvo::base hrvo::log
+  PUBLIC hrvo::msgs fastrtps hrvo::dds_settings
+  PRIVATE hrvo::base hrvo::log
 )
 hrvo_target_warnings(hrvo_dds)
 
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(dds_test
-    SOURCES test/participant_config_test.cpp test/time_test.cpp test/qos_profiles_test.cpp
+    SOURCES test/time_test.cpp test/qos_profiles_test.cpp
             test/in_process_test.cpp test/shared_memory_test.cpp test/id_filter_test.cpp
-    LIBS hrvo::dds yaml-cpp)
+    LIBS hrvo::dds)
   target_compile_definitions(dds_test PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
   target_include_directories(dds_test PRIVATE src)  # id_filter.h: the filter's byte reading
 endif()

@@ -3,12 +3,12 @@
 # other errors) and pseudo-terminals for emulated robots. The C library only; no DDS.
 
 add_library(hrvo_serial
-  src/unique_fd.cpp
   src/serial_port.cpp
   src/pseudo_terminal.cpp
 )
 add_library(hrvo::serial ALIAS hrvo_serial)
 target_include_directories(hrvo_serial PUBLIC include)
+target_link_libraries(hrvo_serial PUBLIC hrvo::sys)  # descriptors are sys::UniqueFd
 target_compile_features(hrvo_serial PUBLIC cxx_std_20)
 hrvo_target_warnings(hrvo_serial)
 

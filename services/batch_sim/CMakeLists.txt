@@ -7,7 +7,7 @@ target_link_libraries(batch_sim_core PUBLIC hrvo::world hrvo::estimation hrvo::h
 hrvo_target_warnings(batch_sim_core)
 
 add_executable(hrvo-sim main.cpp)
-target_link_libraries(hrvo-sim PRIVATE hrvo::batch_sim_core hrvo::base hrvo::cli)
+target_link_libraries(hrvo-sim PRIVATE hrvo::batch_sim_core hrvo::sys hrvo::base hrvo::cli)
 hrvo_target_warnings(hrvo-sim)
 
 if(HRVO_BUILD_TESTS)

@@ -14,7 +14,7 @@
 #include "hrvo/cli/command_line.h"
 #include "hrvo/cli/validators.h"
 #include "hrvo/config/scenario.h"
-#include "hrvo/world/output_file.h"
+#include "hrvo/sys/output_file.h"
 
 namespace {
 
@@ -100,11 +100,11 @@ int run(int argc, char** argv) {
   const hrvo::world::Metrics metrics = simulation.metrics();
   std::ostringstream json;
   hrvo::world::writeMetricsJson(metrics, json);
-  if (tracing && !hrvo::world::writeFileAtomically(args.trace, trace.str())) {
+  if (tracing && !hrvo::sys::writeFileAtomically(args.trace, trace.str())) {
     std::cerr << "hrvo-sim: " << args.trace << ": cannot write trace\n";
     return kExitBadInput;
   }
-  if (!args.metrics.empty() && !hrvo::world::writeFileAtomically(args.metrics, json.str())) {
+  if (!args.metrics.empty() && !hrvo::sys::writeFileAtomically(args.metrics, json.str())) {
     std::cerr << "hrvo-sim: " << args.metrics << ": cannot write metrics\n";
     return kExitBadInput;
   }

@@ -11,12 +11,13 @@ hrvo_target_warnings(bridge_core)
 add_library(bridge_config bridge_config.cpp)
 add_library(hrvo::bridge_config ALIAS bridge_config)
 target_include_directories(bridge_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bridge_config PUBLIC hrvo::bridge_core hrvo::dds hrvo::config PRIVATE yaml-cpp)
+target_link_libraries(bridge_config PUBLIC hrvo::bridge_core hrvo::dds_settings hrvo::config
+                                    PRIVATE yaml-cpp)
 hrvo_target_warnings(bridge_config)
 
 add_executable(hrvo-bridge main.cpp bridge_node.cpp)
 target_link_libraries(hrvo-bridge PRIVATE hrvo::bridge_core hrvo::bridge_config hrvo::dds
-                                          hrvo::serial hrvo::world hrvo::base hrvo::cli
+                                          hrvo::serial hrvo::sys hrvo::run_logs hrvo::base hrvo::cli
                                           hrvo::log Threads::Threads)
 hrvo_target_warnings(hrvo-bridge)
 

@@ -14,8 +14,8 @@
 #include <limits>
 
 #include "hrvo/serial/serial_port.h"
-#include "hrvo/world/output_file.h"
-#include "hrvo/world/run_logs.h"
+#include "hrvo/sys/output_file.h"
+#include "hrvo/run_logs/csv_headers.h"
 
 namespace hrvo::bridge {
 namespace {
@@ -51,7 +51,7 @@ BridgeNode::BridgeNode(BridgeConfig config, std::filesystem::path command_log)
       core_(config_.robots, config_.timing),
       command_log_path_(std::move(command_log)) {
   if (!command_log_path_.empty()) {
-    command_log_ << world::kCommandLogHeader << '\n';
+    command_log_ << run_logs::kCommandLogHeader << '\n';
   }
   fds_.resize(core_.links().size());
   for (const RobotConfig& robot : config_.robots) {
@@ -270,7 +270,7 @@ void BridgeNode::carryOutActions(std::size_t index, Time now) {
     }
     fds_[index].reset();
     auto opened = serial::openSerialPort(link.config().device, baudRate(link.config().model));
-    if (auto* fd = std::get_if<serial::UniqueFd>(&opened)) {
+    if (auto* fd = std::get_if<sys::UniqueFd>(&opened)) {
       fds_[index] = std::move(*fd);
       link.onOpened(now);
     } else {
@@ -457,9 +457,9 @@ void BridgeNode::shutdown() {
   }
   publishOutputs(now);
   publishHealth();
-  for (serial::UniqueFd& fd : fds_) fd.reset();
+  for (sys::UniqueFd& fd : fds_) fd.reset();
   if (!command_log_path_.empty() &&
-      !world::writeFileAtomically(command_log_path_, command_log_.str())) {
+      !sys::writeFileAtomically(command_log_path_, command_log_.str())) {
     report(log::Level::kError, "command log",
            command_log_path_.string() + ": cannot write the command log");
   }

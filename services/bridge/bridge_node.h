@@ -21,7 +21,7 @@
 #include "hrvo/dds/dds.h"
 #include "hrvo/dds/incompatible_qos.h"
 #include "hrvo/log/log.h"
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 
 namespace hrvo::bridge {
 
@@ -40,7 +40,7 @@ class BridgeNode {
   /// Creates the participant, readers and writers.
   /// @throws dds::DdsError
   /// `command_log`: if set, every accepted WheelCommand is logged there at exit, CSV with the
-  /// columns of world::kCommandLogHeader (received = wall clock when the DDS callback got it;
+  /// columns of run_logs::kCommandLogHeader (received = wall clock when the DDS callback got it;
   /// 0 = unset), to measure latency end to end.
   explicit BridgeNode(BridgeConfig config, std::filesystem::path command_log = {});
   ~BridgeNode();
@@ -78,10 +78,10 @@ class BridgeNode {
 
   BridgeConfig config_;
   BridgeCore core_;
-  std::vector<serial::UniqueFd> fds_;  // per link, parallel to core_.links()
+  std::vector<sys::UniqueFd> fds_;  // per link, parallel to core_.links()
   std::set<int> known_ids_;
-  serial::UniqueFd event_fd_;
-  serial::UniqueFd signal_fd_;
+  sys::UniqueFd event_fd_;
+  sys::UniqueFd signal_fd_;
 
   std::mutex mutex_;
   std::vector<Event> events_;  // guarded by mutex_; bounded by kMaxQueuedEvents

@@ -8,16 +8,17 @@ add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp lab_report.cpp 
                      mission_loop.cpp child_process.cpp fastdds_shm.cpp)
 add_library(hrvo::lab_core ALIAS lab_core)
 target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# hrvo::dds only for the strict parsing of the `dds:` section (no Fast DDS headers);
+# hrvo::dds_settings for the strict parsing of the `dds:` section (the core links no Fast DDS);
 # hrvo::simulator_core for the simulator's own reading of its settings, faults and camera, so
 # that the launcher refuses up front what the simulator would.
-target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds hrvo::world hrvo::simulator_core hrvo::serial
+target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds_settings hrvo::world
+                                      hrvo::simulator_core hrvo::sys hrvo::run_logs
                                PRIVATE yaml-cpp hrvo::vision hrvo::oi hrvo::agent_core)
 hrvo_target_warnings(lab_core)
 
 add_executable(hrvo-lab main.cpp lab_runner.cpp lab_node.cpp)
 target_link_libraries(hrvo-lab PRIVATE hrvo::lab_core hrvo::lab_figure hrvo::dds hrvo::world
-                                       hrvo::serial hrvo::base hrvo::cli yaml-cpp Threads::Threads)
+                                       hrvo::sys hrvo::base hrvo::cli yaml-cpp Threads::Threads)
 target_compile_definitions(hrvo-lab PRIVATE
   HRVO_LAB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
 hrvo_target_warnings(hrvo-lab)

@@ -6,13 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "hrvo/world/run_logs.h"
+#include "hrvo/run_logs/csv_headers.h"
 
 namespace hrvo::lab {
 
 // The CSV files the simulator (`--frame-truth`) and the bridge (`--command-log`) write.
-using world::kCommandLogHeader;
-using world::kFrameTruthHeader;
+using run_logs::kCommandLogHeader;
+using run_logs::kFrameTruthHeader;
 
 /// One RobotState as the launcher received it.
 struct StateSample {

@@ -13,7 +13,7 @@
 
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 #include "lab_metrics.h"
 #include "lab_views.h"
 
@@ -60,7 +60,7 @@ class LabNode {
   void ring();
 
   config::Scenario scenario_;
-  serial::UniqueFd event_fd_;
+  sys::UniqueFd event_fd_;
   mutable std::mutex mutex_;
   std::map<int, RobotView> robots_;   // guarded by mutex_
   std::vector<StateSample> states_;   // guarded by mutex_

@@ -26,8 +26,9 @@
 #include "fastdds_shm.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/dds.h"
+#include "hrvo/dds/shared_memory.h"
 #include "hrvo/lab/trace_figure.h"
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 #include "lab_config.h"
 #include "lab_metrics.h"
 #include "lab_node.h"
@@ -72,6 +73,26 @@ void requireNoOtherLab(dds::ParticipantConfig config, int domain) {
   }
 }
 
+// Every participant together: each service checks its own, but they start at once and a SIGBUS
+// or a refusal halfway would leave a broken run. The profile's segment is Fast DDS's reading of
+// the QoS XML, hence here and not in lab_core.
+void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
+                         const std::map<std::string, std::vector<std::string>>& prefixes,
+                         int agents) {
+  const auto small = dds::sharedMemoryBytes(dds);
+  if (!small) return;  // the profile uses no shared memory
+  dds::ParticipantConfig frames = dds;
+  frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
+  const SharedMemoryNeed need =
+      sharedMemoryNeed(*small, dds::sharedMemoryBytes(frames).value_or(*small), prefixes, agents);
+  const auto free = dds::freeBytes(dds::kShmDir);
+  if (!free) return;  // no /dev/shm: Fast DDS will say
+  const std::string who = "the lab's " + std::to_string(need.participants) + " DDS participants";
+  if (const auto shortage = dds::shmShortage(need.bytes, *free, who)) {
+    throw std::runtime_error(*shortage);
+  }
+}
+
 class SignalFd {
  public:
   SignalFd() {
@@ -95,7 +116,7 @@ class SignalFd {
   }
 
  private:
-  serial::UniqueFd fd_;
+  sys::UniqueFd fd_;
 };
 
 class Interrupted : public std::runtime_error {
@@ -177,7 +198,7 @@ class LabRun {
   int shm_files_left_ = 0;
   int shm_files_removed_ = 0;
   std::set<std::string> shm_groups_before_;  // Fast DDS SHM groups that were there before the run
-  serial::UniqueFd domain_claim_;  // the domain's lock file, held for the run
+  sys::UniqueFd domain_claim_;  // the domain's lock file, held for the run
   std::vector<StateSample> node_states_;
   ForeignStates foreign_states_;
   SoakRecord soak_;  // the mission's legs and time; a soak's memory and health too
@@ -298,7 +319,7 @@ void LabRun::startSimulator() {
     argv.push_back(fault);
   }
   // inotify before the start, so the ports file cannot appear unseen.
-  const serial::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
+  const sys::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
   if (!inotify) throw std::runtime_error("inotify_init1 failed");
   ::inotify_add_watch(inotify.get(), run_dir_.c_str(), IN_MOVED_TO | IN_CLOSE_WRITE);
   // The simulator is the world: in a real lab the world keeps time however busy the computers

@@ -12,9 +12,7 @@
 #include <utility>
 
 #include "hrvo/config/yaml_map.h"
-#include "hrvo/dds/participant.h"
-#include "hrvo/dds/shared_memory.h"
-#include "hrvo/world/output_file.h"
+#include "hrvo/sys/output_file.h"
 
 namespace hrvo::lab {
 
@@ -29,7 +27,7 @@ std::string readFile(const fs::path& path) {
 }
 
 void writeFile(const fs::path& path, const std::string& text) {
-  if (!world::writeFileAtomically(path, text)) {
+  if (!sys::writeFileAtomically(path, text)) {
     throw std::runtime_error(path.string() + ": cannot write file");
   }
 }
@@ -98,27 +96,10 @@ SharedMemoryNeed sharedMemoryNeed(std::uint64_t participant_bytes, std::uint64_t
   return need;
 }
 
-void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
-                         const std::map<std::string, std::vector<std::string>>& prefixes,
-                         int agents) {
-  const auto small = dds::sharedMemoryBytes(dds);
-  if (!small) return;  // the profile uses no shared memory
-  dds::ParticipantConfig frames = dds;
-  frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
-  const SharedMemoryNeed need =
-      sharedMemoryNeed(*small, dds::sharedMemoryBytes(frames).value_or(*small), prefixes, agents);
-  const auto free = dds::freeBytes(dds::kShmDir);
-  if (!free) return;  // no /dev/shm: Fast DDS will say
-  const std::string who = "the lab's " + std::to_string(need.participants) + " DDS participants";
-  if (const auto shortage = dds::shmShortage(need.bytes, *free, who)) {
-    throw std::runtime_error(*shortage);
-  }
-}
-
-serial::UniqueFd claimDomain(int domain) {
+sys::UniqueFd claimDomain(int domain) {
   const fs::path lock_file =
       fs::temp_directory_path() / ("hrvo-lab-domain-" + std::to_string(domain) + ".lock");
-  serial::UniqueFd fd(::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
+  sys::UniqueFd fd(::open(lock_file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644));
   if (!fd) throw std::runtime_error(lock_file.string() + ": cannot open the domain's lock file");
   if (::flock(fd.get(), LOCK_EX | LOCK_NB) != 0) {
     std::ifstream holder(lock_file);

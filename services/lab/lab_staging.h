@@ -11,8 +11,7 @@
 #include <vector>
 
 #include "hrvo/config/scenario.h"
-#include "hrvo/dds/participant_config.h"
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 #include "simulator_config.h"
 
 namespace hrvo::lab {
@@ -53,17 +52,11 @@ struct SharedMemoryNeed {
 SharedMemoryNeed sharedMemoryNeed(std::uint64_t participant_bytes, std::uint64_t camera_bytes,
                                   const std::map<std::string, std::vector<std::string>>& prefixes,
                                   int agents);
-/// Every participant together: each service checks its own, but they start at once and a
-/// SIGBUS or a refusal halfway would leave a broken run.
-/// @throws std::runtime_error with dds::shmShortage's line when /dev/shm is too small
-void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::CameraConfig& camera,
-                         const std::map<std::string, std::vector<std::string>>& prefixes,
-                         int agents);
 
 /// One lab per DDS domain on this machine: claimed with a lock file in the temporary directory
 /// held for the run (across machines, discovery finds another lab).
 /// @throws std::runtime_error "domain D is in use by another hrvo-lab on this machine (pid P)..."
-serial::UniqueFd claimDomain(int domain);
+sys::UniqueFd claimDomain(int domain);
 
 /// A service binary: in `bin_dir` if given, else next to hrvo-lab (installed) or in its sibling
 /// build directory (build/services/<service>/hrvo-<service>).

@@ -8,18 +8,20 @@ add_library(simulator_core
 )
 add_library(hrvo::simulator_core ALIAS simulator_core)
 target_include_directories(simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# hrvo::dds only for the strict reading of the `dds:` section (no Fast DDS headers).
+# hrvo::dds_settings for the strict reading of the `dds:` section: the core links no Fast DDS.
 target_link_libraries(simulator_core
-  PUBLIC hrvo::world hrvo::config hrvo::kinematics hrvo::oi hrvo::vision hrvo::dds
+  PUBLIC hrvo::world hrvo::config hrvo::kinematics hrvo::oi hrvo::vision hrvo::dds_settings
 )
 hrvo_target_warnings(simulator_core)
 
 add_library(simulator_node simulator_node.cpp pty_port.cpp)
-target_link_libraries(simulator_node PUBLIC simulator_core hrvo::dds PRIVATE hrvo::log)
+target_link_libraries(simulator_node PUBLIC simulator_core hrvo::dds
+                                     PRIVATE hrvo::sys hrvo::run_logs hrvo::log)
 hrvo_target_warnings(simulator_node)
 
 add_executable(hrvo-simulator main.cpp)
-target_link_libraries(hrvo-simulator PRIVATE simulator_node hrvo::base hrvo::cli hrvo::log)
+target_link_libraries(hrvo-simulator PRIVATE simulator_node hrvo::sys hrvo::base hrvo::cli
+                                             hrvo::log)
 target_compile_definitions(hrvo-simulator PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}")
 hrvo_target_warnings(hrvo-simulator)
 

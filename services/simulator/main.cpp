@@ -17,7 +17,7 @@
 #include "hrvo/dds/error.h"
 #include "hrvo/log/log.h"
 #include "hrvo/world/metrics.h"
-#include "hrvo/world/output_file.h"
+#include "hrvo/sys/output_file.h"
 #include "simulator_config.h"
 #include "simulator_core.h"
 #include "simulator_node.h"
@@ -141,10 +141,10 @@ int run(int argc, char** argv) {
   const hrvo::world::Metrics result = core->metrics();
   std::ostringstream json;
   hrvo::world::writeMetricsJson(result, json);
-  if (!config.trace.empty() && !hrvo::world::writeFileAtomically(config.trace, core->trace())) {
+  if (!config.trace.empty() && !hrvo::sys::writeFileAtomically(config.trace, core->trace())) {
     fail(config.trace.string() + ": cannot write trace");
   }
-  if (!config.metrics.empty() && !hrvo::world::writeFileAtomically(config.metrics, json.str())) {
+  if (!config.metrics.empty() && !hrvo::sys::writeFileAtomically(config.metrics, json.str())) {
     fail(config.metrics.string() + ": cannot write metrics");
   }
   if (!quiet) std::cout << json.str();

@@ -12,8 +12,8 @@
 
 #include "hrvo/dds/dds.h"
 #include "hrvo/log/log.h"
-#include "hrvo/world/output_file.h"
-#include "hrvo/world/run_logs.h"
+#include "hrvo/sys/output_file.h"
+#include "hrvo/run_logs/csv_headers.h"
 
 namespace hrvo::simulator {
 namespace {
@@ -45,7 +45,7 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
       }())) {
   std::filesystem::create_directories(config.run_dir);
   const std::filesystem::path run_dir = std::filesystem::absolute(config.run_dir);
-  if (!world::writeFileAtomically(run_dir / "camera.yaml", core.cameraViewYaml())) {
+  if (!sys::writeFileAtomically(run_dir / "camera.yaml", core.cameraViewYaml())) {
     throw std::runtime_error((run_dir / "camera.yaml").string() + ": cannot write");
   }
   ports_.reserve(core.linkCount());
@@ -60,7 +60,7 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
     std::printf("hrvo-simulator: robot %d port %s (%s)\n", core.robotId(i), link.c_str(),
                 ports_.back().isOpen() ? ports_.back().slavePath().c_str() : "link down");
   }
-  if (!world::writeFileAtomically(run_dir / "ports.yaml", ports_file.str())) {
+  if (!sys::writeFileAtomically(run_dir / "ports.yaml", ports_file.str())) {
     throw std::runtime_error((run_dir / "ports.yaml").string() + ": cannot write");
   }
   std::printf("hrvo-simulator: ports file %s\n", (run_dir / "ports.yaml").c_str());
@@ -82,7 +82,7 @@ SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
         },
         dds::ReaderEvents{}, own);
   }
-  if (!options.frame_truth.empty()) frame_truth_ << world::kFrameTruthHeader << '\n';
+  if (!options.frame_truth.empty()) frame_truth_ << run_logs::kFrameTruthHeader << '\n';
 
   hrvo_msgs::msg::CameraFrame& msg = dds_->frame_msg;
   msg.camera_id(config.camera.id);
@@ -97,7 +97,7 @@ SimulatorNode::~SimulatorNode() {
   // No goal callback may run into a half-destroyed node.
   if (dds_) dds_->goal_reader.reset();
   if (!options_.frame_truth.empty() &&
-      !world::writeFileAtomically(options_.frame_truth, frame_truth_.str())) {
+      !sys::writeFileAtomically(options_.frame_truth, frame_truth_.str())) {
     log::error(options_.frame_truth.string() + ": cannot write frame truth");
   }
 }

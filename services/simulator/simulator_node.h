@@ -25,7 +25,7 @@ struct NodeOptions {
   /// world too, and the run ends only when stopped (SIGINT/SIGTERM): the launcher's soak run.
   bool endless = false;
   /// If set: the ground truth at every frame captured during the mission, CSV with the columns
-  /// of world::kFrameTruthHeader (t = mission time), to compare estimates with.
+  /// of run_logs::kFrameTruthHeader (t = mission time), to compare estimates with.
   std::filesystem::path frame_truth;
 };
 

@@ -37,13 +37,13 @@ std::optional<unsigned> termiosSpeed(std::uint32_t baud) {
   }
 }
 
-std::variant<UniqueFd, IoError> openSerialPort(const std::filesystem::path& device,
+std::variant<sys::UniqueFd, IoError> openSerialPort(const std::filesystem::path& device,
                                                std::uint32_t baud) {
   const std::optional<unsigned> speed = termiosSpeed(baud);
   if (!speed) {
     return IoError{EINVAL, device.string() + ": unsupported baud rate " + std::to_string(baud)};
   }
-  UniqueFd fd(::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
+  sys::UniqueFd fd(::open(device.c_str(), O_RDWR | O_NOCTTY | O_NONBLOCK | O_CLOEXEC));
   if (!fd) {
     return makeError(device, "open", errno);
   }

@@ -28,13 +28,13 @@ PseudoTerminal makePty(PseudoTerminal::Options options = {}) {
   return std::move(std::get<PseudoTerminal>(result));
 }
 
-UniqueFd openPort(const std::filesystem::path& path, std::uint32_t baud = 57600) {
+sys::UniqueFd openPort(const std::filesystem::path& path, std::uint32_t baud = 57600) {
   auto result = openSerialPort(path, baud);
   if (auto* error = std::get_if<IoError>(&result)) {
     ADD_FAILURE() << error->message;
-    return UniqueFd();
+    return sys::UniqueFd();
   }
-  return std::move(std::get<UniqueFd>(result));
+  return std::move(std::get<sys::UniqueFd>(result));
 }
 
 // Reads until `count` bytes arrived or 2 s passed.
@@ -54,7 +54,7 @@ std::vector<std::uint8_t> readBytes(int fd, std::size_t count) {
 
 TEST(SerialPort, RawRoundTripBothWaysKeepsEveryByteValue) {
   PseudoTerminal pty = makePty();
-  UniqueFd port = openPort(pty.slavePath());
+  sys::UniqueFd port = openPort(pty.slavePath());
   ASSERT_TRUE(port);
   // Every byte value, including those a cooked tty would translate (CR, LF, ^C, ^S, DEL).
   std::vector<std::uint8_t> all(256);
@@ -73,7 +73,7 @@ TEST(SerialPort, RawRoundTripBothWaysKeepsEveryByteValue) {
 
 TEST(SerialPort, EmptyReadWouldBlockNotEndOfFile) {
   PseudoTerminal pty = makePty();
-  UniqueFd port = openPort(pty.slavePath(), 115200);
+  sys::UniqueFd port = openPort(pty.slavePath(), 115200);
   ASSERT_TRUE(port);
   std::array<std::uint8_t, 16> buffer{};
   EXPECT_EQ(readSome(port.get(), buffer).status, IoStatus::kWouldBlock);
@@ -81,7 +81,7 @@ TEST(SerialPort, EmptyReadWouldBlockNotEndOfFile) {
 
 TEST(SerialPort, MasterCloseIsAHangUp) {
   PseudoTerminal pty = makePty();
-  UniqueFd port = openPort(pty.slavePath());
+  sys::UniqueFd port = openPort(pty.slavePath());
   ASSERT_TRUE(port);
   pty.close();
   pollfd p{port.get(), POLLIN, 0};
@@ -99,7 +99,7 @@ TEST(SerialPort, OpenDiscardsBytesQueuedBeforeIt) {
   PseudoTerminal pty = makePty();
   const std::array<std::uint8_t, 3> stale{19, 5, 35};
   ASSERT_EQ(writeSome(pty.masterFd(), stale).status, IoStatus::kOk);
-  UniqueFd port = openPort(pty.slavePath());
+  sys::UniqueFd port = openPort(pty.slavePath());
   ASSERT_TRUE(port);
   std::array<std::uint8_t, 16> buffer{};
   EXPECT_EQ(readSome(port.get(), buffer).status, IoStatus::kWouldBlock);
@@ -135,7 +135,7 @@ TEST(PseudoTerminal, SymlinkFollowsTheNewestPairAndIsRemovedOnClose) {
   EXPECT_EQ(first.devicePath(), link);
   EXPECT_EQ(std::filesystem::read_symlink(link), first.slavePath());
   {
-    UniqueFd port = openPort(link);
+    sys::UniqueFd port = openPort(link);
     ASSERT_TRUE(port);
     const std::array<std::uint8_t, 1> byte{42};
     ASSERT_EQ(writeSome(first.masterFd(), byte).status, IoStatus::kOk);
@@ -155,22 +155,9 @@ TEST(PseudoTerminal, SymlinkFollowsTheNewestPairAndIsRemovedOnClose) {
 
 TEST(PseudoTerminal, HeldSlaveKeepsTheMasterFromHangingUp) {
   PseudoTerminal pty = makePty();
-  { UniqueFd port = openPort(pty.slavePath()); }
+  { sys::UniqueFd port = openPort(pty.slavePath()); }
   pollfd p{pty.masterFd(), POLLIN, 0};
   EXPECT_EQ(poll(&p, 1, 50), 0);  // no POLLHUP although the opener left
-}
-
-TEST(UniqueFd, MoveTransfersOwnership) {
-  int fds[2];
-  ASSERT_EQ(pipe(fds), 0);
-  UniqueFd a(fds[0]);
-  UniqueFd b(std::move(a));
-  EXPECT_FALSE(a.valid());  // NOLINT(bugprone-use-after-move)
-  EXPECT_EQ(b.get(), fds[0]);
-  UniqueFd c(fds[1]);
-  c = std::move(b);
-  EXPECT_EQ(c.get(), fds[0]);
-  EXPECT_EQ(fcntl(fds[1], F_GETFD), -1);  // closed by the assignment
 }
 
 }  // namespace

@@ -70,7 +70,7 @@ TEST_F(StagingTest, NotEnoughRoomForTheResultsIsRefusedUpFront) {
 
 TEST(ClaimDomain, ASecondClaimOfTheSameDomainNamesTheHolder) {
   const int domain = 229;  // a domain no test uses
-  serial::UniqueFd first = claimDomain(domain);
+  sys::UniqueFd first = claimDomain(domain);
   ASSERT_TRUE(first);
   try {
     claimDomain(domain);

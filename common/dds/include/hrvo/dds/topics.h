@@ -2,13 +2,16 @@
 #pragma once
 
 // The DDS contract of the lab in one place: topic names, DDS type names and the QoS profile
-// names of config/dds/hrvo_qos.xml. Topic and type names follow ROS 2 ("rt/" prefix,
+// names of config/dds/hrvo_qos.xml (the participant profiles beside ParticipantConfig, which
+// needs no Fast DDS). Topic and type names follow ROS 2 ("rt/" prefix,
 // "pkg::msg::dds_::Type_") so that ROS 2 tools and other DDS implementations match them; a
 // mismatch in either name is a silent non-match. The table of publishers and subscribers is in
 // idl/README.md.
 
 #include <string>
 #include <string_view>
+
+#include "hrvo/dds/participant_config.h"  // the participant profile names
 
 namespace builtin_interfaces::msg {
 class Time;
@@ -25,13 +28,6 @@ class EmergencyStop;
 }  // namespace hrvo_msgs::msg
 
 namespace hrvo::dds {
-
-/// Participant profiles of hrvo_qos.xml.
-inline constexpr std::string_view kDefaultParticipantProfile = "hrvo_default";
-inline constexpr std::string_view kDiscoveryClientParticipantProfile = "hrvo_discovery_client";
-inline constexpr std::string_view kUnicastPeersParticipantProfile = "hrvo_unicast_peers";
-inline constexpr std::string_view kShmOnlyParticipantProfile = "hrvo_shm_only";
-inline constexpr std::string_view kUdpOnlyParticipantProfile = "hrvo_udp_only";
 
 /// DDS partition of one robot's WheelCommand when DDS Security is on ("robot_<id>"): the agent of
 /// robot 3 writes in robot_3, which its permissions alone grant it; the bridge reads one

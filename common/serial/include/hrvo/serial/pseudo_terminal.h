@@ -6,7 +6,7 @@
 #include <variant>
 
 #include "hrvo/serial/serial_port.h"
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 
 namespace hrvo::serial {
 
@@ -55,8 +55,8 @@ class PseudoTerminal {
  private:
   PseudoTerminal() = default;
 
-  UniqueFd master_;
-  UniqueFd held_slave_;
+  sys::UniqueFd master_;
+  sys::UniqueFd held_slave_;
   std::filesystem::path slave_path_;
   std::filesystem::path link_path_;
 };

@@ -9,7 +9,7 @@
 #include <string>
 #include <variant>
 
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 
 namespace hrvo::serial {
 
@@ -26,7 +26,7 @@ struct IoError {
 /// pseudo-terminal while nobody had it open are not taken as fresh.
 /// Supported rates: 9600, 19200, 38400, 57600, 115200 (a pseudo-terminal accepts any of them and
 /// ignores it). Returns the descriptor or the error.
-std::variant<UniqueFd, IoError> openSerialPort(const std::filesystem::path& device,
+std::variant<sys::UniqueFd, IoError> openSerialPort(const std::filesystem::path& device,
                                                std::uint32_t baud);
 
 /// The termios speed constant for `baud` [bit/s], or nullopt if it is not supported.

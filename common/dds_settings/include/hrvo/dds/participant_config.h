@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+// A participant's settings as read from a service's `dds:` section and the environment: plain
+// structs and no Fast DDS (target hrvo::dds_settings), so that a core which only reads settings
+// does not link it. hrvo::dds creates the participant from them.
+
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
-
-#include "hrvo/dds/topics.h"
 
 namespace YAML {
 class Node;
@@ -19,6 +22,13 @@ class YamlMap;
 }  // namespace hrvo::config
 
 namespace hrvo::dds {
+
+/// Participant profiles of hrvo_qos.xml.
+inline constexpr std::string_view kDefaultParticipantProfile = "hrvo_default";
+inline constexpr std::string_view kDiscoveryClientParticipantProfile = "hrvo_discovery_client";
+inline constexpr std::string_view kUnicastPeersParticipantProfile = "hrvo_unicast_peers";
+inline constexpr std::string_view kShmOnlyParticipantProfile = "hrvo_shm_only";
+inline constexpr std::string_view kUdpOnlyParticipantProfile = "hrvo_udp_only";
 
 /// Highest domain id whose well-known UDP ports fit below 65536 (RTPS port mapping).
 inline constexpr int kMaxDomainId = 232;

@@ -4,7 +4,7 @@
 // Headers of the CSV logs that the lab's services write for the launcher (hrvo-lab) to read: one
 // spelling for the writer and the reader.
 
-namespace hrvo::world {
+namespace hrvo::run_logs {
 
 /// hrvo-simulator --frame-truth: one row per robot and camera frame (t = mission time).
 inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id,x,y,theta";
@@ -13,4 +13,4 @@ inline constexpr const char* kFrameTruthHeader = "sequence,capture_stamp_ns,t,id
 inline constexpr const char* kCommandLogHeader =
     "robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns";
 
-}  // namespace hrvo::world
+}  // namespace hrvo::run_logs

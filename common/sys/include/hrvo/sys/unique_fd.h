@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-namespace hrvo::serial {
+namespace hrvo::sys {
 
 /// Owns one POSIX file descriptor and closes it on destruction. Move-only.
 class UniqueFd {
@@ -28,4 +28,4 @@ class UniqueFd {
   int fd_ = -1;
 };
 
-}  // namespace hrvo::serial
+}  // namespace hrvo::sys

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "hrvo/serial/unique_fd.h"
+#include "hrvo/sys/unique_fd.h"
 
 #include <unistd.h>
 
-namespace hrvo::serial {
+namespace hrvo::sys {
 
 UniqueFd& UniqueFd::operator=(UniqueFd&& other) noexcept {
   if (this != &other) {
@@ -26,4 +26,4 @@ void UniqueFd::reset(int fd) {
   fd_ = fd;
 }
 
-}  // namespace hrvo::serial
+}  // namespace hrvo::sys

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "hrvo/world/output_file.h"
+#include "hrvo/sys/output_file.h"
 
 #include <fstream>
 #include <system_error>
 
-namespace hrvo::world {
+namespace hrvo::sys {
 
 bool writeFileAtomically(const std::filesystem::path& path, const std::string& content) {
   const std::filesystem::path temporary = path.string() + ".partial";
@@ -19,4 +19,4 @@ bool writeFileAtomically(const std::filesystem::path& path, const std::string& c
   return !error;
 }
 
-}  // namespace hrvo::world
+}  // namespace hrvo::sys
