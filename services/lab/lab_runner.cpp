@@ -29,6 +29,7 @@
 #include "hrvo/dds/dds.h"
 #include "hrvo/dds/shared_memory.h"
 #include "hrvo/lab/trace_figure.h"
+#include "hrvo/sys/free_space.h"
 #include "hrvo/sys/unique_fd.h"
 #include "lab_config.h"
 #include "lab_metrics.h"
@@ -86,7 +87,7 @@ void requireSharedMemory(const dds::ParticipantConfig& dds, const simulator::Cam
   frames.largest_sample_bytes = simulator::cameraFrameBytes(camera);
   const SharedMemoryNeed need =
       sharedMemoryNeed(*small, dds::sharedMemoryBytes(frames).value_or(*small), prefixes, agents);
-  const auto free = dds::freeBytes(dds::kShmDir);
+  const auto free = sys::freeBytes(dds::kShmDir);
   if (!free) return;  // no /dev/shm: Fast DDS will say
   const std::string who = "the lab's " + std::to_string(need.participants) + " DDS participants";
   if (const auto shortage = dds::shmShortage(need.bytes, *free, who)) {

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "hrvo/config/yaml_map.h"
+#include "hrvo/sys/free_space.h"
 #include "hrvo/sys/output_file.h"
 
 namespace hrvo::lab {
@@ -69,7 +70,7 @@ void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
     existing = existing.parent_path();
   }
   std::error_code error;
-  const std::optional<std::uint64_t> available = dds::freeBytes(existing, &error);
+  const std::optional<std::uint64_t> available = sys::freeBytes(existing, &error);
   if (!available)
     throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
   if (*available < needed) {

@@ -19,6 +19,7 @@
 #include "hrvo/base/check.h"
 #include "hrvo/dds/error.h"
 #include "hrvo/dds/shared_memory.h"
+#include "hrvo/sys/free_space.h"
 #include "participant_impl.h"
 
 namespace hrvo::dds {
@@ -166,7 +167,7 @@ ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_vi
   fdds::DomainParticipantQos qos = profileQos(config_);
   if (const auto segment = sizeSharedMemory(qos, config_)) {
     const std::uint64_t needed = shmParticipantBytes(*segment);
-    const auto free = freeBytes(kShmDir);
+    const auto free = sys::freeBytes(kShmDir);
     if (const auto shortage = free ? shmShortage(needed, *free, "this participant") : std::nullopt) {
       throw DdsError(*shortage);
     }

@@ -35,16 +35,6 @@ std::uint64_t shmParticipantBytes(std::uint64_t segment_bytes) {
   return roundUp(segment_bytes + kSegmentHeaderBytes, kPageBytes) + kPageBytes + kPortFiles * port;
 }
 
-std::optional<std::uint64_t> freeBytes(const std::filesystem::path& dir, std::error_code* why) {
-  std::error_code error;
-  const std::filesystem::space_info space = std::filesystem::space(dir, error);  // statvfs
-  if (error) {
-    if (why != nullptr) *why = error;
-    return std::nullopt;
-  }
-  return static_cast<std::uint64_t>(space.available);
-}
-
 std::string mebibytes(std::uint64_t bytes) {
   char text[32];
   std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / kMiB);

@@ -53,16 +53,6 @@ TEST(SharedMemory, ShortageIsOneLineWithNeedFreeAndRemedies) {
   EXPECT_NE(shmShortage(40 * kMiB, 0, "x")->find("--shm-size=128m"), std::string::npos);
 }
 
-TEST(SharedMemory, FreeBytesOfADirectoryAndNothingForNoDirectory) {
-  const auto free = freeBytes(::testing::TempDir());
-  ASSERT_TRUE(free);
-  EXPECT_GT(*free, 0u);
-  EXPECT_FALSE(freeBytes("/no/such/directory/here"));
-  std::error_code why;
-  EXPECT_FALSE(freeBytes("/no/such/directory/here", &why));
-  EXPECT_EQ(why, std::errc::no_such_file_or_directory) << why.message();
-}
-
 TEST(SharedMemory, TheProfilesSizeEachParticipantForWhatItWrites) {
   ParticipantConfig config{HRVO_DDS_QOS_FILE, std::string(kDefaultParticipantProfile), 0};
   const auto small = sharedMemoryBytes(config);

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// hrvo::sys: descriptor ownership and the atomic output file.
+// hrvo::sys: descriptor ownership, the atomic output file and free space.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 
+#include "hrvo/sys/free_space.h"
 #include "hrvo/sys/output_file.h"
 #include "hrvo/sys/unique_fd.h"
 
@@ -65,6 +66,16 @@ TEST_F(OutputFile, FailsWithoutTouchingAnythingWhenTheDirectoryIsMissing) {
   const fs::path path = dir_ / "missing" / "trace.csv";
   EXPECT_FALSE(writeFileAtomically(path, "t,id\n"));
   EXPECT_FALSE(fs::exists(path));
+}
+
+TEST(FreeSpace, OfADirectoryAndNothingForNoDirectory) {
+  const auto free = freeBytes(::testing::TempDir());
+  ASSERT_TRUE(free);
+  EXPECT_GT(*free, 0u);
+  EXPECT_FALSE(freeBytes("/no/such/directory/here"));
+  std::error_code why;
+  EXPECT_FALSE(freeBytes("/no/such/directory/here", &why));
+  EXPECT_EQ(why, std::errc::no_such_file_or_directory) << why.message();
 }
 
 }  // namespace

@@ -37,12 +37,6 @@ std::uint64_t shmSegmentBytes(std::uint64_t profile_segment_bytes,
 /// of the domain's discovery port, in tmpfs pages.
 std::uint64_t shmParticipantBytes(std::uint64_t segment_bytes);
 
-/// [bytes] Free space of `dir` for this process (statvfs f_bavail: what one without root's
-/// reserve may fill), of /dev/shm as of an output directory; nothing if it cannot be told (no
-/// such directory), and then why in `why` if given.
-std::optional<std::uint64_t> freeBytes(const std::filesystem::path& dir,
-                                       std::error_code* why = nullptr);
-
 /// The one line refusing a start when `needed` bytes do not fit in the `free` bytes of `dir`:
 /// how much is needed by `what` (e.g. "this participant", "the lab's 8 participants"), how much
 /// is free, and how to give more. Nothing when it fits.
