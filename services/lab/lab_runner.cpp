@@ -178,12 +178,11 @@ class LabRun {
   void waitForEvents(double seconds, int extra_fd = -1);
   void checkChildren();
   void progress(const std::string& line) const;
-  /// `argv` behind the service's prefix (LabOptions::prefixes), placeholders filled in.
+  /// `argv` with the launcher's --log-level (if it was given), behind the service's prefix
+  /// (LabOptions::prefixes), placeholders filled in.
   [[nodiscard]] std::vector<std::string> wrapped(const std::string& service,
                                                  const std::string& name, const std::string& id,
                                                  std::vector<std::string> argv) const;
-  /// Appends the launcher's --log-level, if it was given, to a service's command line.
-  void addLogLevel(std::vector<std::string>& argv) const;
   [[nodiscard]] RunPlan plan() const { return {scenario_, scenario_file_, run_dir_, lab_.dds}; }
 
   LabOptions options_;
@@ -228,14 +227,12 @@ void LabRun::progress(const std::string& line) const {
   std::fflush(stdout);
 }
 
-void LabRun::addLogLevel(std::vector<std::string>& argv) const {
-  if (!options_.log_level) return;
-  argv.insert(argv.end(), {"--log-level", std::string(log::levelName(*options_.log_level))});
-}
-
 std::vector<std::string> LabRun::wrapped(const std::string& service, const std::string& name,
                                          const std::string& id,
                                          std::vector<std::string> argv) const {
+  if (options_.log_level) {
+    argv.insert(argv.end(), {"--log-level", std::string(log::levelName(*options_.log_level))});
+  }
   const auto prefix = options_.prefixes.find(service);
   return wrapCommand(prefix != options_.prefixes.end() ? &prefix->second : nullptr, id, name, out_,
                      std::move(argv));
@@ -331,7 +328,6 @@ void LabRun::startSimulator() {
     argv.push_back("--fault");
     argv.push_back(fault);
   }
-  addLogLevel(argv);
   // inotify before the start, so the ports file cannot appear unseen.
   const sys::UniqueFd inotify(::inotify_init1(IN_NONBLOCK | IN_CLOEXEC));
   if (!inotify) throw std::runtime_error("inotify_init1 failed");
@@ -379,12 +375,10 @@ void LabRun::startServices() {
             bridgeSettings(plan(), loadYaml(lab_.bridge_template), link_model));
   const YAML::Node agent_template = loadYaml(lab_.agent_template);
 
-  std::vector<std::string> localization = {
-      findBinary("hrvo-localization", options_.bin_dir).string(), "--config",
-      (config_dir_ / "localization.yaml").string()};
-  addLogLevel(localization);
   processes_.start({"localization",
-                    wrapped("localization", "localization", "", localization),
+                    wrapped("localization", "localization", "",
+                            {findBinary("hrvo-localization", options_.bin_dir).string(), "--config",
+                             (config_dir_ / "localization.yaml").string()}),
                     log_dir_ / "localization.log",
                     {}});
   std::vector<std::string> bridge = {findBinary("hrvo-bridge", options_.bin_dir).string(),
@@ -392,7 +386,6 @@ void LabRun::startServices() {
   if (!options_.soak_duration) {
     bridge.insert(bridge.end(), {"--command-log", (run_dir_ / "commands.csv").string()});
   }
-  addLogLevel(bridge);
   processes_.start({"bridge",
                     wrapped("bridge", "bridge", "", bridge),
                     log_dir_ / "bridge.log",
@@ -404,10 +397,12 @@ void LabRun::startServices() {
     const fs::path settings = config_dir_ / ("agent_" + id + ".yaml");
     writeFile(settings, agentSettings(plan(), agent_template, robot));
     const std::string name = agentInstance(robot.id);
-    std::vector<std::string> agent = {agent_binary.string(), "--robot-id", id, "--config",
-                                      settings.string()};
-    addLogLevel(agent);
-    processes_.start({name, wrapped("agent", name, id, agent), log_dir_ / (name + ".log"), {}});
+    processes_.start(
+        {name,
+         wrapped("agent", name, id,
+                 {agent_binary.string(), "--robot-id", id, "--config", settings.string()}),
+         log_dir_ / (name + ".log"),
+         {}});
     services_order_.push_back(name);
   }
   services_order_.insert(services_order_.end(), {"bridge", "localization", "simulator"});
