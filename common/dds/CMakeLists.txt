@@ -13,8 +13,8 @@ add_library(hrvo_dds
 add_library(hrvo::dds ALIAS hrvo_dds)
 target_include_directories(hrvo_dds PUBLIC include PRIVATE src)
 target_link_libraries(hrvo_dds
-  PUBLIC hrvo::msgs fastrtps hrvo::dds_settings
-  PRIVATE hrvo::base hrvo::log hrvo::sys
+  PUBLIC hrvo::base hrvo::msgs fastrtps hrvo::dds_settings
+  PRIVATE hrvo::log hrvo::sys
 )
 hrvo_target_warnings(hrvo_dds)
 

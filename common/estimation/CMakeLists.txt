@@ -2,7 +2,7 @@
 add_library(hrvo_estimation src/kalman_filter.cpp)
 add_library(hrvo::estimation ALIAS hrvo_estimation)
 target_include_directories(hrvo_estimation PUBLIC include)
-target_link_libraries(hrvo_estimation PUBLIC Eigen3::Eigen)
+target_link_libraries(hrvo_estimation PUBLIC hrvo::base Eigen3::Eigen)
 hrvo_target_warnings(hrvo_estimation)
 
 if(HRVO_BUILD_TESTS)

@@ -15,27 +15,14 @@ namespace {
 /// A new Health error goes to the log too, at most this often.
 constexpr auto kErrorLogPeriod = std::chrono::seconds(1);
 
-double seconds(dds::WallTime time) {
-  return std::chrono::duration<double>(time.time_since_epoch()).count();
-}
-
-double nowSeconds() { return seconds(std::chrono::system_clock::now()); }
-
-dds::WallTime wallTime(double seconds_since_epoch) {
-  return dds::WallTime(std::chrono::duration_cast<dds::WallTime::duration>(
-      std::chrono::duration<double>(seconds_since_epoch)));
-}
-
 }  // namespace
 
 ObservedState toObservedState(const hrvo_msgs::msg::RobotState& sample) {
   ObservedState state;
   state.robot_id = sample.robot_id();
-  // An unset or malformed stamp becomes 0, which the core drops as out of range.
+  // An unset or malformed stamp stays at the epoch, which the core drops as out of range.
   if (dds::isValidStamp(sample.capture_stamp())) {
-    state.capture_stamp_ns = std::int64_t{sample.capture_stamp().sec()} * 1'000'000'000 +
-                             sample.capture_stamp().nanosec();
-    state.capture_time = seconds(dds::fromStamp(sample.capture_stamp()));
+    state.capture_time = dds::fromStamp(sample.capture_stamp());
   }
   state.sequence_number = sample.sequence_number();
   state.p_W = {sample.x(), sample.y()};
@@ -48,9 +35,9 @@ ObservedState toObservedState(const hrvo_msgs::msg::RobotState& sample) {
   state.cooperative = sample.cooperative();
   // Unset: the publisher does not track it; a stamp the core cannot take is left for it to drop.
   if (dds::isValidStamp(sample.last_seen_stamp())) {
-    state.last_seen_time = seconds(dds::fromStamp(sample.last_seen_stamp()));
+    state.last_seen_time = dds::fromStamp(sample.last_seen_stamp());
   } else if (sample.last_seen_stamp().sec() != 0 || sample.last_seen_stamp().nanosec() != 0) {
-    state.last_seen_time = std::numeric_limits<double>::quiet_NaN();
+    state.radius = std::numeric_limits<double>::quiet_NaN();  // malformed: dropped as not finite
   }
   namespace constants = hrvo_msgs::msg::RobotState_Constants;
   switch (sample.track_status()) {
@@ -158,30 +145,25 @@ AgentNode::~AgentNode() {
   state_lanes_.reset();
 }
 
-void AgentNode::publish(const WheelOutput& output, double now) {
+void AgentNode::publish(const WheelOutput& output, WallTime now) {
   hrvo_msgs::msg::WheelCommand command;
   command.robot_id(settings_.core.robot_id);
-  command.stamp(dds::toStamp(wallTime(now)));
+  command.stamp(dds::toStamp(now));
   command.sequence_number(++sequence_);
-  if (output.state_capture_stamp_ns > 0) {
-    builtin_interfaces::msg::Time stamp;
-    stamp.sec(static_cast<std::int32_t>(output.state_capture_stamp_ns / 1'000'000'000));
-    stamp.nanosec(static_cast<std::uint32_t>(output.state_capture_stamp_ns % 1'000'000'000));
-    command.state_capture_stamp(stamp);
-  }
+  if (output.state_capture_time) command.state_capture_stamp(dds::toStamp(*output.state_capture_time));
   command.left_speed(output.left);
   command.right_speed(output.right);
   command_writer_->write(command);
 }
 
-void AgentNode::publishHealth(double now) {
+void AgentNode::publishHealth(WallTime now) {
   const AgentCounters& counters = core_.counters();
   hrvo_msgs::msg::Health health;
   int extra_state_writers = 0;
   int goal_writers = 0;
   health.instance("agent_" + std::to_string(settings_.core.robot_id));
   health.service("agent");
-  health.stamp(dds::toStamp(wallTime(now)));
+  health.stamp(dds::toStamp(now));
   health.samples_received(counters.states_received + counters.goals_received);
   health.dropped_not_finite(counters.dropped_not_finite);
   health.dropped_out_of_range(counters.dropped_out_of_range + counters.goals_dropped);
@@ -242,7 +224,7 @@ void AgentNode::publishHealth(double now) {
     log::logLimited(log::Level::kWarn, "health error", kErrorLogPeriod, error);
   }
   health.last_error(last_error_);
-  if (last_error_time_ > 0.0) health.last_error_stamp(dds::toStamp(wallTime(last_error_time_)));
+  if (last_error_time_) health.last_error_stamp(dds::toStamp(*last_error_time_));
   health_writer_->write(health);
 }
 
@@ -269,7 +251,7 @@ void AgentNode::run(const std::atomic<bool>& stop) {
       goal.swap(goal_);
       emergency_stop.swap(emergency_stop_);
     }
-    const double now = nowSeconds();
+    const WallTime now = wallNow();
     if (goal) {
       core_.onGoal(*goal);
       char line[96];
@@ -307,7 +289,7 @@ void AgentNode::run(const std::atomic<bool>& stop) {
     }
   }
   WheelOutput stop_output;
-  publish(stop_output, nowSeconds());
+  publish(stop_output, wallNow());
 }
 
 }  // namespace hrvo::agent

@@ -30,8 +30,8 @@ class AgentNode {
   void run(const std::atomic<bool>& stop);
 
  private:
-  void publish(const WheelOutput& output, double now);
-  void publishHealth(double now);
+  void publish(const WheelOutput& output, WallTime now);
+  void publishHealth(WallTime now);
 
   AgentSettings settings_;
   AgentCore core_;
@@ -52,7 +52,7 @@ class AgentNode {
 
   std::uint32_t sequence_ = 0;
   std::string last_error_;
-  double last_error_time_ = 0.0;
+  std::optional<WallTime> last_error_time_;
   std::uint64_t untimely_reported_ = 0;  // dropped_untimely at the last Health
   int state_writers_ = 0;  // RobotState writers matched now (guarded by mutex_)
   int goal_writers_ = 0;   // Goal writers matched now (guarded by mutex_)

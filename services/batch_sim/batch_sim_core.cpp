@@ -19,8 +19,6 @@ constexpr double kMinPositionSigma = 1e-4;
 
 namespace {
 
-// [s] The virtual clock of the agents: mission time plus this (agents take stamps <= 0 as unset).
-constexpr double kClockEpoch = 1000.0;
 
 config::Scenario withKinematics(config::Scenario scenario,
                                 const std::optional<config::Kinematics>& kinematics) {
@@ -103,6 +101,11 @@ BatchSimulation::BatchSimulation(const config::Scenario& scenario, const BatchOp
   recorder_.observe(world_);
 }
 
+WallTime BatchSimulation::agentClock(double mission_time) {
+  // 1000 s after the epoch: agents take stamps at or before the epoch as unset.
+  return wallTimeAt(1000.0 + mission_time);
+}
+
 bool BatchSimulation::finished() const {
   return world_.allArrived() || world_.time() >= scenario_.max_time - 1e-9;
 }
@@ -153,7 +156,7 @@ std::optional<double> BatchSimulation::sense() {
     while (delivered < estimate.pending.size() &&
            estimate.pending[delivered].capture_time + sensing.latency <= now + 1e-9) {
       const Measurement& measurement = estimate.pending[delivered];
-      estimate.filter.update(measurement.p_W, measurement.capture_time);
+      estimate.filter.update(measurement.p_W, agentClock(measurement.capture_time));
       estimate.last_capture = measurement.capture_time;
       estimate.heading = measurement.heading;
       ++delivered;
@@ -178,7 +181,7 @@ void BatchSimulation::publish(double capture_time) {
   reach_centres_.clear();
   reach_sigmas_.clear();
   max_reach_sigma_ = 0.0;
-  frame_time_ = kClockEpoch + capture_time;
+  frame_time_ = agentClock(capture_time);
   for (int i = 0; i < static_cast<int>(robots.size()); ++i) {
     slot_of_robot_[i] = -1;
     const world::RobotTruth& robot = robots[i];
@@ -200,7 +203,7 @@ void BatchSimulation::publish(double capture_time) {
       state.v_W = estimate.filter.velocity();
       state.covariance = estimate.filter.covariance();
       state.heading = estimate.heading;
-      state.last_seen_time = kClockEpoch + estimate.last_capture;
+      state.last_seen_time = agentClock(estimate.last_capture);
       if (estimate.last_capture < capture_time - 1e-9) {
         state.status = agent::TrackStatus::kPredicted;
       }
@@ -258,7 +261,7 @@ bool BatchSimulation::step() {
   const auto& robots = world_.robots();
   const int count = static_cast<int>(robots.size());
   const double dt = scenario_.time_step;
-  const double now = kClockEpoch + world_.time();
+  const WallTime now = agentClock(world_.time());
 
   const std::optional<double> frame = sense();
   const auto start = std::chrono::steady_clock::now();

@@ -93,6 +93,8 @@ class BatchSimulation {
 
   /// The states published for the last frame, one per robot measured at least once.
   std::span<const agent::ObservedState> lastFrame() const { return frame_; }
+  /// The agents' virtual wall clock at `mission_time` [s] (their stamps must lie after the epoch).
+  static WallTime agentClock(double mission_time);
   /// The states of lastFrame() that robot `robot_index` plans against: a superset of those
   /// among its max_neighbors nearest. Empty when it is not in the frame.
   std::vector<agent::ObservedState> preselected(int robot_index);
@@ -137,7 +139,7 @@ class BatchSimulation {
   std::vector<Vector2> reach_centres_;
   std::vector<double> reach_sigmas_;
   double max_reach_sigma_ = 0.0;
-  double frame_time_ = 0.0;  // [s] virtual clock of the frame
+  WallTime frame_time_;  // virtual clock of the frame
   UnseenPolicy frame_policy_;
   NeighborIndex index_;
   std::vector<Neighbor> found_;

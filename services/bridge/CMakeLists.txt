@@ -5,7 +5,7 @@
 add_library(bridge_core bridge_core.cpp)
 add_library(hrvo::bridge_core ALIAS bridge_core)
 target_include_directories(bridge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bridge_core PUBLIC hrvo::oi)
+target_link_libraries(bridge_core PUBLIC hrvo::base hrvo::oi)
 hrvo_target_warnings(bridge_core)
 
 add_library(bridge_config bridge_config.cpp)

@@ -14,17 +14,16 @@
 #include <string>
 #include <vector>
 
+#include "hrvo/base/time.h"
 #include "hrvo/oi/oi_mode.h"
 #include "hrvo/oi/packets.h"
 #include "hrvo/oi/stream_parser.h"
 
 namespace hrvo::bridge {
 
-/// Monotonic time of the bridge (steady clock); tests pass a fake one.
-using Time = std::chrono::steady_clock::time_point;
-using Duration = std::chrono::nanoseconds;
-/// Wall-clock time, for message stamps only (CLOCK_REALTIME).
-using WallTime = std::chrono::system_clock::time_point;
+/// Monotonic time of the bridge's own deadlines (steady clock: command timeouts must not jump with
+/// the wall clock); tests pass a fake one. Message stamps are hrvo::WallTime.
+using Time = SteadyTime;
 
 /// One robot of the bridge's YAML.
 struct RobotConfig {

@@ -20,6 +20,11 @@
 namespace hrvo::bridge {
 namespace {
 
+// [ns] since the epoch, as the command log writes a stamp; 0: unset.
+std::int64_t logNanos(std::optional<WallTime> time) {
+  return time ? time->time_since_epoch().count() : 0;
+}
+
 namespace msg = hrvo_msgs::msg;
 using std::chrono::steady_clock;
 
@@ -146,14 +151,14 @@ void BridgeNode::onWheelCommand(const msg::WheelCommand& sample) {
     return;
   }
   ReceivedCommand received;
-  received.received_ns = dds::nanosSinceEpoch(std::chrono::system_clock::now());
+  received.received = wallNow();
   CommandSample& command = received.command;
   command.robot_id = sample.robot_id();
   if (dds::isValidStamp(sample.stamp())) {
     command.stamp = dds::fromStamp(sample.stamp());
   }
   if (dds::isValidStamp(sample.state_capture_stamp())) {
-    received.state_capture_ns = dds::nanosSinceEpoch(dds::fromStamp(sample.state_capture_stamp()));
+    received.state_capture = dds::fromStamp(sample.state_capture_stamp());
   }
   command.sequence_number = sample.sequence_number();
   command.left_speed = sample.left_speed();
@@ -198,9 +203,8 @@ void BridgeNode::drainEvents(Time now) {
       const CommandVerdict verdict = core_.onCommand(now, wall_now, *command);
       if (verdict == CommandVerdict::kAccepted && !command_log_path_.empty()) {
         command_log_ << command->robot_id << ',' << command->sequence_number << ','
-                     << received->state_capture_ns << ','
-                     << (command->stamp ? dds::nanosSinceEpoch(*command->stamp) : 0) << ','
-                     << received->received_ns << ',' << command->left_speed << ','
+                     << logNanos(received->state_capture) << ',' << logNanos(command->stamp)
+                     << ',' << logNanos(received->received) << ',' << command->left_speed << ','
                      << command->right_speed << '\n';
       }
       if (verdict != CommandVerdict::kAccepted) {

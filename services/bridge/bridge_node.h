@@ -57,8 +57,8 @@ class BridgeNode {
   };
   struct ReceivedCommand {
     CommandSample command;
-    std::int64_t state_capture_ns = 0;  // 0: unset
-    std::int64_t received_ns = 0;
+    std::optional<WallTime> state_capture;  // the agent's state, if it named one
+    WallTime received;
   };
   using Event = std::variant<ReceivedCommand, EstopEvent>;
 

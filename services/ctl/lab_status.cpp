@@ -14,7 +14,7 @@ namespace {
 
 namespace K = hrvo_msgs::msg::RobotTelemetry_Constants;
 
-double secondsBetween(dds::WallTime from, dds::WallTime to) {
+double secondsBetween(hrvo::WallTime from, hrvo::WallTime to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
@@ -39,15 +39,15 @@ std::string trackName(std::uint8_t track) {
 
 }  // namespace
 
-void LabStatus::add(const hrvo_msgs::msg::RobotState& state, dds::WallTime arrival) {
+void LabStatus::add(const hrvo_msgs::msg::RobotState& state, hrvo::WallTime arrival) {
   robots_[state.robot_id()].state = Heard<hrvo_msgs::msg::RobotState>{state, arrival};
 }
 
-void LabStatus::add(const hrvo_msgs::msg::RobotTelemetry& telemetry, dds::WallTime arrival) {
+void LabStatus::add(const hrvo_msgs::msg::RobotTelemetry& telemetry, hrvo::WallTime arrival) {
   robots_[telemetry.robot_id()].telemetry = Heard<hrvo_msgs::msg::RobotTelemetry>{telemetry, arrival};
 }
 
-void LabStatus::add(const hrvo_msgs::msg::Health& health, dds::WallTime arrival) {
+void LabStatus::add(const hrvo_msgs::msg::Health& health, hrvo::WallTime arrival) {
   services_[health.instance()] = Heard<hrvo_msgs::msg::Health>{health, arrival};
 }
 
@@ -71,7 +71,7 @@ std::string oiModeName(std::uint8_t oi_mode) {
   }
 }
 
-std::string formatStatus(const LabStatus& status, dds::WallTime now, double silent_after) {
+std::string formatStatus(const LabStatus& status, hrvo::WallTime now, double silent_after) {
   std::string out = format("%-6s %-9s %-17s %-9s %-10s %-12s %-8s %-8s %s\n", "robot",
                            "state age", "x, y [m]", "speed", "track", "link", "mode", "battery",
                            "bumps/drops");

@@ -21,16 +21,16 @@ class LabStatus {
   template <typename Sample>
   struct Heard {
     Sample sample;
-    dds::WallTime arrival;
+    hrvo::WallTime arrival;
   };
   struct Robot {
     std::optional<Heard<hrvo_msgs::msg::RobotState>> state;
     std::optional<Heard<hrvo_msgs::msg::RobotTelemetry>> telemetry;
   };
 
-  void add(const hrvo_msgs::msg::RobotState& state, dds::WallTime arrival);
-  void add(const hrvo_msgs::msg::RobotTelemetry& telemetry, dds::WallTime arrival);
-  void add(const hrvo_msgs::msg::Health& health, dds::WallTime arrival);
+  void add(const hrvo_msgs::msg::RobotState& state, hrvo::WallTime arrival);
+  void add(const hrvo_msgs::msg::RobotTelemetry& telemetry, hrvo::WallTime arrival);
+  void add(const hrvo_msgs::msg::Health& health, hrvo::WallTime arrival);
 
   /// Nothing heard at all: no lab answered.
   [[nodiscard]] bool empty() const { return robots_.empty() && services_.empty(); }
@@ -53,6 +53,6 @@ std::string oiModeName(std::uint8_t oi_mode);
 /// mode, battery, bumps and wheel drops) and of every service's Health (age, samples, drops,
 /// losses, deadline misses, extra writers, last error), at `now`. A robot or service heard longer
 /// than `silent_after` ago is marked SILENT.
-std::string formatStatus(const LabStatus& status, dds::WallTime now, double silent_after = 3.0);
+std::string formatStatus(const LabStatus& status, hrvo::WallTime now, double silent_after = 3.0);
 
 }  // namespace hrvo::ctl

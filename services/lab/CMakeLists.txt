@@ -11,7 +11,7 @@ target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::dds_settings for the strict parsing of the `dds:` section (the core links no Fast DDS);
 # hrvo::simulator_core for the simulator's own reading of its settings, faults and camera, so
 # that the launcher refuses up front what the simulator would.
-target_link_libraries(lab_core PUBLIC hrvo::config hrvo::dds_settings hrvo::world
+target_link_libraries(lab_core PUBLIC hrvo::base hrvo::config hrvo::dds_settings hrvo::world
                                       hrvo::simulator_core hrvo::sys hrvo::run_logs
                                PRIVATE yaml-cpp hrvo::vision hrvo::oi hrvo::agent_core)
 hrvo_target_warnings(lab_core)

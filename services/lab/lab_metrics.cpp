@@ -107,26 +107,27 @@ Distribution localizationError(const std::string& frame_truth_csv, const std::st
   }
   std::vector<double> errors;
   for (const StateSample& state : states) {
-    const auto found = truth.find({state.capture_ns, state.robot_id});
+    const auto found =
+        truth.find({state.capture.time_since_epoch().count(), state.robot_id});
     if (found == truth.end()) continue;  // a frame before the mission
     errors.push_back(std::hypot(state.x - found->second.first, state.y - found->second.second));
   }
   return distributionOf(std::move(errors));
 }
 
-std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin) {
+std::optional<WallTime> firstCapture(const std::string& frame_truth_csv, const std::string& origin) {
   CsvReader csv(frame_truth_csv, origin, kFrameTruthHeader);
   std::vector<std::string> f;
-  std::int64_t first = 0;
+  std::optional<WallTime> first;
   while (csv.next(f)) {
-    const std::int64_t stamp = csv.integer(f[1]);
-    if (first == 0 || stamp < first) first = stamp;
+    const WallTime stamp{Duration(csv.integer(f[1]))};
+    if (!first || stamp < *first) first = stamp;
   }
   return first;
 }
 
 CommandLatency commandLatency(const std::string& command_log_csv, const std::string& origin,
-                              std::int64_t since_ns) {
+                              std::optional<WallTime> since) {
   CsvReader csv(command_log_csv, origin, kCommandLogHeader);
   std::vector<std::string> f;
   std::vector<double> to_command;
@@ -134,23 +135,24 @@ CommandLatency commandLatency(const std::string& command_log_csv, const std::str
   std::set<std::pair<std::int64_t, std::int64_t>> seen;  // (robot, capture stamp)
   while (csv.next(f)) {
     const std::int64_t robot = csv.integer(f[0]);
-    const std::int64_t capture = csv.integer(f[2]);
-    const std::int64_t stamp = csv.integer(f[3]);
-    const std::int64_t received = csv.integer(f[4]);
-    if (capture <= 0 || capture < since_ns) continue;  // a stop without a state, or pre-mission
+    // In the log, 0 is an unset stamp (a stop sent before any state).
+    const WallTime capture{Duration(csv.integer(f[2]))};
+    const WallTime stamp{Duration(csv.integer(f[3]))};
+    const WallTime received{Duration(csv.integer(f[4]))};
+    if (!since || capture <= WallTime() || capture < *since) continue;  // no state, pre-mission
     // Only the command the state triggered: the agent's periodic repeats of it are not latency.
-    if (!seen.insert({robot, capture}).second) continue;
-    to_command.push_back(1e-9 * static_cast<double>(stamp - capture));
-    to_bridge.push_back(1e-9 * static_cast<double>(received - capture));
+    if (!seen.insert({robot, capture.time_since_epoch().count()}).second) continue;
+    to_command.push_back(seconds(stamp - capture));
+    to_bridge.push_back(seconds(received - capture));
   }
   return {distributionOf(std::move(to_command)), distributionOf(std::move(to_bridge))};
 }
 
-Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t since_ns) {
+Distribution stateLatency(const std::vector<StateSample>& states, std::optional<WallTime> since) {
   std::vector<double> latencies;
   for (const StateSample& state : states) {
-    if (state.received_ns <= 0 || state.capture_ns < since_ns) continue;
-    latencies.push_back(1e-9 * static_cast<double>(state.received_ns - state.capture_ns));
+    if (!since || !state.received || state.capture < *since) continue;
+    latencies.push_back(seconds(*state.received - state.capture));
   }
   return distributionOf(std::move(latencies));
 }

@@ -3,9 +3,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hrvo/base/time.h"
 #include "hrvo/run_logs/csv_headers.h"
 
 namespace hrvo::lab {
@@ -17,9 +19,9 @@ using run_logs::kFrameTruthHeader;
 /// One RobotState as the launcher received it.
 struct StateSample {
   int robot_id = 0;
-  std::int64_t capture_ns = 0;  ///< capture_stamp, ns since the Unix epoch
-  double x = 0.0, y = 0.0;      ///< [m] in W
-  std::int64_t received_ns = 0;  ///< when the launcher took it, ns since the Unix epoch (0: unknown)
+  WallTime capture;          ///< its capture_stamp
+  double x = 0.0, y = 0.0;  ///< [m] in W
+  std::optional<WallTime> received;  ///< when the launcher took it
 };
 
 /// Order statistics of a sample set (0 when empty).
@@ -39,7 +41,7 @@ Distribution localizationError(const std::string& frame_truth_csv, const std::st
 
 /// [s] latency of the commands in the bridge's command log
 /// ("robot_id,sequence_number,state_capture_stamp_ns,stamp_ns,received_ns") whose state was
-/// captured at or after `since_ns` (the mission's first frame). Only the first command per robot
+/// captured at or after `since` (the mission's first frame); none: the run had no mission frame. Only the first command per robot
 /// and state counts: repeats of it (sent while no newer state came) are not latency. The stages
 /// are told apart by one host's clock (the simulated lab's processes share it).
 struct CommandLatency {
@@ -48,14 +50,14 @@ struct CommandLatency {
 };
 /// @throws std::runtime_error "<origin>: line <n>: <problem>" on a malformed file
 CommandLatency commandLatency(const std::string& command_log_csv, const std::string& origin,
-                              std::int64_t since_ns);
+                              std::optional<WallTime> since);
 
 /// [s] camera capture -> RobotState received by the launcher (render or exposure, frame
-/// transfer, localization, state transfer), for states captured at or after `since_ns` with a
-/// known receive time.
-Distribution stateLatency(const std::vector<StateSample>& states, std::int64_t since_ns);
+/// transfer, localization, state transfer), for states captured at or after `since` with a
+/// known receive time; none: the run had no mission frame.
+Distribution stateLatency(const std::vector<StateSample>& states, std::optional<WallTime> since);
 
-/// The earliest capture stamp of the frame-truth CSV (the mission's first frame), or 0.
-std::int64_t firstCaptureNs(const std::string& frame_truth_csv, const std::string& origin);
+/// The earliest capture stamp of the frame-truth CSV (the mission's first frame), if any.
+std::optional<WallTime> firstCapture(const std::string& frame_truth_csv, const std::string& origin);
 
 }  // namespace hrvo::lab

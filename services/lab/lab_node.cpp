@@ -79,10 +79,8 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
             ++robot->second.unseen_states;
             return;
           }
-          states_.push_back(StateSample{state.robot_id(),
-                                        dds::nanosSinceEpoch(dds::fromStamp(state.capture_stamp())),
-                                        state.x(), state.y(),
-                                        dds::nanosSinceEpoch(std::chrono::system_clock::now())});
+          states_.push_back(StateSample{state.robot_id(), dds::fromStamp(state.capture_stamp()),
+                                        state.x(), state.y(), wallNow()});
         }
         ring();
       });

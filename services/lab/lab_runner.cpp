@@ -587,9 +587,7 @@ int LabRun::report() {
                                    ? readFile(run_dir_ / "commands.csv")
                                    : std::string(kCommandLogHeader) + "\n";
   // No mission frame (the run never started): no command is the mission's.
-  const std::int64_t first_frame = firstCaptureNs(truth, truth_origin);
-  const std::int64_t since =
-      first_frame > 0 ? first_frame : std::numeric_limits<std::int64_t>::max();
+  const std::optional<WallTime> since = firstCapture(truth, truth_origin);
   measured.command_latency = commandLatency(commands, (run_dir_ / "commands.csv").string(), since);
   measured.state_latency = stateLatency(node_states_, since);
   measured.shm_files_removed = shm_files_removed_;

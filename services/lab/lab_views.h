@@ -7,9 +7,11 @@
 #include <optional>
 #include <string>
 
+#include "hrvo/base/time.h"
+
 namespace hrvo::lab {
 
-using LabClock = std::chrono::steady_clock;
+using LabClock = SteadyClock;
 
 /// RobotTelemetry.link_state values the launcher acts on (idl/RobotTelemetry.idl; lab_node.cpp
 /// checks they match the generated constants).

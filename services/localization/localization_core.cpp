@@ -103,7 +103,7 @@ LocalizationCore::LocalizationCore(const LocalizationConfig& config)
     HRVO_CHECK(new_robot, "duplicate robot id");
     const bool new_tag = index_of_tag_.emplace(tag.tag_id, tracks_.size()).second;
     HRVO_CHECK(new_tag, "duplicate tag id");
-    tracks_.push_back(Track{tag, estimation::ConstantVelocityKalmanFilter(params), 0.0, 0.0});
+    tracks_.push_back(Track{tag, estimation::ConstantVelocityKalmanFilter(params), {}, 0.0});
   }
   double largest = 0.0;
   double highest = 0.0;
@@ -123,7 +123,7 @@ int LocalizationCore::trackedCount() const {
   }));
 }
 
-FrameResult LocalizationCore::processFrame(const FrameView& frame, double capture_time) {
+FrameResult LocalizationCore::processFrame(const FrameView& frame, WallTime capture_time) {
   ++counters_.frames_received;
   FrameResult result;
   const bool size_ok = frame.data != nullptr && frame.width == camera_.width() &&
@@ -160,7 +160,7 @@ FrameResult LocalizationCore::processFrame(const FrameView& frame, double captur
 }
 
 std::vector<vision::TagDetection> LocalizationCore::detectTags(const cv::Mat& image,
-                                                               double capture_time) {
+                                                               WallTime capture_time) {
   if (!config_.scan.windows || detect_whole_next_ || trackedCount() == 0) {
     ++counters_.frames_detected_whole;
     return detector_->detect(image);
@@ -168,7 +168,7 @@ std::vector<vision::TagDetection> LocalizationCore::detectTags(const cv::Mat& im
   std::vector<PredictedTag> predicted;
   for (const Track& track : tracks_) {
     if (!track.filter.initialized()) continue;
-    const double ahead = capture_time - track.filter.time();
+    const double ahead = seconds(capture_time - track.filter.time());
     predicted.push_back({track.filter.position() + ahead * track.filter.velocity(),
                          track.spec.height, outerSize(track.spec.size)});
   }
@@ -201,13 +201,13 @@ double LocalizationCore::outerSize(double size) const {
 }
 
 FrameResult LocalizationCore::processDetections(
-    const std::vector<vision::TagDetection>& detections, double capture_time) {
+    const std::vector<vision::TagDetection>& detections, WallTime capture_time) {
   return processDetections(detections, {}, capture_time);
 }
 
 FrameResult LocalizationCore::processDetections(
     const std::vector<vision::TagDetection>& detections,
-    const std::vector<std::optional<TagContrast>>& contrasts, double capture_time) {
+    const std::vector<std::optional<TagContrast>>& contrasts, WallTime capture_time) {
   HRVO_CHECK(contrasts.empty() || contrasts.size() == detections.size(),
              "processDetections: one contrast per detection, or none");
   ++counters_.frames_received;
@@ -219,13 +219,13 @@ FrameResult LocalizationCore::processDetections(
   return advance(detections, contrasts, capture_time);
 }
 
-std::optional<FrameStatus> LocalizationCore::rejectStamp(double capture_time) {
-  if (!std::isfinite(capture_time)) {
+std::optional<FrameStatus> LocalizationCore::rejectStamp(WallTime capture_time) {
+  if (capture_time <= WallTime()) {
     ++counters_.frames_bad_stamp;
     return FrameStatus::kBadStamp;
   }
   // Frames must move the filters' clock forward; checked before the (costly) detection.
-  if (last_time_ && !(capture_time > *last_time_)) {
+  if (last_time_ && capture_time <= *last_time_) {
     ++counters_.frames_stale;
     return FrameStatus::kStale;
   }
@@ -234,7 +234,7 @@ std::optional<FrameStatus> LocalizationCore::rejectStamp(double capture_time) {
 
 FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& detections,
                                       const std::vector<std::optional<TagContrast>>& contrasts,
-                                      double capture_time) {
+                                      WallTime capture_time) {
   last_time_ = capture_time;
   ++counters_.frames_processed;
   FrameResult result;
@@ -291,7 +291,7 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     // Unseen for longer than lost_after, frames in between or not (the camera may pause, a stamp
     // may leap ahead): lost. Seen again, it starts a new track: its old velocity means nothing.
     const bool gap =
-        track.filter.initialized() && capture_time - track.last_seen > filter.lost_after;
+        track.filter.initialized() && seconds(capture_time - track.last_seen) > filter.lost_after;
     if (gap && pose) track.filter = estimation::ConstantVelocityKalmanFilter(kalmanParams(filter));
     TrackStatus status = TrackStatus::kMeasured;
     if (pose) {
@@ -345,7 +345,7 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
     out.v_W = track.seen_v_W;
     out.covariance = track.seen_covariance;
     out.heading = track.heading;
-    const double unseen = capture_time - track.last_seen;
+    const double unseen = seconds(capture_time - track.last_seen);
     // Capped at a heading uniform over the circle (pi^2 / 3): a held track stays finite whatever
     // the stamps do.
     const double drift = std::min(filter.heading_rate_sigma * unseen, std::numbers::pi);

@@ -146,7 +146,7 @@ enum class TrackStatus {
 /// The state of one robot at a frame's capture time.
 struct RobotStateOut {
   int robot_id = 0;
-  double capture_time = 0.0;  ///< [s] the frame's capture time
+  WallTime capture_time;  ///< the frame's capture time
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< [m]
   double heading = 0.0;                           ///< [rad] in (-pi, pi]
   Eigen::Vector2d v_W = Eigen::Vector2d::Zero();  ///< [m/s]
@@ -155,9 +155,9 @@ struct RobotStateOut {
   double radius = 0.0;
   bool cooperative = true;
   TrackStatus status = TrackStatus::kMeasured;
-  /// [s] capture time of the last frame in which the tag was measured (= capture_time when
-  /// measured in this one)
-  double last_seen = 0.0;
+  /// Capture time of the last frame in which the tag was measured (= capture_time when measured
+  /// in this one)
+  WallTime last_seen;
 };
 
 /// What happened to frames and detections since start.
@@ -165,7 +165,7 @@ struct LocalizationCounters {
   std::uint64_t frames_received = 0;
   std::uint64_t frames_processed = 0;
   std::uint64_t frames_bad_image = 0;      ///< empty, wrong size or inconsistent buffer
-  std::uint64_t frames_bad_stamp = 0;      ///< capture time not finite
+  std::uint64_t frames_bad_stamp = 0;      ///< capture time unset (not after the epoch)
   std::uint64_t frames_stale = 0;          ///< capture time not after the previous frame's
   std::uint64_t frames_detected_whole = 0;     ///< detected over the whole image
   std::uint64_t frames_detected_windowed = 0;  ///< detected in windows and one band (ScanConfig)
@@ -221,11 +221,11 @@ class LocalizationCore {
   LocalizationCore(const LocalizationCore&) = delete;
   LocalizationCore& operator=(const LocalizationCore&) = delete;
 
-  /// Detects the tags in `frame` and advances every track to `capture_time` [s] (any epoch, e.g.
-  /// seconds since 1970). Never throws on bad data: a frame that is empty, of the wrong size, or
-  /// whose time is not finite or not after the previous frame's is dropped, counted and reported
-  /// in the status, and changes no track.
-  FrameResult processFrame(const FrameView& frame, double capture_time);
+  /// Detects the tags in `frame` and advances every track to `capture_time`. Never throws on bad
+  /// data: a frame that is empty, of the wrong size, or whose time is unset (not after the epoch)
+  /// or not after the previous frame's is dropped, counted and reported in the status, and
+  /// changes no track.
+  FrameResult processFrame(const FrameView& frame, WallTime capture_time);
 
   /// The same for an already-detected frame (tests and tools that detect elsewhere), with the
   /// contrast of each detection (BorderSampler; nullopt: not measured, judged as
@@ -233,10 +233,10 @@ class LocalizationCore {
   /// otherwise (programmer error).
   FrameResult processDetections(const std::vector<vision::TagDetection>& detections,
                                 const std::vector<std::optional<TagContrast>>& contrasts,
-                                double capture_time);
+                                WallTime capture_time);
   /// Without contrasts: every margin is judged as of a tag of kUnmeasuredContrast.
   FrameResult processDetections(const std::vector<vision::TagDetection>& detections,
-                                double capture_time);
+                                WallTime capture_time);
 
   [[nodiscard]] const LocalizationCounters& counters() const { return counters_; }
   [[nodiscard]] const vision::CameraModel& camera() const { return camera_; }
@@ -249,7 +249,7 @@ class LocalizationCore {
   struct Track {
     TagSpec spec;
     estimation::ConstantVelocityKalmanFilter filter;
-    double last_seen = 0.0;
+    WallTime last_seen;
     double heading = 0.0;
     bool held = false;  // lost inside the view: no longer predicted
     // The estimate just after the last measurement: what an unseen robot is published as.
@@ -260,12 +260,12 @@ class LocalizationCore {
 
   FrameResult advance(const std::vector<vision::TagDetection>& detections,
                       const std::vector<std::optional<TagContrast>>& contrasts,
-                      double capture_time);
+                      WallTime capture_time);
   // The whole image when nothing is tracked, a tracked tag was missed in the last frame, or
   // windows are off; else windows around the tracks' predictions and one band (ScanPlanner).
-  std::vector<vision::TagDetection> detectTags(const cv::Mat& image, double capture_time);
-  // The status of a frame whose stamp is not finite or does not move forward (counted), if so.
-  std::optional<FrameStatus> rejectStamp(double capture_time);
+  std::vector<vision::TagDetection> detectTags(const cv::Mat& image, WallTime capture_time);
+  // The status of a frame whose stamp is unset or does not move forward (counted), if so.
+  std::optional<FrameStatus> rejectStamp(WallTime capture_time);
   // [m] edge of a tag's whole printed square (white ring included) from its detected edge.
   [[nodiscard]] double outerSize(double size) const;
   // True when the tag's printed square at the track's estimate is not wholly inside the image:
@@ -280,7 +280,7 @@ class LocalizationCore {
   bool detect_whole_next_ = true;
   std::map<int, std::size_t> index_of_tag_;  // tag id -> tracks_ index
   std::vector<Track> tracks_;                // in robot id order
-  std::optional<double> last_time_;
+  std::optional<WallTime> last_time_;
   LocalizationCounters counters_;
 };
 

@@ -122,14 +122,15 @@ void LocalizationNode::onCameraFrame(const hrvo_msgs::msg::CameraFrame& sample) 
     if (dds::isValidStamp(sample.capture_stamp())) {
       // Bounded by this machine's clock: "newer wins" alone would let one frame stamped an hour
       // ahead make every true frame after it stale for that hour. (Unset stamps: the core's.)
-      const auto offset = std::chrono::duration<double>(dds::fromStamp(sample.capture_stamp()) -
-                                                        std::chrono::system_clock::now());
-      if (!settings_.source.accepted_stamps.contains(offset.count(), 0.0)) {
+      const WallTime stamp = dds::fromStamp(sample.capture_stamp());
+      const WallTime now = wallNow();
+      const double offset = seconds(stamp - now);
+      if (!settings_.source.accepted_stamps.contains(stamp, now)) {
         ++counters_.frames_untimely;
         char text[160];
         std::snprintf(text, sizeof text,
                       "frame %u dropped: capture stamp %.3f s %s this clock", sample.sequence_number(),
-                      std::abs(offset.count()), offset.count() > 0.0 ? "ahead of" : "behind");
+                      std::abs(offset), offset > 0.0 ? "ahead of" : "behind");
         noteError("frame untimely", text);
         return;
       }
@@ -178,7 +179,7 @@ void LocalizationNode::captureLoop() {
   const bool replay = settings_.source.kind == SourceKind::kFile;
   const auto period = std::chrono::duration_cast<SteadyClock::duration>(
       std::chrono::duration<double>(1.0 / settings_.source.frame_rate));
-  const dds::WallTime start_wall = std::chrono::system_clock::now();
+  const hrvo::WallTime start_wall = std::chrono::system_clock::now();
   const auto start = SteadyClock::now();
   cv::Mat image;
   cv::Mat grey;
@@ -197,7 +198,7 @@ void LocalizationNode::captureLoop() {
     Frame frame;
     frame.arrival = SteadyClock::now();
     // A live frame is stamped when read returns; a replayed one at its place in the recording.
-    frame.stamp = replay ? dds::toStamp(start_wall + std::chrono::duration_cast<dds::WallTime::duration>(
+    frame.stamp = replay ? dds::toStamp(start_wall + std::chrono::duration_cast<hrvo::WallTime::duration>(
                                                          index * period))
                          : dds::nowStamp();
     if (image.channels() == 3) {
@@ -250,16 +251,9 @@ void LocalizationNode::reportIncompatibleQos() {
 }
 
 void LocalizationNode::process(const Frame& frame) {
-  double capture_time = std::numeric_limits<double>::quiet_NaN();
-  if (dds::isValidStamp(frame.stamp)) {
-    if (!epoch_set_) {
-      epoch_sec_ = frame.stamp.sec();
-      epoch_set_ = true;
-    }
-    // Relative to the first frame: nanosecond resolution survives in a double.
-    capture_time = static_cast<double>(frame.stamp.sec() - epoch_sec_) +
-                   static_cast<double>(frame.stamp.nanosec()) * 1e-9;
-  }
+  // Unset or malformed: the epoch, which the core drops as a bad stamp.
+  const WallTime capture_time =
+      dds::isValidStamp(frame.stamp) ? dds::fromStamp(frame.stamp) : WallTime();
   FrameView view;
   view.data = frame.data.data();
   view.size = frame.data.size();
@@ -296,7 +290,7 @@ void LocalizationNode::process(const Frame& frame) {
   std::uint64_t written = 0;
   std::uint64_t failures = 0;
   for (const RobotStateOut& state : result.states) {
-    const double unseen = state.capture_time - state.last_seen;
+    const double unseen = seconds(state.capture_time - state.last_seen);
     if (state.status == TrackStatus::kLeftView) {
       const std::lock_guard lock(mutex_);
       const std::string robot = "robot " + std::to_string(state.robot_id);
@@ -325,10 +319,7 @@ void LocalizationNode::process(const Frame& frame) {
     sample.heading_variance(state.heading_variance);
     sample.radius(state.radius);
     sample.cooperative(state.cooperative);
-    // The exact stamp of the frame that last measured it (the core's times are relative).
-    builtin_interfaces::msg::Time& last_seen = last_seen_stamp_[state.robot_id];
-    if (state.status == TrackStatus::kMeasured) last_seen = frame.stamp;
-    sample.last_seen_stamp(last_seen);
+    sample.last_seen_stamp(dds::toStamp(state.last_seen));
     sample.track_status(trackStatusOnWire(state.status));
     if (state_writer_->write(sample)) {
       ++written;

@@ -100,9 +100,6 @@ class LocalizationNode {
   LocalizationCore core_;
   FrameHook hook_;
   std::map<int, std::uint32_t> sequence_;  // per robot id
-  std::map<int, builtin_interfaces::msg::Time> last_seen_stamp_;  // per robot id
-  std::int64_t epoch_sec_ = 0;             // capture times are seconds after this
-  bool epoch_set_ = false;
   LightingReport lighting_;                // processing thread only
   std::optional<std::chrono::steady_clock::time_point> next_lighting_;
   std::vector<int> tag_ids_;               // configured, in config order
@@ -116,7 +113,7 @@ class LocalizationNode {
   std::optional<std::uint32_t> last_sequence_;
   std::string last_error_;
   int extra_writers_reported_ = 0;  // guarded by mutex_
-  dds::WallTime last_error_time_{};
+  hrvo::WallTime last_error_time_{};
 
   std::unique_ptr<cv::VideoCapture> capture_;
   std::atomic<bool> capture_stop_{false};

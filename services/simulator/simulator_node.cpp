@@ -33,7 +33,7 @@ struct SimulatorNode::Dds {
   std::unique_ptr<dds::Reader<hrvo_msgs::msg::Goal>> goal_reader;
   hrvo_msgs::msg::CameraFrame frame_msg;
   cv::Mat frame;
-  dds::WallTime epoch;
+  hrvo::WallTime epoch;
 };
 
 SimulatorNode::SimulatorNode(SimulatorCore& core, const SimulatorConfig& config,
@@ -180,8 +180,8 @@ void SimulatorNode::publishFrame() {
   // The wall time of the capture: the world's clock, plus the time it stood still (run()).
   const std::chrono::duration<double> since_start(core_.lastFrameTime() /
                                                   config_.real_time_factor + paused_);
-  const dds::WallTime captured =
-      dds_->epoch + std::chrono::duration_cast<dds::WallTime::duration>(since_start);
+  const hrvo::WallTime captured =
+      dds_->epoch + std::chrono::duration_cast<hrvo::WallTime::duration>(since_start);
   msg.capture_stamp(dds::toStamp(captured));
   msg.sequence_number(sequence);
   const cv::Mat& frame = dds_->frame;

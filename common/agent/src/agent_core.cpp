@@ -51,24 +51,24 @@ double timeToContact(const Vector2& p_AB, const Vector2& v_AB, double r) {
 }
 
 bool finite(const ObservedState& state) {
-  return std::isfinite(state.capture_time) && state.p_W.allFinite() && state.v_W.allFinite() &&
-         std::isfinite(state.heading) && state.covariance.allFinite() &&
-         std::isfinite(state.radius) && std::isfinite(state.last_seen_time.value_or(0.0));
+  return state.p_W.allFinite() && state.v_W.allFinite() && std::isfinite(state.heading) &&
+         state.covariance.allFinite() && std::isfinite(state.radius);
 }
 
-double lastSeen(const ObservedState& state) {
+WallTime lastSeen(const ObservedState& state) {
   return state.last_seen_time.value_or(state.capture_time);
 }
 
 }  // namespace
 
-UnseenNeighbor neighborAt(const ObservedState& other, double t, const UnseenPolicy& policy) {
-  const UnseenTime unseen{other.capture_time - lastSeen(other), t - other.capture_time};
+UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPolicy& policy) {
+  const double ahead = seconds(t - other.capture_time);  // [s] from its state to t
+  const UnseenTime unseen{seconds(other.capture_time - lastSeen(other)), ahead};
   UnseenNeighbor neighbor =
       predictUnseen(discOf(other, other.p_W), other.cooperative, unseen, policy);
   if (t < other.capture_time) {
     // A neighbour's state newer than the own one (frames arrive in any order): back to t.
-    neighbor.disc.p_W += (t - other.capture_time) * other.v_W;
+    neighbor.disc.p_W += ahead * other.v_W;
   }
   return neighbor;
 }
@@ -97,47 +97,47 @@ AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(conf
   HRVO_CHECK(config_.lab_ids.size() <= kMaxTrackedRobots / 2, "more lab_ids than the core keeps");
 }
 
-bool AgentCore::accept(const ObservedState& state, double now) {
+bool AgentCore::accept(const ObservedState& state, WallTime now) {
   if (!finite(state)) {
     ++counters_.dropped_not_finite;
     return false;
   }
   const Eigen::Vector4d variances = state.covariance.diagonal();
   if (state.robot_id < 0 || !(state.radius > 0.0) || (variances.array() < 0.0).any() ||
-      state.capture_time <= 0.0 || !(lastSeen(state) > 0.0) ||
+      state.capture_time <= WallTime() || lastSeen(state) <= WallTime() ||
       lastSeen(state) > state.capture_time) {
     ++counters_.dropped_out_of_range;
     return false;
   }
   if (!config_.accepted_stamps.contains(state.capture_time, now)) {
     ++counters_.dropped_untimely;
-    last_untimely_offset_ = state.capture_time - now;
+    last_untimely_offset_ = seconds(state.capture_time - now);
     return false;
   }
   return true;
 }
 
-std::optional<WheelOutput> AgentCore::planOwn(const ObservedState& state, double now,
+std::optional<WheelOutput> AgentCore::planOwn(const ObservedState& state, WallTime now,
                                               std::span<const ObservedState> others) {
   if (own_ && state.capture_time <= own_->capture_time) {
     ++counters_.dropped_stale;
     return std::nullopt;
   }
-  previous_own_capture_ = own_ ? std::optional<double>(own_->capture_time) : std::nullopt;
+  previous_own_capture_ = own_ ? std::optional<WallTime>(own_->capture_time) : std::nullopt;
   own_ = state;
   last_ = plan(now, others);
   ++counters_.commands;
   return last_;
 }
 
-std::optional<WheelOutput> AgentCore::onOwnState(const ObservedState& state, double now,
+std::optional<WheelOutput> AgentCore::onOwnState(const ObservedState& state, WallTime now,
                                                  std::span<const ObservedState> others) {
   ++counters_.states_received;
   if (state.robot_id != config_.robot_id || !accept(state, now)) return std::nullopt;
   return planOwn(state, now, others);
 }
 
-std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, double now) {
+std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, WallTime now) {
   ++counters_.states_received;
   if (!accept(state, now)) return std::nullopt;
   if (state.robot_id == config_.robot_id) return planOwn(state, now, others_);
@@ -189,9 +189,9 @@ void AgentCore::onGoal(const GoalInput& goal) {
 
 void AgentCore::onEmergencyStop(bool engaged) { emergency_stop_ = engaged; }
 
-double AgentCore::ownAge(double now) const {
+double AgentCore::ownAge(WallTime now) const {
   if (!own_ || own_->status == TrackStatus::kLeftView) return INFINITY;
-  return std::max(0.0, now - lastSeen(*own_));  // a stamp a little ahead: fresh
+  return std::max(0.0, seconds(now - lastSeen(*own_)));  // a stamp a little ahead: fresh
 }
 
 double AgentCore::speedScale(double age) const {
@@ -201,7 +201,7 @@ double AgentCore::speedScale(double age) const {
   return (config_.stale_after - age) / (config_.stale_after - slow_from);
 }
 
-DataAge AgentCore::dataAge(double now) const {
+DataAge AgentCore::dataAge(WallTime now) const {
   DataAge age;
   age.own = ownAge(now);
   age.speed_scale = speedScale(age.own);
@@ -209,7 +209,7 @@ DataAge AgentCore::dataAge(double now) const {
   return age;
 }
 
-StopReason AgentCore::stopReason(double now) const {
+StopReason AgentCore::stopReason(WallTime now) const {
   if (emergency_stop_) return StopReason::kEmergencyStop;
   if (!own_) return StopReason::kNoOwnState;
   if (!(ownAge(now) <= config_.stale_after)) return StopReason::kStaleState;
@@ -217,7 +217,7 @@ StopReason AgentCore::stopReason(double now) const {
   return StopReason::kNone;
 }
 
-WheelOutput AgentCore::hold(double now) const {
+WheelOutput AgentCore::hold(WallTime now) const {
   const StopReason reason = stopReason(now);
   if (reason == StopReason::kNone) {
     // The same arc, slower, as the last plan's data ages: both wheels scaled alike.
@@ -232,18 +232,17 @@ WheelOutput AgentCore::hold(double now) const {
   }
   WheelOutput stop;
   stop.stop = reason;
-  stop.state_capture_time = own_ ? own_->capture_time : 0.0;
-  stop.state_capture_stamp_ns = own_ ? own_->capture_stamp_ns : 0;
+  if (own_) stop.state_capture_time = own_->capture_time;
   return stop;
 }
 
 double AgentCore::cycleTime() const {
   if (!previous_own_capture_) return config_.default_cycle;
-  return std::clamp(own_->capture_time - *previous_own_capture_, kMinCycle, kMaxCycle);
+  return std::clamp(seconds(own_->capture_time - *previous_own_capture_), kMinCycle, kMaxCycle);
 }
 
 void AgentCore::selectNeighbors(const ObservedState& own, std::span<const ObservedState> others,
-                                double t) {
+                                WallTime t) {
   // Each other robot's latest state, which is its estimate at its last measurement when the
   // camera has not seen it since, predicted to this frame's capture time and grown by how far it
   // could have gone meanwhile (none are dropped for their age).
@@ -258,9 +257,9 @@ void AgentCore::selectNeighbors(const ObservedState& own, std::span<const Observ
     const double gap = (neighbor.disc.p_W - own.p_W).norm() - neighbor.disc.position_sigma;
     if (gap > config_.neighbor_dist) continue;
     const bool late = other.status != TrackStatus::kMeasured ||
-                      t - other.capture_time > config_.default_cycle;
+                      seconds(t - other.capture_time) > config_.default_cycle;
     candidates_.push_back({gap, other.robot_id, static_cast<int>(predicted_.size()),
-                           t - lastSeen(other), late});
+                           seconds(t - lastSeen(other)), late});
     predicted_.push_back(neighbor);
   }
   // Nearest first, ties by id: the same choice whatever order the states came in.
@@ -288,11 +287,10 @@ bool AgentCore::contactWithin(const DiscState& self, double horizon) const {
   });
 }
 
-WheelOutput AgentCore::plan(double now, std::span<const ObservedState> others) {
+WheelOutput AgentCore::plan(WallTime now, std::span<const ObservedState> others) {
   const ObservedState& own = *own_;
   WheelOutput output;
   output.state_capture_time = own.capture_time;
-  output.state_capture_stamp_ns = own.capture_stamp_ns;
   output.stop = stopReason(now);
   last_speed_scale_ = speedScale(ownAge(now));
   last_oldest_neighbor_ = 0.0;

@@ -11,11 +11,13 @@ namespace {
 
 constexpr double kT0 = 1.7e9;  // [s] a wall-clock time, like DDS stamps
 
+WallTime at(double seconds_since_epoch) { return wallTimeAt(seconds_since_epoch); }
+
 ObservedState stateOf(int id, double t, Eigen::Vector2d p, double heading, Eigen::Vector2d v,
                       bool cooperative = true) {
   ObservedState state;
   state.robot_id = id;
-  state.capture_time = t;
+  state.capture_time = at(t);
   state.p_W = p;
   state.heading = heading;
   state.v_W = v;
@@ -33,8 +35,8 @@ AgentConfig configFor(int id) {
 
 TEST(AgentCore, WaitsWithWheelsStoppedUntilItsOwnStateArrives) {
   AgentCore core(configFor(7));
-  EXPECT_FALSE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0).has_value());
-  const WheelOutput held = core.hold(kT0);
+  EXPECT_FALSE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0)).has_value());
+  const WheelOutput held = core.hold(at(kT0));
   EXPECT_EQ(held.stop, StopReason::kNoOwnState);
   EXPECT_EQ(held.left, 0.0);
   EXPECT_EQ(held.right, 0.0);
@@ -43,18 +45,18 @@ TEST(AgentCore, WaitsWithWheelsStoppedUntilItsOwnStateArrives) {
 
 TEST(AgentCore, StopsWithoutGoalAndDrivesStraightToIt) {
   AgentCore core(configFor(1));
-  auto output = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0);
+  auto output = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0));
   ASSERT_TRUE(output);
   EXPECT_EQ(output->stop, StopReason::kNoGoal);
   EXPECT_EQ(output->left, 0.0);
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  output = core.onState(stateOf(1, kT0 + 1.0 / 15, {0, 0}, 0, {0, 0}), kT0 + 1.0 / 15);
+  output = core.onState(stateOf(1, kT0 + 1.0 / 15, {0, 0}, 0, {0, 0}), at(kT0 + 1.0 / 15));
   ASSERT_TRUE(output);
   EXPECT_EQ(output->stop, StopReason::kNone);
   // Heading already towards the goal: dtheta = 0, both wheels at |v_new| = 0.25.
   EXPECT_NEAR(output->left, 0.25, 1e-9);
   EXPECT_NEAR(output->right, 0.25, 1e-9);
-  EXPECT_DOUBLE_EQ(output->state_capture_time, kT0 + 1.0 / 15);
+  EXPECT_EQ(output->state_capture_time, at(kT0 + 1.0 / 15));
 }
 
 // dt comes from the frame stamps: frames 0.2 s apart give tau = 0.6 s. Goal at 45 degrees:
@@ -63,11 +65,11 @@ TEST(AgentCore, StopsWithoutGoalAndDrivesStraightToIt) {
 TEST(AgentCore, TauFollowsTheMeasuredFramePeriod) {
   AgentCore core(configFor(1));
   core.onGoal({1, {3.0, 3.0}, 0.25});
-  const auto first = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0);
+  const auto first = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0));
   ASSERT_TRUE(first);
   EXPECT_DOUBLE_EQ(first->right, 0.5);  // default dt: rotate in place
   EXPECT_DOUBLE_EQ(first->left, -0.5);
-  const auto second = core.onState(stateOf(1, kT0 + 0.2, {0, 0}, 0, {0, 0}), kT0 + 0.2);
+  const auto second = core.onState(stateOf(1, kT0 + 0.2, {0, 0}, 0, {0, 0}), at(kT0 + 0.2));
   ASSERT_TRUE(second);
   // Tolerance: a 1.7e9 s stamp carries ~2e-7 s of rounding into dt.
   const double difference = 0.26 * (std::numbers::pi / 4) / 0.6;
@@ -84,10 +86,10 @@ TEST(AgentCore, HeadOnAgentsTurnTheSameWay) {
   b.onGoal({2, {-2.0, 0.0}, 0.25});
   const auto state_a = stateOf(1, kT0, {-1.0, 0.0}, 0.0, {0.25, 0.0});
   const auto state_b = stateOf(2, kT0, {1.0, 0.0}, std::numbers::pi, {-0.25, 0.0});
-  a.onState(state_b, kT0);
-  b.onState(state_a, kT0);
-  const auto out_a = a.onState(state_a, kT0);
-  const auto out_b = b.onState(state_b, kT0);
+  a.onState(state_b, at(kT0));
+  b.onState(state_a, at(kT0));
+  const auto out_a = a.onState(state_a, at(kT0));
+  const auto out_b = b.onState(state_b, at(kT0));
   ASSERT_TRUE(out_a && out_b);
   EXPECT_LT(out_a->right, out_a->left);
   EXPECT_LT(out_b->right, out_b->left);
@@ -101,8 +103,8 @@ TEST(AgentCore, NonCooperativeObstacleIsAvoidedWithFullResponsibility) {
   auto turnFor = [](bool cooperative) {
     AgentCore core(configFor(1));
     core.onGoal({1, {3.0, 0.0}, 0.25});
-    core.onState(stateOf(9, kT0, {1.0, -1.0}, std::numbers::pi / 2, {0.0, 0.25}, cooperative), kT0);
-    const auto output = core.onState(stateOf(1, kT0, {0.0, 0.0}, 0.0, {0.25, 0.0}), kT0);
+    core.onState(stateOf(9, kT0, {1.0, -1.0}, std::numbers::pi / 2, {0.0, 0.25}, cooperative), at(kT0));
+    const auto output = core.onState(stateOf(1, kT0, {0.0, 0.0}, 0.0, {0.25, 0.0}), at(kT0));
     EXPECT_TRUE(output);
     return std::abs(output->right - output->left);
   };
@@ -114,16 +116,16 @@ TEST(AgentCore, StaleOwnStateStopsAndAFreshOneResumes) {
   config.stale_after = 0.5;
   AgentCore core(config);
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  ASSERT_EQ(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0)->stop, StopReason::kNone);
-  EXPECT_EQ(core.hold(kT0 + 0.4).stop, StopReason::kNone);
-  const WheelOutput held = core.hold(kT0 + 0.6);
+  ASSERT_EQ(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0))->stop, StopReason::kNone);
+  EXPECT_EQ(core.hold(at(kT0 + 0.4)).stop, StopReason::kNone);
+  const WheelOutput held = core.hold(at(kT0 + 0.6));
   EXPECT_EQ(held.stop, StopReason::kStaleState);
   EXPECT_EQ(held.left, 0.0);
   EXPECT_EQ(held.right, 0.0);
   // A state that is already too old when it arrives does not move the robot either.
-  EXPECT_EQ(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.7)->stop,
+  EXPECT_EQ(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), at(kT0 + 0.7))->stop,
             StopReason::kStaleState);
-  EXPECT_EQ(core.onState(stateOf(1, kT0 + 0.7, {0, 0}, 0, {0, 0}), kT0 + 0.7)->stop,
+  EXPECT_EQ(core.onState(stateOf(1, kT0 + 0.7, {0, 0}, 0, {0, 0}), at(kT0 + 0.7))->stop,
             StopReason::kNone);
 }
 
@@ -131,12 +133,12 @@ TEST(AgentCore, EmergencyStopHoldsUntilReleased) {
   AgentCore core(configFor(1));
   core.onGoal({1, {3.0, 0.0}, 0.25});
   core.onEmergencyStop(true);
-  const auto stopped = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0);
+  const auto stopped = core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0));
   ASSERT_TRUE(stopped);
   EXPECT_EQ(stopped->stop, StopReason::kEmergencyStop);
   EXPECT_EQ(stopped->left, 0.0);
   core.onEmergencyStop(false);
-  const auto driving = core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1);
+  const auto driving = core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), at(kT0 + 0.1));
   ASSERT_TRUE(driving);
   EXPECT_EQ(driving->stop, StopReason::kNone);
   EXPECT_GT(driving->left, 0.0);
@@ -145,7 +147,7 @@ TEST(AgentCore, EmergencyStopHoldsUntilReleased) {
 TEST(AgentCore, AtTheGoalItStandsStillAndDrivesBackWhenPushedOff) {
   AgentCore core(configFor(1));
   core.onGoal({1, {1.0, 0.0}, 0.25});
-  const auto at_goal = core.onState(stateOf(1, kT0, {0.98, 0.0}, 0, {0, 0}), kT0);
+  const auto at_goal = core.onState(stateOf(1, kT0, {0.98, 0.0}, 0, {0, 0}), at(kT0));
   ASSERT_TRUE(at_goal);
   EXPECT_EQ(at_goal->stop, StopReason::kNone);
   EXPECT_TRUE(at_goal->at_goal);
@@ -153,26 +155,26 @@ TEST(AgentCore, AtTheGoalItStandsStillAndDrivesBackWhenPushedOff) {
   EXPECT_EQ(at_goal->right, 0.0);
   // Pushed 10 cm off the goal (beyond goal_radius 5 cm), facing it: it drives back, and it does
   // not rest at 4 cm (it rests within half the goal radius).
-  const auto pushed = core.onState(stateOf(1, kT0 + 0.1, {0.9, 0.0}, 0, {0, 0}), kT0 + 0.1);
+  const auto pushed = core.onState(stateOf(1, kT0 + 0.1, {0.9, 0.0}, 0, {0, 0}), at(kT0 + 0.1));
   ASSERT_TRUE(pushed);
   EXPECT_FALSE(pushed->at_goal);
   EXPECT_GT(pushed->left, 0.0);
   EXPECT_GT(pushed->right, 0.0);
-  const auto nearly = core.onState(stateOf(1, kT0 + 0.2, {0.96, 0.0}, 0, {0, 0}), kT0 + 0.2);
+  const auto nearly = core.onState(stateOf(1, kT0 + 0.2, {0.96, 0.0}, 0, {0, 0}), at(kT0 + 0.2));
   ASSERT_TRUE(nearly);
   EXPECT_FALSE(nearly->at_goal);
   EXPECT_GT(nearly->left, 0.0);
-  const auto back = core.onState(stateOf(1, kT0 + 0.3, {0.99, 0.0}, 0, {0, 0}), kT0 + 0.3);
+  const auto back = core.onState(stateOf(1, kT0 + 0.3, {0.99, 0.0}, 0, {0, 0}), at(kT0 + 0.3));
   ASSERT_TRUE(back);
   EXPECT_TRUE(back->at_goal);
   // At rest, 3.5 cm off it stays.
-  const auto resting = core.onState(stateOf(1, kT0 + 0.4, {0.965, 0.0}, 0, {0, 0}), kT0 + 0.4);
+  const auto resting = core.onState(stateOf(1, kT0 + 0.4, {0.965, 0.0}, 0, {0, 0}), at(kT0 + 0.4));
   ASSERT_TRUE(resting);
   EXPECT_TRUE(resting->at_goal);
   EXPECT_EQ(resting->left, 0.0);
   // Pushed to 4.5 cm, inside goal_radius but near its edge (where a few millimetres of estimate
   // error would put it outside in truth), it drives back.
-  const auto edge = core.onState(stateOf(1, kT0 + 0.5, {0.955, 0.0}, 0, {0, 0}), kT0 + 0.5);
+  const auto edge = core.onState(stateOf(1, kT0 + 0.5, {0.955, 0.0}, 0, {0, 0}), at(kT0 + 0.5));
   ASSERT_TRUE(edge);
   EXPECT_FALSE(edge->at_goal);
   EXPECT_GT(edge->left, 0.0);
@@ -182,8 +184,8 @@ TEST(AgentCore, AtTheGoalItStepsAsideForARobotComingThrough) {
   // Robot 1 stands on its goal; robot 2 drives at it head-on at 0.25 m/s from 1 m away.
   AgentCore core(configFor(1));
   core.onGoal({1, {0.0, 0.0}, 0.25});
-  core.onState(stateOf(2, kT0, {1.0, 0.0}, std::numbers::pi, {-0.25, 0.0}), kT0);
-  const auto out = core.onState(stateOf(1, kT0, {0.0, 0.0}, std::numbers::pi / 2, {0, 0}), kT0);
+  core.onState(stateOf(2, kT0, {1.0, 0.0}, std::numbers::pi, {-0.25, 0.0}), at(kT0));
+  const auto out = core.onState(stateOf(1, kT0, {0.0, 0.0}, std::numbers::pi / 2, {0, 0}), at(kT0));
   ASSERT_TRUE(out);
   EXPECT_TRUE(out->at_goal);
   // It takes its share: a velocity off the line of approach, so its wheels turn.
@@ -193,7 +195,7 @@ TEST(AgentCore, AtTheGoalItStepsAsideForARobotComingThrough) {
   // The test can fail: with nobody near, the same robot stays put.
   AgentCore alone(configFor(1));
   alone.onGoal({1, {0.0, 0.0}, 0.25});
-  const auto still = alone.onState(stateOf(1, kT0, {0.0, 0.0}, std::numbers::pi / 2, {0, 0}), kT0);
+  const auto still = alone.onState(stateOf(1, kT0, {0.0, 0.0}, std::numbers::pi / 2, {0, 0}), at(kT0));
   ASSERT_TRUE(still);
   EXPECT_EQ(still->velocity.norm(), 0.0);
 }
@@ -207,8 +209,8 @@ TEST(AgentCore, AtRestTheEstimatesNoiseDoesNotMoveIt) {
     config.rest_horizon = rest_horizon;
     AgentCore core(config);
     core.onGoal({1, {0.0, 0.0}, 0.25});
-    core.onState(stateOf(2, kT0, {0.6, 0.0}, 0, {-0.004, 0.0}), kT0);
-    return *core.onState(stateOf(1, kT0, {0.0, 0.0}, 0, {0.0, 0.0}), kT0);
+    core.onState(stateOf(2, kT0, {0.6, 0.0}, 0, {-0.004, 0.0}), at(kT0));
+    return *core.onState(stateOf(1, kT0, {0.0, 0.0}, 0, {0.0, 0.0}), at(kT0));
   };
   const WheelOutput out = restingNextTo(10.0);
   EXPECT_TRUE(out.at_goal);
@@ -234,11 +236,11 @@ TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
                                            (0.5 + 0.3 * k) * std::sin(angle)},
                              0, {0.1 * std::sin(k), -0.05 * k}));
   }
-  for (const ObservedState& other : others) kept.onState(other, kT0);
+  for (const ObservedState& other : others) kept.onState(other, at(kT0));
   std::reverse(others.begin(), others.end());
   const ObservedState own = stateOf(1, kT0, {0, 0}, 0, {0.2, 0});
-  const auto a = kept.onState(own, kT0);
-  const auto b = given.onOwnState(own, kT0, others);
+  const auto a = kept.onState(own, at(kT0));
+  const auto b = given.onOwnState(own, at(kT0), others);
   ASSERT_TRUE(a && b);
   ASSERT_EQ(kept.lastNeighbors().size(), 3u);
   ASSERT_EQ(given.lastNeighbors().size(), 3u);
@@ -248,27 +250,27 @@ TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
   EXPECT_EQ(a->velocity, b->velocity);
   EXPECT_EQ(a->left, b->left);
   // Another robot's state is not an own state.
-  EXPECT_FALSE(given.onOwnState(others[0], kT0 + 0.1, others));
+  EXPECT_FALSE(given.onOwnState(others[0], at(kT0 + 0.1), others));
 }
 
 TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
   AgentCore core(configFor(1));
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), kT0));
+  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0, 0}), at(kT0)));
 
   auto nan_state = stateOf(1, kT0 + 0.1, {NAN, 0}, 0, {0, 0});
-  EXPECT_FALSE(core.onState(nan_state, kT0 + 0.1));
+  EXPECT_FALSE(core.onState(nan_state, at(kT0 + 0.1)));
   auto inf_cov = stateOf(2, kT0 + 0.1, {1, 1}, 0, {0, 0});
   inf_cov.covariance(0, 0) = INFINITY;
-  EXPECT_FALSE(core.onState(inf_cov, kT0 + 0.1));
+  EXPECT_FALSE(core.onState(inf_cov, at(kT0 + 0.1)));
   auto no_radius = stateOf(2, kT0 + 0.1, {1, 1}, 0, {0, 0});
   no_radius.radius = 0.0;
-  EXPECT_FALSE(core.onState(no_radius, kT0 + 0.1));
+  EXPECT_FALSE(core.onState(no_radius, at(kT0 + 0.1)));
   auto negative_id = stateOf(-4, kT0 + 0.1, {1, 1}, 0, {0, 0});
-  EXPECT_FALSE(core.onState(negative_id, kT0 + 0.1));
+  EXPECT_FALSE(core.onState(negative_id, at(kT0 + 0.1)));
   auto unset_stamp = stateOf(2, 0.0, {1, 1}, 0, {0, 0});
-  EXPECT_FALSE(core.onState(unset_stamp, kT0 + 0.1));
-  EXPECT_FALSE(core.onState(stateOf(1, kT0 - 1.0, {0, 0}, 0, {0, 0}), kT0 + 0.1));  // backwards
+  EXPECT_FALSE(core.onState(unset_stamp, at(kT0 + 0.1)));
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 - 1.0, {0, 0}, 0, {0, 0}), at(kT0 + 0.1)));  // backwards
 
   const AgentCounters& counters = core.counters();
   EXPECT_EQ(counters.dropped_not_finite, 2u);
@@ -280,7 +282,7 @@ TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
   core.onGoal({1, {1.0, 0.0}, -1.0});
   EXPECT_EQ(core.counters().goals_dropped, 2u);
   // The last good goal still holds.
-  EXPECT_EQ(core.hold(kT0 + 0.1).stop, StopReason::kNone);
+  EXPECT_EQ(core.hold(at(kT0 + 0.1)).stop, StopReason::kNone);
 }
 
 // One state stamped an hour ahead (here: placing the robot at its goal) must not take control:
@@ -289,17 +291,17 @@ TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {
 TEST(AgentCore, AStateFromAnotherTimeIsRefusedAndTheTrueStatesKeepControl) {
   AgentCore core(configFor(1));
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0));
+  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), at(kT0)));
 
-  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 3600, {3.0, 0}, 0, {0, 0}), kT0 + 0.05));
-  EXPECT_FALSE(core.onState(stateOf(2, kT0 - 3600, {1.0, 0}, 0, {0, 0}), kT0 + 0.05));
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 3600, {3.0, 0}, 0, {0, 0}), at(kT0 + 0.05)));
+  EXPECT_FALSE(core.onState(stateOf(2, kT0 - 3600, {1.0, 0}, 0, {0, 0}), at(kT0 + 0.05)));
   EXPECT_EQ(core.counters().dropped_untimely, 2u);
   EXPECT_EQ(core.trackedRobots(), 0u);
   ASSERT_TRUE(core.lastUntimelyOffset());
   EXPECT_NEAR(*core.lastUntimelyOffset(), -3600.05, 1e-6);
 
   const auto next = core.onState(stateOf(1, kT0 + 1.0 / 15, {0.017, 0}, 0, {0.25, 0}),
-                                 kT0 + 1.0 / 15);
+                                 at(kT0 + 1.0 / 15));
   ASSERT_TRUE(next);
   EXPECT_EQ(next->stop, StopReason::kNone);
   EXPECT_FALSE(next->at_goal);
@@ -313,14 +315,14 @@ TEST(AgentCore, AStampSlightlyAheadIsOvertakenByTheTrueStates) {
   config.accepted_stamps = {0.25, 2.0};
   AgentCore core(config);
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.2, {0, 0}, 0, {0, 0}), kT0));
-  EXPECT_EQ(core.stopReason(kT0), StopReason::kNone);  // ahead counts as fresh, not as negative age
-  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1));
+  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.2, {0, 0}, 0, {0, 0}), at(kT0)));
+  EXPECT_EQ(core.stopReason(at(kT0)), StopReason::kNone);  // ahead counts as fresh, not as negative age
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0, 0}), at(kT0 + 0.1)));
   EXPECT_EQ(core.counters().dropped_stale, 1u);
-  EXPECT_TRUE(core.onState(stateOf(1, kT0 + 0.3, {0, 0}, 0, {0, 0}), kT0 + 0.3));
+  EXPECT_TRUE(core.onState(stateOf(1, kT0 + 0.3, {0, 0}, 0, {0, 0}), at(kT0 + 0.3)));
   EXPECT_EQ(core.counters().dropped_untimely, 0u);
   // Just beyond the window: refused.
-  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.651, {0, 0}, 0, {0, 0}), kT0 + 0.4));
+  EXPECT_FALSE(core.onState(stateOf(1, kT0 + 0.651, {0, 0}, 0, {0, 0}), at(kT0 + 0.4)));
   EXPECT_EQ(core.counters().dropped_untimely, 1u);
 }
 
@@ -331,25 +333,25 @@ TEST(AgentCore, TrackedRobotsAreBoundedAndOnlyThoseThatLeftTheViewForgotten) {
   AgentCore core(configFor(1));
   constexpr int kFlood = 5000;
   for (int i = 0; i < kFlood; ++i) {
-    core.onState(stateOf(1000 + i, kT0, {0, 0}, 0, {0, 0}), kT0);
+    core.onState(stateOf(1000 + i, kT0, {0, 0}, 0, {0, 0}), at(kT0));
   }
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
   EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots);
   // A tracked robot keeps its slot while it is full.
-  core.onState(stateOf(1000, kT0 + 0.1, {0, 0}, 0, {0, 0}), kT0 + 0.1);
+  core.onState(stateOf(1000, kT0 + 0.1, {0, 0}, 0, {0, 0}), at(kT0 + 0.1));
   EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots);
   // An hour of silence later the flood is still kept: nothing says those robots are gone.
-  core.onState(stateOf(2, kT0 + 3600, {1, 0}, 0, {0, 0}), kT0 + 3600);
+  core.onState(stateOf(2, kT0 + 3600, {1, 0}, 0, {0, 0}), at(kT0 + 3600));
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
   EXPECT_EQ(core.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots + 1);
   // Robot 1000 leaves the view: its slot is free for robot 2.
   ObservedState left = stateOf(1000, kT0 + 3600, {0, 0}, 0, {0, 0});
   left.status = TrackStatus::kLeftView;
-  left.last_seen_time = kT0 + 0.1;
-  core.onState(left, kT0 + 3600);
+  left.last_seen_time = at(kT0 + 0.1);
+  core.onState(left, at(kT0 + 3600));
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots - 1);
   EXPECT_EQ(core.counters().neighbors_left_view, 1u);
-  core.onState(stateOf(2, kT0 + 3600.1, {1, 0}, 0, {0, 0}), kT0 + 3600.1);
+  core.onState(stateOf(2, kT0 + 3600.1, {1, 0}, 0, {0, 0}), at(kT0 + 3600.1));
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
 }
 
@@ -361,14 +363,14 @@ TEST(AgentCore, AFloodOfStrangeIdsLeavesRoomForTheLabsRobots) {
   AgentCore core(config);
   constexpr int kFlood = 5000;
   for (int i = 0; i < kFlood; ++i) {
-    core.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), kT0);
+    core.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), at(kT0));
   }
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots - 2);  // 2 and 3 kept free
   core.onGoal({1, {5.0, 0.0}, 0.25});
-  core.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), kT0 + 0.1);
-  core.onState(stateOf(3, kT0 + 0.1, {0.0, 3.0}, 0, {0, 0}), kT0 + 0.1);
+  core.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), at(kT0 + 0.1));
+  core.onState(stateOf(3, kT0 + 0.1, {0.0, 3.0}, 0, {0, 0}), at(kT0 + 0.1));
   EXPECT_EQ(core.trackedRobots(), AgentCore::kMaxTrackedRobots);
-  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0.25, 0}), kT0 + 0.1));
+  ASSERT_TRUE(core.onState(stateOf(1, kT0 + 0.1, {0, 0}, 0, {0.25, 0}), at(kT0 + 0.1)));
   // Robot 2, 1 m ahead on the way, is the nearest neighbour planned against.
   const auto neighbors = core.lastNeighbors();
   EXPECT_TRUE(std::any_of(neighbors.begin(), neighbors.end(), [](const NeighborDisc& n) {
@@ -377,9 +379,9 @@ TEST(AgentCore, AFloodOfStrangeIdsLeavesRoomForTheLabsRobots) {
   // Without the list the same flood hides robot 2.
   AgentCore open(configFor(1));
   for (int i = 0; i < kFlood; ++i) {
-    open.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), kT0);
+    open.onState(stateOf(1000 + i, kT0, {50, 50}, 0, {0, 0}), at(kT0));
   }
-  open.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), kT0 + 0.1);
+  open.onState(stateOf(2, kT0 + 0.1, {1.0, 0.05}, 0, {0, 0}), at(kT0 + 0.1));
   EXPECT_EQ(open.counters().dropped_out_of_range, kFlood - AgentCore::kMaxTrackedRobots + 1);
 }
 
@@ -393,8 +395,8 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
   AgentCore core(config);
   core.onGoal({1, {20.0, 0.0}, 0.25});
   // Robot 2 stands 2.5 m ahead, a little to the left, last measured at kT0.
-  core.onState(stateOf(2, kT0, {2.5, 0.3}, 0.0, {0, 0}), kT0);
-  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0));
+  core.onState(stateOf(2, kT0, {2.5, 0.3}, 0.0, {0, 0}), at(kT0));
+  ASSERT_TRUE(core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), at(kT0)));
   ASSERT_EQ(core.lastNeighbors().size(), 1u);
   EXPECT_DOUBLE_EQ(core.lastNeighbors()[0].state.radius, 0.17);
   EXPECT_LT(core.lastNeighbors()[0].state.position_sigma, 1e-2);
@@ -404,7 +406,7 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
   for (const double age : {1.0, 2.0, 5.0}) {
     const double t = kT0 + age;
     // The own robot is measured every frame and stands where it is (the scene frozen at t).
-    const auto output = core.onState(stateOf(1, t, {0, 0}, 0, {0.25, 0}), t);
+    const auto output = core.onState(stateOf(1, t, {0, 0}, 0, {0.25, 0}), at(t));
     ASSERT_TRUE(output) << age;
     EXPECT_EQ(output->stop, StopReason::kNone) << age;
     ASSERT_EQ(core.lastNeighbors().size(), 1u) << age;
@@ -416,7 +418,7 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
     EXPECT_GT(avoided.state.position_sigma, previous_sigma) << age;
     previous_sigma = avoided.state.position_sigma;
     EXPECT_FALSE(avoided.cooperative) << age;
-    EXPECT_NEAR(core.dataAge(t).oldest_neighbor, age, 1e-6);
+    EXPECT_NEAR(core.dataAge(at(t)).oldest_neighbor, age, 1e-6);
     // The chosen velocity does not enter the grown obstacle.
     const auto obstacles = core.planner().lastObstacles();
     ASSERT_EQ(obstacles.size(), 1u);
@@ -426,7 +428,7 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
   }
   // At 5 s the grown disc (0.17 + 2.47 m) covers the robot: it does not drive towards the
   // neighbour.
-  const auto output = core.onState(stateOf(1, kT0 + 5.1, {0, 0}, 0, {0.0, 0}), kT0 + 5.1);
+  const auto output = core.onState(stateOf(1, kT0 + 5.1, {0, 0}, 0, {0.0, 0}), at(kT0 + 5.1));
   ASSERT_TRUE(output);
   EXPECT_LE(output->left + output->right, 1e-9);
 }
@@ -441,9 +443,9 @@ TEST(AgentCore, ANeighbourTheCameraLostGrowsUntilItsAgentHasStoppedIt) {
     core.onGoal({1, {20.0, 0.0}, 0.25});
     ObservedState other = stateOf(2, kT0 + age, {3.0, 2.0}, 0.0, {0, 0}, cooperative);
     other.status = TrackStatus::kPredicted;
-    other.last_seen_time = kT0;
-    core.onState(other, kT0 + age);
-    core.onState(stateOf(1, kT0 + age, {0, 0}, 0, {0.25, 0}), kT0 + age);
+    other.last_seen_time = at(kT0);
+    core.onState(other, at(kT0 + age));
+    core.onState(stateOf(1, kT0 + age, {0, 0}, 0, {0.25, 0}), at(kT0 + age));
     EXPECT_EQ(core.lastNeighbors().size(), 1u);
     EXPECT_FALSE(core.lastNeighbors()[0].cooperative);
     return core.lastNeighbors()[0].state.position_sigma;  // the state's own is 1e-3
@@ -457,14 +459,14 @@ TEST(AgentCore, ANeighbourTheCameraLostGrowsUntilItsAgentHasStoppedIt) {
 TEST(AgentCore, ANeighbourThatLeftTheViewIsForgotten) {
   AgentCore core(configFor(1));
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  core.onState(stateOf(2, kT0, {1.0, 0.0}, 0.0, {0, 0}), kT0);
-  core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0);
+  core.onState(stateOf(2, kT0, {1.0, 0.0}, 0.0, {0, 0}), at(kT0));
+  core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), at(kT0));
   EXPECT_EQ(core.lastNeighbors().size(), 1u);
   ObservedState left = stateOf(2, kT0 + 0.6, {1.0, 0.0}, 0.0, {0, 0});
   left.status = TrackStatus::kLeftView;
-  left.last_seen_time = kT0;
-  core.onState(left, kT0 + 0.6);
-  core.onState(stateOf(1, kT0 + 0.6, {0, 0}, 0, {0.25, 0}), kT0 + 0.6);
+  left.last_seen_time = at(kT0);
+  core.onState(left, at(kT0 + 0.6));
+  core.onState(stateOf(1, kT0 + 0.6, {0, 0}, 0, {0.25, 0}), at(kT0 + 0.6));
   EXPECT_EQ(core.lastNeighbors().size(), 0u);
   EXPECT_EQ(core.trackedRobots(), 0u);
 }
@@ -478,20 +480,20 @@ TEST(AgentCore, LateOwnDataSlowsThenStops) {
   config.default_cycle = 0.1;  // slowing starts at 0.2 s
   AgentCore core(config);
   core.onGoal({1, {3.0, 0.0}, 0.25});
-  const auto fresh = core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), kT0 + 0.01);
+  const auto fresh = core.onState(stateOf(1, kT0, {0, 0}, 0, {0.25, 0}), at(kT0 + 0.01));
   ASSERT_TRUE(fresh);
   EXPECT_NEAR(fresh->left, 0.25, 1e-9);
-  EXPECT_EQ(core.dataAge(kT0 + 0.01).speed_scale, 1.0);
+  EXPECT_EQ(core.dataAge(at(kT0 + 0.01)).speed_scale, 1.0);
   // Held at 0.35 s: scale (0.5 - 0.35) / (0.5 - 0.2) = 0.5.
-  const WheelOutput held = core.hold(kT0 + 0.35);
+  const WheelOutput held = core.hold(at(kT0 + 0.35));
   EXPECT_EQ(held.stop, StopReason::kNone);
   // Tolerances: a 1.7e9 s stamp carries ~2e-7 s of rounding into the ages.
   EXPECT_NEAR(held.left, 0.125, 1e-6);
   EXPECT_NEAR(held.right, 0.125, 1e-6);
-  EXPECT_NEAR(core.dataAge(kT0 + 0.35).speed_scale, 0.5, 1e-6);
-  EXPECT_EQ(core.hold(kT0 + 0.51).stop, StopReason::kStaleState);
+  EXPECT_NEAR(core.dataAge(at(kT0 + 0.35)).speed_scale, 0.5, 1e-6);
+  EXPECT_EQ(core.hold(at(kT0 + 0.51)).stop, StopReason::kStaleState);
   // A state that arrives 0.35 s after its capture: planned with half the speed limit.
-  const auto late = core.onState(stateOf(1, kT0 + 1.0, {0, 0}, 0, {0.25, 0}), kT0 + 1.35);
+  const auto late = core.onState(stateOf(1, kT0 + 1.0, {0, 0}, 0, {0.25, 0}), at(kT0 + 1.35));
   ASSERT_TRUE(late);
   EXPECT_EQ(late->stop, StopReason::kNone);
   EXPECT_NEAR(late->left, 0.125, 1e-6);
@@ -508,19 +510,19 @@ TEST(AgentCore, OwnStateAgesFromItsLastMeasurementNotItsCaptureTime) {
   core.onGoal({1, {3.0, 0.0}, 0.25});
   ObservedState predicted = stateOf(1, kT0 + 0.6, {0, 0}, 0, {0.25, 0});
   predicted.status = TrackStatus::kPredicted;
-  predicted.last_seen_time = kT0;
-  const auto output = core.onState(predicted, kT0 + 0.6);
+  predicted.last_seen_time = at(kT0);
+  const auto output = core.onState(predicted, at(kT0 + 0.6));
   ASSERT_TRUE(output);
   EXPECT_EQ(output->stop, StopReason::kStaleState);
   EXPECT_EQ(output->left, 0.0);
   // Its own robot left the view: stopped too.
   ObservedState left = stateOf(1, kT0 + 0.7, {0, 0}, 0, {0.25, 0});
   left.status = TrackStatus::kLeftView;
-  EXPECT_EQ(core.onState(left, kT0 + 0.7)->stop, StopReason::kStaleState);
+  EXPECT_EQ(core.onState(left, at(kT0 + 0.7))->stop, StopReason::kStaleState);
   // A last-seen stamp after the capture stamp is impossible: dropped.
   ObservedState bad = stateOf(2, kT0 + 0.8, {1, 0}, 0, {0, 0});
-  bad.last_seen_time = kT0 + 0.9;
-  EXPECT_FALSE(core.onState(bad, kT0 + 0.8));
+  bad.last_seen_time = at(kT0 + 0.9);
+  EXPECT_FALSE(core.onState(bad, at(kT0 + 0.8)));
   EXPECT_EQ(core.counters().dropped_out_of_range, 1u);
 }
 

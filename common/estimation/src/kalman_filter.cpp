@@ -41,7 +41,7 @@ double largestEigenSqrt(const Eigen::Matrix2d& block) {
 ConstantVelocityKalmanFilter::ConstantVelocityKalmanFilter(const KalmanParams& params)
     : params_(params) {}
 
-void ConstantVelocityKalmanFilter::initialize(const Eigen::Vector2d& p_W, double t) {
+void ConstantVelocityKalmanFilter::initialize(const Eigen::Vector2d& p_W, WallTime t) {
   x_ << p_W, 0.0, 0.0;
   P_.setZero();
   const double ps = params_.initial_position_sigma;
@@ -51,15 +51,15 @@ void ConstantVelocityKalmanFilter::initialize(const Eigen::Vector2d& p_W, double
   initialized_ = true;
 }
 
-bool ConstantVelocityKalmanFilter::predict(double t) {
-  if (!initialized_ || !std::isfinite(t) || t < time_) return false;
-  propagate(t - time_, params_.accel_noise_density, x_, P_);
+bool ConstantVelocityKalmanFilter::predict(WallTime t) {
+  if (!initialized_ || t < time_) return false;
+  propagate(seconds(t - time_), params_.accel_noise_density, x_, P_);
   time_ = t;
   return true;
 }
 
-bool ConstantVelocityKalmanFilter::update(const Eigen::Vector2d& p_W, double t) {
-  if (!p_W.allFinite() || !std::isfinite(t)) return false;
+bool ConstantVelocityKalmanFilter::update(const Eigen::Vector2d& p_W, WallTime t) {
+  if (!p_W.allFinite()) return false;
   if (!initialized_) {
     initialize(p_W, t);
     return true;
@@ -89,11 +89,11 @@ double ConstantVelocityKalmanFilter::velocitySigmaOf(const Covariance& P) {
   return largestEigenSqrt(P.bottomRightCorner<2, 2>());
 }
 
-void ConstantVelocityKalmanFilter::extrapolate(double t, State& x, Covariance& P) const {
+void ConstantVelocityKalmanFilter::extrapolate(WallTime t, State& x, Covariance& P) const {
   x = x_;
   P = P_;
-  if (initialized_ && std::isfinite(t) && t > time_) {
-    propagate(t - time_, params_.accel_noise_density, x, P);
+  if (initialized_ && t > time_) {
+    propagate(seconds(t - time_), params_.accel_noise_density, x, P);
   }
 }
 

@@ -33,7 +33,7 @@ TEST(KalmanFilter, ConstantVelocityTrackConvergesWithConsistentCovariance) {
   for (int k = 0; k < 600; ++k) {
     const double t = k * dt;
     const Eigen::Vector2d truth = Eigen::Vector2d(-1.0, 0.5) + velocity * t;
-    ASSERT_TRUE(filter.update(truth + Eigen::Vector2d(noise(rng), noise(rng)), t));
+    ASSERT_TRUE(filter.update(truth + Eigen::Vector2d(noise(rng), noise(rng)), wallTimeAt(t)));
     expectSymmetricPositiveDefinite(filter.covariance());
     if (k < 30) continue;
     ConstantVelocityKalmanFilter::State error;
@@ -49,28 +49,28 @@ TEST(KalmanFilter, ConstantVelocityTrackConvergesWithConsistentCovariance) {
 
 TEST(KalmanFilter, PredictionGrowsUncertaintyAndMovesTheMean) {
   ConstantVelocityKalmanFilter filter;
-  filter.update({0.0, 0.0}, 0.0);
-  filter.update({0.025, 0.0}, 0.1);
-  filter.update({0.05, 0.0}, 0.2);
+  filter.update({0.0, 0.0}, wallTimeAt(0.0));
+  filter.update({0.025, 0.0}, wallTimeAt(0.1));
+  filter.update({0.05, 0.0}, wallTimeAt(0.2));
   const double sigma_before = filter.positionSigma();
   ConstantVelocityKalmanFilter::State x;
   ConstantVelocityKalmanFilter::Covariance P;
-  filter.extrapolate(1.2, x, P);
+  filter.extrapolate(wallTimeAt(1.2), x, P);
   EXPECT_GT(ConstantVelocityKalmanFilter::positionSigmaOf(P), sigma_before);
   EXPECT_GT(x(0), filter.position().x());
   expectSymmetricPositiveDefinite(P);
-  EXPECT_DOUBLE_EQ(filter.time(), 0.2);  // extrapolate does not change the filter
+  EXPECT_EQ(filter.time(), wallTimeAt(0.2));  // extrapolate does not change the filter
 }
 
 TEST(KalmanFilter, RejectsNonFiniteAndPastMeasurements) {
   ConstantVelocityKalmanFilter filter;
-  EXPECT_FALSE(filter.update({NAN, 0.0}, 0.0));
+  EXPECT_FALSE(filter.update({NAN, 0.0}, wallTimeAt(0.0)));
   EXPECT_FALSE(filter.initialized());
-  EXPECT_TRUE(filter.update({1.0, 1.0}, 1.0));
-  EXPECT_FALSE(filter.update({1.0, 1.0}, 0.5));
-  EXPECT_FALSE(filter.update({1.0, INFINITY}, 2.0));
-  EXPECT_FALSE(filter.predict(0.5));
-  EXPECT_DOUBLE_EQ(filter.time(), 1.0);
+  EXPECT_TRUE(filter.update({1.0, 1.0}, wallTimeAt(1.0)));
+  EXPECT_FALSE(filter.update({1.0, 1.0}, wallTimeAt(0.5)));
+  EXPECT_FALSE(filter.update({1.0, INFINITY}, wallTimeAt(2.0)));
+  EXPECT_FALSE(filter.predict(wallTimeAt(0.5)));
+  EXPECT_EQ(filter.time(), wallTimeAt(1.0));
   EXPECT_TRUE(filter.state().allFinite());
 }
 

@@ -32,8 +32,8 @@ void agentCycle(benchmark::State& state, bool with_dds) {
   core.onGoal({0, {4.0, 0.0}, 0.25});
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  double t = 1.7e9;
-  auto stateOf = [](int id, double time, Eigen::Vector2d p, Eigen::Vector2d v) {
+  hrvo::WallTime t = hrvo::wallTimeAt(1.7e9);
+  auto stateOf = [](int id, hrvo::WallTime time, Eigen::Vector2d p, Eigen::Vector2d v) {
     hrvo::agent::ObservedState s;
     s.robot_id = id;
     s.capture_time = time;
@@ -54,7 +54,7 @@ void agentCycle(benchmark::State& state, bool with_dds) {
     others.push_back(stateOf(id, t, p, 0.25 * Eigen::Vector2d(unit(rng), unit(rng)).normalized()));
   }
   for (auto _ : state) {
-    t += 1.0 / 15.0;
+    t += hrvo::fromSeconds(1.0 / 15.0);
     for (auto& other : others) {
       other.capture_time = t;
       core.onState(other, t);

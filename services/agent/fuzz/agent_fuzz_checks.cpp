@@ -19,7 +19,7 @@ using hrvo::fuzz::FuzzInput;
 using hrvo::fuzz::Problem;
 
 constexpr int kOwnId = 1;
-constexpr double kNow0 = 1.7e9;  // [s] wall clock, as the node passes it
+const WallTime kNow0 = wallTimeAt(1.7e9);  // wall clock, as the node passes it
 
 Problem problem(std::string_view what, std::string_view detail = {}) {
   std::string text(what);
@@ -56,33 +56,38 @@ Problem checkWheels(const WheelOutput& out, const AgentConfig& config) {
 
 bool same(const WheelOutput& a, const WheelOutput& b) {
   return a.left == b.left && a.right == b.right && a.stop == b.stop &&
-         a.state_capture_stamp_ns == b.state_capture_stamp_ns;
+         a.state_capture_time == b.state_capture_time;
 }
 
-/// A capture time: recent (valid), in the past, in the far future, or any number.
-double captureTime(FuzzInput& in, double now) {
+/// Any stamp a message can carry (builtin_interfaces/Time: int32 seconds, nanoseconds < 1e9).
+WallTime anyStamp(FuzzInput& in) {
+  return WallTime(std::chrono::seconds(static_cast<std::int32_t>(in.u32())) +
+                  std::chrono::nanoseconds(in.u32() % 1'000'000'000U));
+}
+
+/// A capture time: recent (valid), in the past, in the far future, or any stamp.
+WallTime captureTime(FuzzInput& in, WallTime now) {
   switch (in.index(4)) {
     case 0:
-      return now - in.uniform(0.0, 0.3);
+      return now - fromSeconds(in.uniform(0.0, 0.3));
     case 1:
-      return now - in.uniform(1.0, 1e6);
+      return now - fromSeconds(in.uniform(1.0, 1e6));
     case 2:
-      return now + in.uniform(1.0, 1e9);
+      return now + fromSeconds(in.uniform(1.0, 1e8));
     default:
-      return in.number(0.0, now);
+      return anyStamp(in);
   }
 }
 
 /// Half the samples are plausible throughout; the others may carry a hostile value in any field.
-ObservedState randomState(FuzzInput& in, double now) {
+ObservedState randomState(FuzzInput& in, WallTime now) {
   const bool hostile = in.flag();
   const auto number = [&](double low, double high) {
     return hostile ? in.number(low, high) : in.uniform(low, high);
   };
   ObservedState s;
   s.robot_id = hostile ? in.id(0, 4) : static_cast<int>(in.index(5));
-  s.capture_time = hostile ? captureTime(in, now) : now - in.uniform(0.0, 0.2);
-  s.capture_stamp_ns = static_cast<std::int64_t>(in.u64());
+  s.capture_time = hostile ? captureTime(in, now) : now - fromSeconds(in.uniform(0.0, 0.2));
   s.sequence_number = in.u32();
   s.p_W = {number(-3.0, 3.0), number(-3.0, 3.0)};
   s.heading = number(-4.0, 4.0);
@@ -97,30 +102,30 @@ ObservedState randomState(FuzzInput& in, double now) {
       break;
     case 1:
       s.status = TrackStatus::kPredicted;
-      s.last_seen_time = hostile ? in.number(0.0, now + 1.0) : s.capture_time - in.uniform(0.0, 5.0);
+      s.last_seen_time =
+          hostile ? anyStamp(in) : s.capture_time - fromSeconds(in.uniform(0.0, 5.0));
       break;
     default:
       s.status = TrackStatus::kLeftView;
-      s.last_seen_time = s.capture_time - in.uniform(0.0, 2.0);
+      s.last_seen_time = s.capture_time - fromSeconds(in.uniform(0.0, 2.0));
       break;
   }
   return s;
 }
 
 // Stamped outside the window the agent takes around its clock.
-bool untimely(const ObservedState& s, double now, const AgentConfig& config) {
-  return s.capture_time - now > config.accepted_stamps.max_ahead ||
-         now - s.capture_time > config.accepted_stamps.max_behind;
+bool untimely(const ObservedState& s, WallTime now, const AgentConfig& config) {
+  const double ahead = seconds(s.capture_time - now);
+  return ahead > config.accepted_stamps.max_ahead || -ahead > config.accepted_stamps.max_behind;
 }
 
 bool invalid(const ObservedState& s) {
-  const bool finite = std::isfinite(s.capture_time) && s.p_W.allFinite() && s.v_W.allFinite() &&
-                      std::isfinite(s.heading) && s.covariance.allFinite() &&
-                      std::isfinite(s.radius);
-  const double last_seen = s.last_seen_time.value_or(s.capture_time);
-  return !finite || !std::isfinite(last_seen) || s.robot_id < 0 || !(s.radius > 0.0) ||
-         (s.covariance.diagonal().array() < 0.0).any() || !(s.capture_time > 0.0) ||
-         !(last_seen > 0.0) || last_seen > s.capture_time;
+  const bool finite = s.p_W.allFinite() && s.v_W.allFinite() && std::isfinite(s.heading) &&
+                      s.covariance.allFinite() && std::isfinite(s.radius);
+  const WallTime last_seen = s.last_seen_time.value_or(s.capture_time);
+  return !finite || s.robot_id < 0 || !(s.radius > 0.0) ||
+         (s.covariance.diagonal().array() < 0.0).any() || s.capture_time <= WallTime() ||
+         last_seen <= WallTime() || last_seen > s.capture_time;
 }
 
 std::uint64_t dropped(const AgentCounters& c) {
@@ -134,8 +139,8 @@ Problem checkAgentSamples(std::span<const std::uint8_t> input) {
   AgentConfig config;
   config.robot_id = kOwnId;
   AgentCore core(config);
-  double now = kNow0;
-  std::optional<double> own_capture;
+  WallTime now = kNow0;
+  std::optional<WallTime> own_capture;
   for (int event = 0; event < 500 && !in.empty(); ++event) {
     const WheelOutput before = core.hold(now);
     const AgentCounters counters = core.counters();
@@ -196,7 +201,7 @@ Problem checkAgentSamples(std::span<const std::uint8_t> input) {
         core.onEmergencyStop(in.index(4) == 0);
         break;
       case 4:
-        now += in.uniform(0.0, 0.2);
+        now += fromSeconds(in.uniform(0.0, 0.2));
         break;
       default:
         if (Problem p = checkWheels(core.hold(now), config)) return p;

@@ -196,7 +196,7 @@ TEST(BatchSimulation, PreselectedNeighboursAreTheAgentsOwnChoice) {
   long compared = 0, unseen = 0;
   while (simulation.step()) {
     const auto frame = simulation.lastFrame();
-    const double now = 1000.0 + simulation.world().time();
+    const WallTime now = BatchSimulation::agentClock(simulation.world().time());
     for (int i = 0; i < 40; i += 3) {
       const auto own = std::find_if(frame.begin(), frame.end(), [&](const auto& state) {
         return state.robot_id == i + 1;

@@ -61,7 +61,7 @@ TEST(CtlJson, ASampleIsOneLineWithTheIdlsFieldNames) {
   state.x(1.25);
   state.y(-0.5);
   state.vx(std::numeric_limits<double>::quiet_NaN());
-  state.capture_stamp(dds::toStamp(dds::WallTime(seconds(1700000000) + milliseconds(250))));
+  state.capture_stamp(dds::toStamp(hrvo::WallTime(seconds(1700000000) + milliseconds(250))));
   const std::string line = jsonLine(toJson(state));
   EXPECT_EQ(line.find('\n'), std::string::npos);
   const auto parsed = nlohmann::json::parse(line);
@@ -93,7 +93,7 @@ TEST(CtlJson, BadUtf8InAStringDoesNotThrow) {
 }
 
 TEST(LabStatus, TheTableShowsEveryRobotAndServiceAndMarksTheSilentOnes) {
-  const dds::WallTime now(seconds(1700000100));
+  const hrvo::WallTime now(seconds(1700000100));
   LabStatus status;
   EXPECT_TRUE(status.empty());
   msg::RobotState state;

@@ -9,6 +9,8 @@
 namespace hrvo::lab {
 namespace {
 
+WallTime ns(std::int64_t since_epoch) { return WallTime(Duration(since_epoch)); }
+
 TEST(Distribution, QuantilesInterpolateBetweenOrderStatistics) {
   // 0..100: the q-quantile is 100 q exactly.
   std::vector<double> values;
@@ -31,17 +33,18 @@ TEST(LocalizationError, MatchesStatesToTheirFrameByStampAndId) {
       "5,1000,0.0,2,-1.0,0.0,0.0\n"
       "6,2000,0.1,1,1.1,2.0,0.0\n";
   const std::vector<StateSample> states = {
-      {1, 1000, 1.003, 2.004},  // 5 mm off
-      {2, 1000, -1.0, 0.0},     // exact
-      {1, 2000, 1.1, 2.01},     // 10 mm off
-      {1, 500, 9.0, 9.0},       // a frame before the mission: not in the truth, ignored
-      {3, 1000, 0.0, 0.0},      // no such robot in that frame: ignored
+      {1, ns(1000), 1.003, 2.004, {}},  // 5 mm off
+      {2, ns(1000), -1.0, 0.0, {}},     // exact
+      {1, ns(2000), 1.1, 2.01, {}},     // 10 mm off
+      {1, ns(500), 9.0, 9.0, {}},       // a frame before the mission: not in the truth, ignored
+      {3, ns(1000), 0.0, 0.0, {}},      // no such robot in that frame: ignored
   };
   const Distribution d = localizationError(truth, "truth.csv", states);
   EXPECT_EQ(d.samples, 3u);
   EXPECT_NEAR(d.p50, 0.005, 1e-12);
   EXPECT_NEAR(d.max, 0.010, 1e-12);
-  EXPECT_EQ(firstCaptureNs(truth, "truth.csv"), 1000);
+  EXPECT_EQ(firstCapture(truth, "truth.csv"), ns(1000));
+  EXPECT_EQ(firstCapture("sequence,capture_stamp_ns,t,id,x,y,theta\n", "empty.csv"), std::nullopt);
 }
 
 TEST(LocalizationError, MalformedTruthNamesFileLineAndValue) {
@@ -73,7 +76,7 @@ TEST(CommandLatency, CountsCommandsFromStatesOfTheMissionOnly) {
       "1,3,0,0,1050000000,0,0\n"                // a stop without a state: ignored
       "2,1,900000000,0,905000000,0,0\n"         // before the mission's first frame: ignored
       "2,2,1100000000,1103000000,1104000000,0.1,0.1\n";  // 4 ms, the agent's command after 3
-  const CommandLatency latency = commandLatency(log, "commands.csv", 1000000000);
+  const CommandLatency latency = commandLatency(log, "commands.csv", ns(1000000000));
   const Distribution& d = latency.to_bridge;
   EXPECT_EQ(d.samples, 2u);
   EXPECT_NEAR(d.p50, 0.008, 1e-12);
@@ -81,16 +84,16 @@ TEST(CommandLatency, CountsCommandsFromStatesOfTheMissionOnly) {
   EXPECT_EQ(latency.to_command.samples, 2u);
   EXPECT_NEAR(latency.to_command.p50, 0.0065, 1e-12);
   EXPECT_NEAR(latency.to_command.max, 0.010, 1e-12);
-  EXPECT_THROW(commandLatency("robot_id\n", "c.csv", 0), std::runtime_error);
+  EXPECT_THROW(commandLatency("robot_id\n", "c.csv", ns(0)), std::runtime_error);
 }
 
 TEST(StateLatency, CaptureToReceiptOfTheMissionsStates) {
   const std::vector<StateSample> states = {
-      {1, 1000000000, 0.0, 0.0, 1005000000},  // 5 ms
-      {2, 1000000000, 0.0, 0.0, 1009000000},  // 9 ms
-      {1, 900000000, 0.0, 0.0, 901000000},    // before the mission: ignored
-      {3, 1100000000, 0.0, 0.0, 0}};          // receive time unknown: ignored
-  const Distribution d = stateLatency(states, 1000000000);
+      {1, ns(1000000000), 0.0, 0.0, ns(1005000000)},  // 5 ms
+      {2, ns(1000000000), 0.0, 0.0, ns(1009000000)},  // 9 ms
+      {1, ns(900000000), 0.0, 0.0, ns(901000000)},    // before the mission: ignored
+      {3, ns(1100000000), 0.0, 0.0, std::nullopt}};   // receive time unknown: ignored
+  const Distribution d = stateLatency(states, ns(1000000000));
   EXPECT_EQ(d.samples, 2u);
   EXPECT_NEAR(d.p50, 0.007, 1e-12);
   EXPECT_NEAR(d.max, 0.009, 1e-12);

@@ -77,12 +77,12 @@ void BM_CoreProcessFrame(benchmark::State& state) {
   config.scan.windows = state.range(2) != 0;
   LocalizationCore core(config);
   std::vector<double> latencies;
-  double t = 0.0;
+  hrvo::WallTime t = hrvo::wallTimeAt(1.7e9);
   std::size_t k = 0;
   int used = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    const FrameResult result = core.processFrame(test::viewOf(frames[k++ % frames.size()]), t += 1.0 / 15.0);
+    const FrameResult result = core.processFrame(test::viewOf(frames[k++ % frames.size()]), t += hrvo::fromSeconds(1.0 / 15.0));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     benchmark::DoNotOptimize(result.states.data());

@@ -22,7 +22,7 @@ namespace {
 using hrvo::fuzz::FuzzInput;
 using hrvo::fuzz::Problem;
 
-constexpr double kT0 = 1.7e9;  // [s] a capture time as the camera stamps it
+const WallTime kT0 = wallTimeAt(1.7e9);  // a capture time as the camera stamps it
 
 Problem problem(std::string_view what, const std::string& detail = {}) {
   std::string text(what);
@@ -47,21 +47,23 @@ const LocalizationConfig& shippedConfig() {
 }
 
 /// A capture time relative to the last one: mostly a frame later, otherwise the same, earlier,
-/// far in the future or any number.
-double captureTime(FuzzInput& in, double last) {
+/// far in the future, unset, or any stamp a message can carry (int32 seconds, nanoseconds).
+WallTime captureTime(FuzzInput& in, WallTime last) {
   switch (in.index(8)) {
     case 0:
       return last;
     case 1:
-      return last - in.uniform(0.0, 10.0);
+      return last - fromSeconds(in.uniform(0.0, 10.0));
     case 2:
-      return last + in.uniform(1.0, 1e6);
+      return last + fromSeconds(in.uniform(1.0, 1e6));
     case 3:
-      return in.number(-1e300, 1e300);
+      if (in.flag()) return WallTime();
+      return WallTime(std::chrono::seconds(static_cast<std::int32_t>(in.u32())) +
+                      std::chrono::nanoseconds(in.u32() % 1'000'000'000U));
     case 4:
-      return last + in.number(0.0, 1.0);
+      return last + Duration(in.u32() % 1'000'000'000U);
     default:
-      return last + in.uniform(0.01, 0.2);
+      return last + fromSeconds(in.uniform(0.01, 0.2));
   }
 }
 
@@ -141,7 +143,7 @@ std::uint64_t accounted(const LocalizationCounters& c) {
          c.dropped_duplicate + c.dropped_bad_pose;
 }
 
-Problem checkState(const RobotStateOut& s, double capture_time) {
+Problem checkState(const RobotStateOut& s, WallTime capture_time) {
   if (s.capture_time != capture_time)
     return problem("a state not at the frame's time", robot(s.robot_id));
   if (!(s.last_seen <= s.capture_time)) {
@@ -172,7 +174,7 @@ Problem checkState(const RobotStateOut& s, double capture_time) {
 }
 
 /// One processDetections call and what must hold after it.
-Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<double>& last_time) {
+Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<WallTime>& last_time) {
   const LocalizationConfig& config = core.config();
   std::vector<vision::TagDetection> detections(in.index(7));
   // Contrasts measured (one per detection) or not (none: each judged as of kUnmeasuredContrast).
@@ -193,7 +195,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
   const auto contrastOf = [&](std::size_t k) {
     return measured ? contrasts[k] : std::optional<TagContrast>();
   };
-  const double stamp = captureTime(in, last_time.value_or(kT0));
+  const WallTime stamp = captureTime(in, last_time.value_or(kT0));
   const LocalizationCounters before = core.counters();
   const int tracked = core.trackedCount();
   const FrameResult result = measured ? core.processDetections(detections, contrasts, stamp)
@@ -202,9 +204,9 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
   if (after.frames_received != before.frames_received + 1) return problem("a frame not counted");
 
   FrameStatus expected = FrameStatus::kProcessed;
-  if (!std::isfinite(stamp)) {
+  if (stamp <= WallTime()) {
     expected = FrameStatus::kBadStamp;
-  } else if (last_time && !(stamp > *last_time)) {
+  } else if (last_time && stamp <= *last_time) {
     expected = FrameStatus::kStale;
   }
   if (result.status != expected) return problem("a frame with the wrong status");
@@ -281,7 +283,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<dou
 
 /// A frame buffer that does not match the camera (nullptr, wrong size, short buffer): dropped as
 /// a bad image whatever its stamp.
-Problem badFrameEvent(FuzzInput& in, LocalizationCore& core, std::optional<double>& last_time) {
+Problem badFrameEvent(FuzzInput& in, LocalizationCore& core, std::optional<WallTime>& last_time) {
   static const std::vector<std::uint8_t> buffer(4096, 128);
   FrameView frame;
   frame.data = in.flag() ? buffer.data() : nullptr;
@@ -326,7 +328,7 @@ Problem badFrameEvent(FuzzInput& in, LocalizationCore& core, std::optional<doubl
 hrvo::fuzz::Problem checkLocalizationSamples(std::span<const std::uint8_t> input) {
   FuzzInput in(input);
   LocalizationCore core(shippedConfig());
-  std::optional<double> last_time;
+  std::optional<WallTime> last_time;
   for (int event = 0; event < 300 && !in.empty(); ++event) {
     const Problem p = in.index(8) == 0 ? badFrameEvent(in, core, last_time)
                                        : detectionsEvent(in, core, last_time);

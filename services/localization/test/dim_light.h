@@ -159,7 +159,7 @@ inline LightTally tallyTrueTags(LocalizationCore& core, const LightCase& light, 
     const auto robots = lightScene(seed * 1000 + static_cast<std::uint32_t>(k), spread);
     renderer.render(robots, frame);
     time += 1.0;
-    tally.add(tallyFrame(core.processFrame(viewOf(frame), time), robots,
+    tally.add(tallyFrame(core.processFrame(viewOf(frame), at(time)), robots,
                          std::vector<bool>(robots.size(), false)));
   }
   return tally;
@@ -273,7 +273,7 @@ inline LightTally tallyFakes(LocalizationCore& core, const LightCase& light, dou
         exposed.convertTo(frame, CV_8U);
       }
       time += 1.0;
-      tally.add(tallyFrame(core.processFrame(viewOf(frame), time), robots, fake));
+      tally.add(tallyFrame(core.processFrame(viewOf(frame), at(time)), robots, fake));
     }
   }
   return tally;

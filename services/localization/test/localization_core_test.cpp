@@ -19,6 +19,7 @@ namespace hrvo::localization {
 namespace {
 
 using test::angleError;
+using test::at;
 using test::configWithTags;
 using test::gridScene;
 using test::simulatorCamera;
@@ -85,14 +86,14 @@ TEST(LocalizationAccuracy, SixteenTagsRenderedWithNoiseAndBlur) {
     const auto robots = gridScene(16, 100 + k);
     renderer.render(robots, frame);
     LocalizationCore core(configWithTags(16));  // fresh: the states are the raw measurements
-    const FrameResult result = core.processFrame(viewOf(frame), 1.0);
+    const FrameResult result = core.processFrame(viewOf(frame), at(1.0));
     ASSERT_EQ(result.status, FrameStatus::kProcessed);
     expected += 16;
     found += result.used;
     for (const RobotStateOut& state : result.states) {
       const auto& truth = robots[static_cast<std::size_t>(state.robot_id)];
       EXPECT_EQ(state.status, TrackStatus::kMeasured);
-      EXPECT_EQ(state.last_seen, 1.0);
+      EXPECT_EQ(state.last_seen, at(1.0));
       position_errors.push_back((state.p_W - Eigen::Vector2d(truth.x, truth.y)).norm());
       heading_errors.push_back(angleError(state.heading, truth.heading));
     }
@@ -139,7 +140,7 @@ TEST(LocalizationFilter, VelocityOfARobotAtQuarterMetrePerSecond) {
     robots[0].y = y;
     robots[0].heading = heading;
     renderer.render(robots, frame);
-    const FrameResult result = core.processFrame(viewOf(frame), t);
+    const FrameResult result = core.processFrame(viewOf(frame), at(t));
     ASSERT_EQ(result.status, FrameStatus::kProcessed);
     ASSERT_EQ(result.used, 4) << "frame " << k;
     const RobotStateOut& state = result.states[0];
@@ -195,7 +196,7 @@ TEST(LocalizationFilter, UnseenRobotIsPublishedAsLastMeasuredNeverForgotten) {
   for (int k = 0; k < 5; ++k) {
     const auto result = core.processDetections(
         {projectedDetection(camera, 0, 0.02 * k, 0.0, 0.0), projectedDetection(camera, 1, 1.0, 1.0, 1.0)},
-        k * dt);
+        at(k * dt));
     ASSERT_EQ(result.states.size(), 2U);
     last_p_W = result.states[0].p_W;
     last_v_W = result.states[0].v_W;
@@ -205,13 +206,13 @@ TEST(LocalizationFilter, UnseenRobotIsPublishedAsLastMeasuredNeverForgotten) {
   // growing, and still there long after it was lost.
   std::vector<double> heading_variances;
   for (int k = 5; k < 40; ++k) {
-    const auto result = core.processDetections({projectedDetection(camera, 1, 1.0, 1.0, 1.0)}, k * dt);
+    const auto result = core.processDetections({projectedDetection(camera, 1, 1.0, 1.0, 1.0)}, at(k * dt));
     ASSERT_EQ(result.states.size(), 2U) << "frame " << k;
     const RobotStateOut& state = result.states[0];
     ASSERT_EQ(state.robot_id, 0);
     EXPECT_EQ(state.status, TrackStatus::kPredicted);
-    EXPECT_DOUBLE_EQ(state.last_seen, 0.4);
-    EXPECT_DOUBLE_EQ(state.capture_time, k * dt);
+    EXPECT_EQ(state.last_seen, at(4 * dt));
+    EXPECT_EQ(state.capture_time, at(k * dt));
     EXPECT_EQ(state.p_W, last_p_W) << "frame " << k;
     EXPECT_EQ(state.v_W, last_v_W) << "frame " << k;
     EXPECT_DOUBLE_EQ(state.heading, 0.0);
@@ -224,7 +225,7 @@ TEST(LocalizationFilter, UnseenRobotIsPublishedAsLastMeasuredNeverForgotten) {
   // It comes back somewhere else: a new track starts there, without a jump velocity.
   const auto result = core.processDetections(
       {projectedDetection(camera, 0, -1.0, 0.5, 0.0), projectedDetection(camera, 1, 1.0, 1.0, 1.0)},
-      4.0);
+      at(4.0));
   ASSERT_EQ(result.states.size(), 2U);
   EXPECT_EQ(result.states[0].status, TrackStatus::kMeasured);
   EXPECT_NEAR(result.states[0].p_W.x(), -1.0, 1e-6);
@@ -249,16 +250,16 @@ TEST(LocalizationFilter, ARobotLostAtTheEdgeOfTheViewLeftIt) {
     const double x = edge->x() - 0.3 + step * k;
     core.processDetections({projectedDetection(camera, 0, x, edge->y(), 0.0),
                             projectedDetection(camera, 1, 0.0, 0.0, 0.0)},
-                           k * 0.1);
+                           at(k * 0.1));
   }
   int left_reports = 0;
   for (; k < 30; ++k) {
-    const auto result = core.processDetections({projectedDetection(camera, 1, 0.0, 0.0, 0.0)}, k * 0.1);
+    const auto result = core.processDetections({projectedDetection(camera, 1, 0.0, 0.0, 0.0)}, at(k * 0.1));
     for (const RobotStateOut& state : result.states) {
       if (state.robot_id != 0) continue;
       if (state.status == TrackStatus::kLeftView) {
         ++left_reports;
-        EXPECT_GT(k * 0.1 - state.last_seen, 0.35);
+        EXPECT_GT(seconds(at(k * 0.1) - state.last_seen), 0.35);
       } else {
         EXPECT_EQ(state.status, TrackStatus::kPredicted);
         EXPECT_EQ(left_reports, 0) << "published after it left, frame " << k;
@@ -272,22 +273,22 @@ TEST(LocalizationFilter, ARobotLostAtTheEdgeOfTheViewLeftIt) {
 
 TEST(LocalizationBadInput, EmptyAndWrongSizedFramesAreCountedAndChangeNothing) {
   LocalizationCore core(configWithTags(4));
-  EXPECT_EQ(core.processFrame(FrameView{}, 1.0).status, FrameStatus::kBadImage);
+  EXPECT_EQ(core.processFrame(FrameView{}, at(1.0)).status, FrameStatus::kBadImage);
   const cv::Mat small(384, 512, CV_8UC1, cv::Scalar(150));
-  EXPECT_EQ(core.processFrame(viewOf(small), 2.0).status, FrameStatus::kBadImage);
+  EXPECT_EQ(core.processFrame(viewOf(small), at(2.0)).status, FrameStatus::kBadImage);
   // The right size but a buffer shorter than step * height.
   const cv::Mat right(768, 1024, CV_8UC1, cv::Scalar(150));
   FrameView short_view = viewOf(right);
   short_view.size -= 1;
-  EXPECT_EQ(core.processFrame(short_view, 3.0).status, FrameStatus::kBadImage);
+  EXPECT_EQ(core.processFrame(short_view, at(3.0)).status, FrameStatus::kBadImage);
   FrameView bad_step = viewOf(right);
   bad_step.step = 1000;
   bad_step.size = 1000 * 768;
-  EXPECT_EQ(core.processFrame(bad_step, 4.0).status, FrameStatus::kBadImage);
+  EXPECT_EQ(core.processFrame(bad_step, at(4.0)).status, FrameStatus::kBadImage);
   EXPECT_EQ(core.counters().frames_bad_image, 4U);
   EXPECT_EQ(core.counters().frames_processed, 0U);
   // A good frame afterwards is processed: the bad ones did not move the clock.
-  EXPECT_EQ(core.processFrame(viewOf(right), 0.5).status, FrameStatus::kProcessed);
+  EXPECT_EQ(core.processFrame(viewOf(right), at(0.5)).status, FrameStatus::kProcessed);
 }
 
 TEST(LocalizationBadInput, NoTagsAndTwoHundredTags) {
@@ -296,7 +297,7 @@ TEST(LocalizationBadInput, NoTagsAndTwoHundredTags) {
   LocalizationCore core(configWithTags(16));
   cv::Mat frame;
   renderer.render({}, frame);
-  auto result = core.processFrame(viewOf(frame), 1.0);
+  auto result = core.processFrame(viewOf(frame), at(1.0));
   EXPECT_EQ(result.status, FrameStatus::kProcessed);
   EXPECT_EQ(result.detections, 0);
   EXPECT_TRUE(result.states.empty());
@@ -305,7 +306,7 @@ TEST(LocalizationBadInput, NoTagsAndTwoHundredTags) {
   // unknown ids. (One tag near a corner of the view, 18, is sometimes missed among so many.)
   const auto robots = gridScene(200, 9);
   renderer.render(robots, frame);
-  result = core.processFrame(viewOf(frame), 2.0);
+  result = core.processFrame(viewOf(frame), at(2.0));
   std::printf("200-tag frame: %d detected, %d used\n", result.detections, result.used);
   if (result.detections != 200) {
     vision::TagDetector detector;
@@ -326,21 +327,21 @@ TEST(LocalizationBadInput, NoTagsAndTwoHundredTags) {
   }
 }
 
-TEST(LocalizationBadInput, StampsGoingBackwardsOrNotFiniteAreDropped) {
+TEST(LocalizationBadInput, StampsGoingBackwardsOrUnsetAreDropped) {
   LocalizationCore core(configWithTags(2));
   const vision::CameraModel& camera = core.camera();
   const auto seen = [&] { return std::vector{projectedDetection(camera, 0, 0.0, 0.0, 0.0)}; };
-  EXPECT_EQ(core.processDetections(seen(), 10.0).status, FrameStatus::kProcessed);
-  EXPECT_EQ(core.processDetections(seen(), 9.9).status, FrameStatus::kStale);
-  EXPECT_EQ(core.processDetections(seen(), 10.0).status, FrameStatus::kStale);
-  EXPECT_EQ(core.processDetections(seen(), std::numeric_limits<double>::quiet_NaN()).status,
+  EXPECT_EQ(core.processDetections(seen(), at(10.0)).status, FrameStatus::kProcessed);
+  EXPECT_EQ(core.processDetections(seen(), at(9.9)).status, FrameStatus::kStale);
+  EXPECT_EQ(core.processDetections(seen(), at(10.0)).status, FrameStatus::kStale);
+  EXPECT_EQ(core.processDetections(seen(), WallTime()).status,
             FrameStatus::kBadStamp);
-  EXPECT_EQ(core.processDetections(seen(), std::numeric_limits<double>::infinity()).status,
+  EXPECT_EQ(core.processDetections(seen(), wallTimeAt(-1.0)).status,
             FrameStatus::kBadStamp);
-  const auto result = core.processDetections(seen(), 10.1);
+  const auto result = core.processDetections(seen(), at(10.1));
   EXPECT_EQ(result.status, FrameStatus::kProcessed);
   ASSERT_EQ(result.states.size(), 1U);
-  EXPECT_DOUBLE_EQ(result.states[0].capture_time, 10.1);
+  EXPECT_EQ(result.states[0].capture_time, at(10.1));
   EXPECT_EQ(core.counters().frames_stale, 2U);
   EXPECT_EQ(core.counters().frames_bad_stamp, 2U);
   EXPECT_EQ(core.counters().frames_processed, 2U);
@@ -360,9 +361,9 @@ TEST(LocalizationBadInput, BadDetectionsAreDroppedAndCounted) {
   auto wrong_size = projectedDetection(camera, 2, -1.0, 0.5, 0.0, 0.08, 0.3);
   auto duplicate_a = projectedDetection(camera, 1, 1.0, 1.0, 0.0);
   auto duplicate_b = projectedDetection(camera, 1, -1.0, -1.0, 0.0);
-  auto result = core.processDetections({hamming, margin, nan_corner, unknown}, 1.0);
+  auto result = core.processDetections({hamming, margin, nan_corner, unknown}, at(1.0));
   EXPECT_TRUE(result.states.empty());
-  result = core.processDetections({wrong_size, duplicate_a, duplicate_b}, 2.0);
+  result = core.processDetections({wrong_size, duplicate_a, duplicate_b}, at(2.0));
   EXPECT_TRUE(result.states.empty());
   const LocalizationCounters& c = core.counters();
   EXPECT_EQ(c.dropped_hamming, 1U);
@@ -379,11 +380,12 @@ TEST(LocalizationBadInput, NegativeHammingIsDropped) {
   LocalizationCore core(configWithTags(1));
   auto detection = projectedDetection(core.camera(), 0, 0.0, 0.0, 0.0);
   detection.hamming = -1;
-  EXPECT_TRUE(core.processDetections({detection}, 1.0).states.empty());
+  EXPECT_TRUE(core.processDetections({detection}, at(1.0)).states.empty());
   EXPECT_EQ(core.counters().dropped_hamming, 1U);
 }
 
-// Found by the fuzzer: a stamp far ahead of the last frame (1e300 s) predicted the track across
+// Found by the fuzzer: a stamp far ahead of the last frame (then 1e300 s; now the last second a
+// message stamp can hold) predicted the track across
 // the gap, and dt^3 in the process noise made the published state NaN. A gap longer than
 // lost_after now loses the track whether frames came in between or not; seen again, it starts
 // afresh and is finite.
@@ -393,10 +395,11 @@ TEST(LocalizationBadInput, AStampLeapingAheadStartsANewFiniteTrack) {
   for (int k = 0; k < 3; ++k) {
     core.processDetections({projectedDetection(camera, 0, 0.02 * k, 0.0, 0.0),
                             projectedDetection(camera, 1, 1.0, 1.0, 0.0)},
-                           1.0 + 0.1 * k);
+                           at(1.0 + 0.1 * k));
   }
   const auto result =
-      core.processDetections({projectedDetection(camera, 0, 0.5, 0.0, 0.0)}, 1e300);
+      core.processDetections({projectedDetection(camera, 0, 0.5, 0.0, 0.0)},
+                             wallTimeAt(2147483647.0));
   ASSERT_EQ(result.status, FrameStatus::kProcessed);
   ASSERT_EQ(result.states.size(), 2U);
   const RobotStateOut& seen = result.states[0];
@@ -406,8 +409,8 @@ TEST(LocalizationBadInput, AStampLeapingAheadStartsANewFiniteTrack) {
   EXPECT_EQ(seen.v_W, Eigen::Vector2d::Zero());  // a new track, no jump velocity
   const RobotStateOut& unseen = result.states[1];
   EXPECT_EQ(unseen.status, TrackStatus::kPredicted);  // lost inside the view: held
-  EXPECT_DOUBLE_EQ(unseen.last_seen, 1.2);
-  EXPECT_TRUE(unseen.covariance.allFinite());  // its last estimate, not extrapolated to 1e300
+  EXPECT_EQ(unseen.last_seen, at(1.0 + 0.1 * 2));
+  EXPECT_TRUE(unseen.covariance.allFinite());  // its last estimate, not extrapolated that far
   EXPECT_TRUE(unseen.p_W.allFinite());
   EXPECT_EQ(core.counters().tracks_lost, 1U);
   EXPECT_EQ(core.counters().tracks_started, 3U);

@@ -238,7 +238,7 @@ TEST(LocalizationLight, ReportOnRenderedFrames) {
     const auto robots = test::gridScene(16, 40);
     for (int k = 0; k < 5; ++k) {
       renderer.render(robots, frame);
-      report.add(core.processFrame(test::viewOf(frame), 1.0 + k).sightings);
+      report.add(core.processFrame(test::viewOf(frame), test::at(1.0 + k)).sightings);
     }
     std::vector<bool> warning;
     const auto lines = report.lines({0, 5, 15}, &warning);

@@ -17,6 +17,7 @@
 namespace hrvo::localization {
 namespace {
 
+using test::at;
 using test::configWithTags;
 using test::gridScene;
 using test::simulatorCamera;
@@ -166,8 +167,8 @@ TEST(LocalizationScan, WindowedTrackingGivesTheStatesOfWholeFrameTracking) {
   for (int k = 0; k < 30; ++k) {
     renderer.render(movingScene(k), frame);
     const double t = 10.0 + k / 15.0;
-    const FrameResult a = windowed.processFrame(viewOf(frame), t);
-    const FrameResult b = whole.processFrame(viewOf(frame), t);
+    const FrameResult a = windowed.processFrame(viewOf(frame), at(t));
+    const FrameResult b = whole.processFrame(viewOf(frame), at(t));
     ASSERT_EQ(a.used, 8) << "frame " << k;
     ASSERT_EQ(b.used, 8) << "frame " << k;
     for (std::size_t i = 0; i < a.states.size(); ++i) {
@@ -188,7 +189,7 @@ TEST(LocalizationScan, ARobotThatJumpedIsFoundByTheNextWholeFrame) {
   cv::Mat frame;
   for (int k = 0; k < 5; ++k) {
     renderer.render(movingScene(k), frame);
-    ASSERT_EQ(core.processFrame(viewOf(frame), k / 15.0).used, 8);
+    ASSERT_EQ(core.processFrame(viewOf(frame), at(k / 15.0)).used, 8);
   }
   // Robot 3 is carried more than a metre away between two frames: not in its window, and not in
   // this frame's band (the fifth: frames 1-4 had the first four).
@@ -200,10 +201,10 @@ TEST(LocalizationScan, ARobotThatJumpedIsFoundByTheNextWholeFrame) {
   const double row = camera.project(Eigen::Vector3d(1.0, 0.3, kTagHeight))->y();
   ASSERT_TRUE(row + 30 < band.y || row - 30 > band.y + band.height) << "row " << row;
   renderer.render(robots, frame);
-  const FrameResult missed = core.processFrame(viewOf(frame), 5 / 15.0);
+  const FrameResult missed = core.processFrame(viewOf(frame), at(5 / 15.0));
   EXPECT_EQ(missed.used, 7);
   const std::uint64_t whole_before = core.counters().frames_detected_whole;
-  const FrameResult next = core.processFrame(viewOf(frame), 6 / 15.0);
+  const FrameResult next = core.processFrame(viewOf(frame), at(6 / 15.0));
   EXPECT_EQ(next.used, 8);
   EXPECT_EQ(core.counters().frames_detected_whole, whole_before + 1);
 }
@@ -219,14 +220,14 @@ TEST(LocalizationScan, ARobotThatAppearsIsFoundWithinOneSweepOfTheBands) {
   seven.pop_back();  // robot 7 is not there yet
   for (int k = 0; k < 3; ++k) {
     renderer.render(seven, frame);
-    ASSERT_EQ(core.processFrame(viewOf(frame), k / 15.0).used, 7);
+    ASSERT_EQ(core.processFrame(viewOf(frame), at(k / 15.0)).used, 7);
   }
   const std::vector<vision::RobotAppearance> eight = movingScene(0);
   int frames = 0;
   for (int k = 3; k < 3 + config.scan.bands; ++k) {
     renderer.render(eight, frame);
     ++frames;
-    if (core.processFrame(viewOf(frame), k / 15.0).used == 8) break;
+    if (core.processFrame(viewOf(frame), at(k / 15.0)).used == 8) break;
   }
   EXPECT_LE(frames, config.scan.bands);
   EXPECT_EQ(core.trackedCount(), 8);

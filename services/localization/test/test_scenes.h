@@ -21,6 +21,9 @@
 namespace hrvo::localization::test {
 
 /// The q-quantile of `values` by nearest rank (q in [0, 1]); nothing for no values.
+/// The capture time `t` [s] after a test epoch (the core takes stamps at the epoch as unset).
+inline WallTime at(double t) { return wallTimeAt(1000.0 + t); }
+
 inline std::optional<double> quantile(std::vector<double> values, double q) {
   if (values.empty()) return std::nullopt;
   std::sort(values.begin(), values.end());

@@ -98,7 +98,7 @@ TEST_F(SimulatorProcess, PublishesCameraFramesOfTheRightSizeAndRate) {
   std::condition_variable changed;
   struct Entry {
     std::uint32_t sequence;
-    dds::WallTime stamp;
+    hrvo::WallTime stamp;
     std::chrono::steady_clock::time_point arrival;
     bool well_formed;
   };

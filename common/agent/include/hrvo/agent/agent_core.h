@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hrvo/base/stamp_window.h"
+#include "hrvo/base/time.h"
 #include "hrvo/hrvo/planner.h"
 #include "hrvo/hrvo/unseen_neighbor.h"
 
@@ -23,14 +24,13 @@ enum class TrackStatus {
   kLeftView,   ///< left the camera's view: forget it
 };
 
-/// One robot's state as the localization publishes it, in plain types. Times are seconds on the
-/// wall clock (CLOCK_REALTIME, as in DDS stamps); positions in the floor frame W.
+/// One robot's state as the localization publishes it, in plain types. Times are on the wall
+/// clock (CLOCK_REALTIME, as in DDS stamps, hrvo/base/time.h); positions in the floor frame W.
 struct ObservedState {
   int robot_id = -1;
-  double capture_time = 0.0;  ///< [s] capture time of the camera frame it came from
-  /// [ns] The same capture time exactly as stamped, handed back in WheelOutput so that a command
-  /// names its state without rounding (a double of 1.7e9 s only resolves ~0.2 us).
-  std::int64_t capture_stamp_ns = 0;
+  /// Capture time of the camera frame it came from, exactly as stamped (a command names its
+  /// state by it). Not after the epoch: unset, refused.
+  WallTime capture_time;
   std::uint32_t sequence_number = 0;
   Eigen::Vector2d p_W = Eigen::Vector2d::Zero();  ///< [m]
   double heading = 0.0;                           ///< [rad]
@@ -40,9 +40,9 @@ struct ObservedState {
   double radius = 0.0;  ///< [m]
   bool cooperative = true;
   TrackStatus status = TrackStatus::kMeasured;
-  /// [s] capture time of the last frame that measured the tag; absent: capture_time (a publisher
+  /// Capture time of the last frame that measured the tag; absent: capture_time (a publisher
   /// that does not track it). Never after capture_time.
-  std::optional<double> last_seen_time;
+  std::optional<WallTime> last_seen_time;
 };
 
 struct GoalInput {
@@ -59,8 +59,7 @@ const char* toString(StopReason reason);
 struct WheelOutput {
   double left = 0.0;                 ///< [m/s]
   double right = 0.0;                ///< [m/s]
-  double state_capture_time = 0.0;   ///< [s]; 0 when no state was used
-  std::int64_t state_capture_stamp_ns = 0;  ///< [ns] exact stamp of that state; 0 when none
+  std::optional<WallTime> state_capture_time;  ///< of the state used; none before the first
   StopReason stop = StopReason::kNone;
   bool feasible = true;              ///< the HRVO had a free velocity (false: the fallback chose)
   /// Within goal_radius of the goal: the preferred velocity is zero, the robot moves only to let
@@ -131,10 +130,10 @@ struct DataAge {
   double oldest_neighbor = 0.0; ///< [s] longest a neighbour in the last plan had gone unseen
 };
 
-/// A neighbour's state as an agent avoids it at time `t` [s]: its estimate predicted to t and
+/// A neighbour's state as an agent avoids it at time `t`: its estimate predicted to t and
 /// grown for the time it went unmeasured (predictUnseen), sigmas from its covariance.
 /// `policy.frame_allowance` is the agent's frame period.
-UnseenNeighbor neighborAt(const ObservedState& other, double t, const UnseenPolicy& policy);
+UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPolicy& policy);
 
 /// The robot agent of Fig. 3, free of DDS, threads and clocks: states, goals and the emergency
 /// stop go in with the current time, wheel speeds come out.
@@ -167,13 +166,13 @@ class AgentCore {
   /// Invalid samples (non-finite fields, radius <= 0, negative variances, stamp not moving
   /// forward, stamp outside accepted_stamps around `now`) and a
   /// new robot beyond kMaxTrackedRobots are dropped and counted.
-  std::optional<WheelOutput> onState(const ObservedState& state, double now);
+  std::optional<WheelOutput> onState(const ObservedState& state, WallTime now);
   /// Takes this robot's own state like onState, but plans against `others` (the states of the
   /// other robots for this frame, any order) instead of the ones kept from onState. For a caller
   /// that preselects candidates from a crowd (the batch simulator's spatial index); the result is
   /// the same as onState's whenever `others` holds every robot that ranks among the
   /// max_neighbors nearest.
-  std::optional<WheelOutput> onOwnState(const ObservedState& state, double now,
+  std::optional<WheelOutput> onOwnState(const ObservedState& state, WallTime now,
                                         std::span<const ObservedState> others);
   /// Takes a goal sample; other robots' goals are ignored, invalid ones dropped and counted.
   void onGoal(const GoalInput& goal);
@@ -181,16 +180,16 @@ class AgentCore {
 
   /// What to publish when no new own state arrived for a command period: a stop if any stop
   /// condition holds at `now`, otherwise the last wheel speeds.
-  WheelOutput hold(double now) const;
+  WheelOutput hold(WallTime now) const;
 
   const AgentCounters& counters() const { return counters_; }
   /// Other robots whose latest state is kept (at most kMaxTrackedRobots).
   std::size_t trackedRobots() const { return others_.size(); }
   /// True once a state of this robot has been seen.
   bool seenOwnState() const { return own_.has_value(); }
-  StopReason stopReason(double now) const;
+  StopReason stopReason(WallTime now) const;
   /// The age of the data behind the command that hold(now) would send.
-  DataAge dataAge(double now) const;
+  DataAge dataAge(WallTime now) const;
   /// The neighbours of the last plan as avoided (predicted, grown), for inspection and tests.
   std::span<const NeighborDisc> lastNeighbors() const { return neighbors_; }
   const HrvoPlanner& planner() const { return planner_; }
@@ -200,18 +199,18 @@ class AgentCore {
   const VelocityChoice& lastChoice() const { return last_choice_; }
 
  private:
-  bool accept(const ObservedState& state, double now);
+  bool accept(const ObservedState& state, WallTime now);
   // Takes a valid own state and plans on it against `others`; nothing if it is not newer.
-  std::optional<WheelOutput> planOwn(const ObservedState& state, double now,
+  std::optional<WheelOutput> planOwn(const ObservedState& state, WallTime now,
                                      std::span<const ObservedState> others);
-  WheelOutput plan(double now, std::span<const ObservedState> others);
+  WheelOutput plan(WallTime now, std::span<const ObservedState> others);
   // True if `self` would touch a neighbour of neighbors_ within `horizon` [s].
   bool contactWithin(const DiscState& self, double horizon) const;
   // Fills neighbors_ with the max_neighbors nearest of `others` as avoided at time t.
-  void selectNeighbors(const ObservedState& own, std::span<const ObservedState> others, double t);
+  void selectNeighbors(const ObservedState& own, std::span<const ObservedState> others, WallTime t);
   double cycleTime() const;
   // [s] now - the last measurement of the own robot (infinite without one).
-  double ownAge(double now) const;
+  double ownAge(WallTime now) const;
   // Fraction of full speed allowed with own data `age` old (1 fresh, 0 stale).
   double speedScale(double age) const;
 
@@ -220,7 +219,7 @@ class AgentCore {
   std::vector<ObservedState> others_;  // the latest state of each other robot, one per id
   std::size_t listed_tracked_ = 0;     // of them, robots of config_.lab_ids
   std::optional<ObservedState> own_;
-  std::optional<double> previous_own_capture_;
+  std::optional<WallTime> previous_own_capture_;
   std::optional<GoalInput> goal_;
   bool at_goal_ = false;  // resting at the goal (see plan)
   bool emergency_stop_ = false;

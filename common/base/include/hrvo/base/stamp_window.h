@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include "hrvo/base/time.h"
+
 namespace hrvo {
 
 /// How far a received sample's stamp may lie from the receiver's own clock. "Newer wins" alone
@@ -13,14 +15,15 @@ struct StampWindow {
 
   enum class Verdict { kInside, kAhead, kBehind };
 
-  /// Where `stamp` [s] lies relative to the clock reading `now` [s] (same clock, e.g. seconds of
-  /// CLOCK_REALTIME). Non-finite stamps are the caller's to refuse first; here they are outside.
-  [[nodiscard]] Verdict judge(double stamp, double now) const {
-    if (!(stamp - now <= max_ahead)) return stamp > now ? Verdict::kAhead : Verdict::kBehind;
-    if (!(now - stamp <= max_behind)) return Verdict::kBehind;
+  /// Where `stamp` lies relative to the clock reading `now`. A window bound that is not a number
+  /// lets nothing in.
+  [[nodiscard]] Verdict judge(WallTime stamp, WallTime now) const {
+    const double ahead = seconds(stamp - now);
+    if (!(ahead <= max_ahead)) return Verdict::kAhead;
+    if (!(-ahead <= max_behind)) return Verdict::kBehind;
     return Verdict::kInside;
   }
-  [[nodiscard]] bool contains(double stamp, double now) const {
+  [[nodiscard]] bool contains(WallTime stamp, WallTime now) const {
     return judge(stamp, now) == Verdict::kInside;
   }
 };

@@ -10,10 +10,9 @@
 #include <string>
 #include <vector>
 
-namespace hrvo::dds {
+#include "hrvo/base/time.h"
 
-/// Clock of DDS time stamps: CLOCK_REALTIME of the machine that stamped.
-using WallTime = std::chrono::system_clock::time_point;
+namespace hrvo::dds {
 
 enum class InstanceState {
   kAlive,      ///< at least one live writer, not disposed

@@ -3,6 +3,8 @@
 
 #include <Eigen/Core>
 
+#include "hrvo/base/time.h"
+
 namespace hrvo::estimation {
 
 /// Noise model of the constant-velocity filter.
@@ -26,17 +28,17 @@ class ConstantVelocityKalmanFilter {
 
   explicit ConstantVelocityKalmanFilter(const KalmanParams& params = {});
 
-  /// Starts the track at measured position p_W [m] at time t [s]; velocity 0.
-  void initialize(const Eigen::Vector2d& p_W, double t);
+  /// Starts the track at measured position p_W [m] at time t; velocity 0.
+  void initialize(const Eigen::Vector2d& p_W, WallTime t);
   bool initialized() const { return initialized_; }
 
-  /// Predicts the state to time t [s]. t earlier than the filter's time is ignored (returns false).
-  bool predict(double t);
+  /// Predicts the state to time t. t earlier than the filter's time is ignored (returns false).
+  bool predict(WallTime t);
   /// Predicts to t, then fuses the position measurement p_W [m]. Returns false (and changes
   /// nothing) if p_W is not finite or t is earlier than the filter's time.
-  bool update(const Eigen::Vector2d& p_W, double t);
+  bool update(const Eigen::Vector2d& p_W, WallTime t);
 
-  double time() const { return time_; }
+  WallTime time() const { return time_; }
   const State& state() const { return x_; }
   const Covariance& covariance() const { return P_; }
   Eigen::Vector2d position() const { return x_.head<2>(); }
@@ -50,12 +52,12 @@ class ConstantVelocityKalmanFilter {
   static double velocitySigmaOf(const Covariance& P);
 
   /// State and covariance extrapolated to time t without changing the filter.
-  void extrapolate(double t, State& x, Covariance& P) const;
+  void extrapolate(WallTime t, State& x, Covariance& P) const;
 
  private:
   KalmanParams params_;
   bool initialized_ = false;
-  double time_ = 0.0;
+  WallTime time_;
   State x_ = State::Zero();
   Covariance P_ = Covariance::Identity();
 };
