@@ -51,6 +51,8 @@ add_subdirectory(common/config)
 add_subdirectory(common/dds_settings)
 add_subdirectory(common/world)
 add_subdirectory(common/agent)
+# The DDS-free libraries above as a CMake package for other projects: find_package(hrvo).
+include(HrvoPackage)
 
 # DDS contracts: types generated from idl/ at build time, and the typed wrappers.
 option(HRVO_WITH_DDS "Build the DDS types, the dds library and the DDS services" ON)

@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Project-wide helpers: one warnings policy and one sanitizer switch for every target.
 
+include(GNUInstallDirs)
+
 set(_hrvo_known_sanitizers "" address undefined thread "address,undefined")
 if(NOT HRVO_SANITIZER IN_LIST _hrvo_known_sanitizers)
   message(FATAL_ERROR "HRVO_SANITIZER='${HRVO_SANITIZER}' is not one of: address, undefined, thread, address,undefined (or empty)")
@@ -105,4 +107,18 @@ function(hrvo_add_benchmark name)
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
   hrvo_target_warnings(${name})
+endfunction()
+
+# hrvo_install_library(<target> EXPORT_NAME <name>): <target> and the headers under its include/
+# installed into the hrvo CMake package (HrvoPackage.cmake), where find_package(hrvo) gives it as
+# hrvo::<name>, component hrvo_dev. For the DDS-free libraries only: the package needs Eigen
+# alone. The target's include directory must be $<BUILD_INTERFACE:...>$<INSTALL_INTERFACE:...>.
+function(hrvo_install_library target)
+  cmake_parse_arguments(ARG "" "EXPORT_NAME" "" ${ARGN})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${ARG_EXPORT_NAME})
+  install(TARGETS ${target} EXPORT hrvoTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT hrvo_dev
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT hrvo_dev)
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+          COMPONENT hrvo_dev)
 endfunction()

@@ -8,9 +8,13 @@ add_library(hrvo_core
   src/unseen_neighbor.cpp
 )
 add_library(hrvo::hrvo ALIAS hrvo_core)
-target_include_directories(hrvo_core PUBLIC include)
+target_include_directories(hrvo_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(hrvo_core PUBLIC cxx_std_20)
 target_link_libraries(hrvo_core PUBLIC Eigen3::Eigen)
 hrvo_target_warnings(hrvo_core)
+# In the hrvo CMake package (find_package(hrvo)) as hrvo::hrvo.
+hrvo_install_library(hrvo_core EXPORT_NAME hrvo)
 
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(hrvo_test
