@@ -9,6 +9,7 @@ hrvo_target_warnings(batch_sim_core)
 add_executable(hrvo-sim main.cpp)
 target_link_libraries(hrvo-sim PRIVATE hrvo::batch_sim_core hrvo::sys hrvo::base hrvo::cli hrvo::log)
 hrvo_target_warnings(hrvo-sim)
+install(TARGETS hrvo-sim COMPONENT hrvo_sim)
 
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(batch_sim_test SOURCES test/batch_sim_test.cpp LIBS hrvo::batch_sim_core)

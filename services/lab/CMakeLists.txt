@@ -22,8 +22,11 @@ target_link_libraries(hrvo-lab PRIVATE hrvo::lab_core hrvo::lab_figure hrvo::dds
 target_compile_definitions(hrvo-lab PRIVATE
   HRVO_LAB_DEFAULT_CONFIG="${PROJECT_SOURCE_DIR}/config/lab/lab.yaml")
 hrvo_target_warnings(hrvo-lab)
-# The services it starts are found next to it (build/services/<service>/hrvo-<service>).
+# The services it starts are found next to it (installed: <prefix>/bin; in the build tree
+# build/services/<service>/hrvo-<service>), its lab file in the installed configs
+# (deploy/systemd/CMakeLists.txt) or the source tree.
 add_dependencies(hrvo-lab hrvo-simulator hrvo-localization hrvo-bridge hrvo-agent)
+install(TARGETS hrvo-lab COMPONENT hrvo_lab)
 
 # The services' own loaders judge the settings the lab writes for them.
 hrvo_add_fuzz_checks(lab_fuzz_checks SOURCES fuzz/lab_fuzz_checks.cpp LIBS hrvo::lab_core

@@ -117,13 +117,28 @@ sys::UniqueFd claimDomain(int domain) {
   return fd;
 }
 
+fs::path selfDirectory() {
+  std::error_code error;
+  return fs::read_symlink("/proc/self/exe", error).parent_path();
+}
+
+fs::path defaultLabConfig(const fs::path& self_dir, const fs::path& build_default) {
+  fs::path dir = self_dir.lexically_normal();
+  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing separator
+  // The build tree keeps hrvo-lab in services/lab; only an install puts it in <prefix>/bin.
+  if (dir.filename() != "bin") return build_default;
+  const fs::path prefix = dir.parent_path();
+  const fs::path config_dir =
+      prefix == "/usr" || prefix == "/usr/local" ? fs::path("/etc/hrvo") : prefix / "etc" / "hrvo";
+  return config_dir / "lab" / "lab.yaml";
+}
+
 fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
   std::vector<fs::path> candidates;
   if (!bin_dir.empty()) {
     candidates.push_back(bin_dir / name);
   } else {
-    std::error_code error;
-    const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+    const fs::path self = selfDirectory();
     candidates.push_back(self / name);
     candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
   }

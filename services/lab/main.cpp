@@ -19,6 +19,7 @@
 #include "hrvo/log/log.h"
 #include "lab_plan.h"
 #include "lab_runner.h"
+#include "lab_staging.h"
 
 namespace {
 
@@ -89,14 +90,14 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // the options may follow the command
   lab::LabOptions options;
-  options.config = HRVO_LAB_DEFAULT_CONFIG;
+  options.config = lab::defaultLabConfig(lab::selfDirectory(), HRVO_LAB_DEFAULT_CONFIG);
   std::vector<std::string> kill_agents;
   std::vector<std::string> prefixes;
   std::vector<std::string> agent_prefixes;
   std::optional<int> domain;
   app.add_option("--out", options.out_dir, "output directory of the run")->required();
   app.add_option("--config", options.config,
-                 std::string("lab file (default ") + HRVO_LAB_DEFAULT_CONFIG + ")");
+                 "lab file (default " + options.config.string() + ")");
   app.add_option("--bin-dir", options.bin_dir,
                  "directory of the service binaries (default: next to hrvo-lab)");
   app.add_option("--fault", options.simulator_faults,
