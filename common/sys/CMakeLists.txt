@@ -1,8 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
 # hrvo::sys: POSIX plumbing every service shares: UniqueFd (serial links, signalfd, eventfd,
-# inotify, lock files), the atomic output file and free space. The C library only.
+# inotify, lock files), the atomic output file, free space and where an installed executable
+# finds its configs. The C library only.
 add_library(hrvo_sys
   src/free_space.cpp
+  src/install_layout.cpp
   src/output_file.cpp
   src/unique_fd.cpp
 )

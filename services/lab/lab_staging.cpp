@@ -13,6 +13,7 @@
 
 #include "hrvo/config/yaml_map.h"
 #include "hrvo/sys/free_space.h"
+#include "hrvo/sys/install_layout.h"
 #include "hrvo/sys/output_file.h"
 
 namespace hrvo::lab {
@@ -117,20 +118,9 @@ sys::UniqueFd claimDomain(int domain) {
   return fd;
 }
 
-fs::path selfDirectory() {
-  std::error_code error;
-  return fs::read_symlink("/proc/self/exe", error).parent_path();
-}
-
 fs::path defaultLabConfig(const fs::path& self_dir, const fs::path& build_default) {
-  fs::path dir = self_dir.lexically_normal();
-  if (!dir.has_filename()) dir = dir.parent_path();  // a trailing separator
-  // The build tree keeps hrvo-lab in services/lab; only an install puts it in <prefix>/bin.
-  if (dir.filename() != "bin") return build_default;
-  const fs::path prefix = dir.parent_path();
-  const fs::path config_dir =
-      prefix == "/usr" || prefix == "/usr/local" ? fs::path("/etc/hrvo") : prefix / "etc" / "hrvo";
-  return config_dir / "lab" / "lab.yaml";
+  const std::optional<fs::path> installed = sys::installedConfigDir(self_dir);
+  return installed ? *installed / "lab" / "lab.yaml" : build_default;
 }
 
 fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
@@ -138,7 +128,7 @@ fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
   if (!bin_dir.empty()) {
     candidates.push_back(bin_dir / name);
   } else {
-    const fs::path self = selfDirectory();
+    const fs::path self = sys::executableDirectory();
     candidates.push_back(self / name);
     candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
   }

@@ -63,14 +63,11 @@ sys::UniqueFd claimDomain(int domain);
 /// @throws config::ConfigError naming where it looked and --bin-dir
 std::filesystem::path findBinary(const std::string& name, const std::filesystem::path& bin_dir);
 
-/// The lab file hrvo-lab reads without --config. Installed (`self_dir` is `<prefix>/bin`): the
-/// installed configs' lab/lab.yaml, in /etc/hrvo for the prefixes /usr and /usr/local, else in
-/// <prefix>/etc/hrvo (where deploy/systemd/install_configs.cmake puts them). In the build tree:
-/// `build_default` (the source tree's config/lab/lab.yaml).
+/// The lab file hrvo-lab in `self_dir` reads without --config: installed, lab/lab.yaml of the
+/// installed configs (sys::installedConfigDir); in the build tree `build_default` (the source
+/// tree's config/lab/lab.yaml).
 std::filesystem::path defaultLabConfig(const std::filesystem::path& self_dir,
                                        const std::filesystem::path& build_default);
-/// The directory of the running executable (/proc/self/exe); empty if unknown.
-std::filesystem::path selfDirectory();
 
 /// `argv` behind a service's --prefix words, in which "{id}", "{name}" and "{out}" become
 /// `id`, `name` and `out` (LabOptions::prefixes); no prefix: `argv` itself.

@@ -17,6 +17,7 @@
 #include "hrvo/cli/validators.h"
 #include "hrvo/config/yaml_map.h"
 #include "hrvo/log/log.h"
+#include "hrvo/sys/install_layout.h"
 #include "lab_plan.h"
 #include "lab_runner.h"
 #include "lab_staging.h"
@@ -90,7 +91,7 @@ int run(int argc, char** argv) {
   app.require_subcommand(1);
   app.fallthrough();  // the options may follow the command
   lab::LabOptions options;
-  options.config = lab::defaultLabConfig(lab::selfDirectory(), HRVO_LAB_DEFAULT_CONFIG);
+  options.config = lab::defaultLabConfig(hrvo::sys::executableDirectory(), HRVO_LAB_DEFAULT_CONFIG);
   std::vector<std::string> kill_agents;
   std::vector<std::string> prefixes;
   std::vector<std::string> agent_prefixes;

@@ -17,6 +17,7 @@
 #include "hrvo/dds/error.h"
 #include "hrvo/log/log.h"
 #include "hrvo/world/metrics.h"
+#include "hrvo/sys/install_layout.h"
 #include "hrvo/sys/output_file.h"
 #include "simulator_config.h"
 #include "simulator_core.h"
@@ -114,8 +115,11 @@ int run(int argc, char** argv) {
     core.emplace(scenario, config,
                  start_on_goals ? sim::SimulatorCore::Start::kOnRequest
                                 : sim::SimulatorCore::Start::kNow);
-    participant = config.dds.value_or(
-        hrvo::dds::ParticipantConfig{HRVO_DDS_QOS_FILE, std::string(hrvo::dds::kDefaultParticipantProfile), 0});
+    // Without a dds section: the lab's profiles, installed or the source tree's.
+    const auto installed = hrvo::sys::installedConfigDir(hrvo::sys::executableDirectory());
+    participant = config.dds.value_or(hrvo::dds::ParticipantConfig{
+        installed ? *installed / "dds" / "hrvo_qos.xml" : std::filesystem::path(HRVO_DDS_QOS_FILE),
+        std::string(hrvo::dds::kDefaultParticipantProfile), 0});
     participant = hrvo::dds::applyEnvironment(participant);
   } catch (const hrvo::config::ConfigError& error) {  // the settings or the scenario file
     fail(error.what());

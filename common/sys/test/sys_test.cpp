@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// hrvo::sys: descriptor ownership, the atomic output file and free space.
+// hrvo::sys: descriptor ownership, the atomic output file, free space and the install layout.
 
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hrvo/sys/free_space.h"
+#include "hrvo/sys/install_layout.h"
 #include "hrvo/sys/output_file.h"
 #include "hrvo/sys/unique_fd.h"
 
@@ -76,6 +77,15 @@ TEST(FreeSpace, OfADirectoryAndNothingForNoDirectory) {
   std::error_code why;
   EXPECT_FALSE(freeBytes("/no/such/directory/here", &why));
   EXPECT_EQ(why, std::errc::no_such_file_or_directory) << why.message();
+}
+
+TEST(InstallLayout, InstalledConfigsAreInEtcHrvoOrUnderThePrefixAndNoneInTheBuildTree) {
+  EXPECT_EQ(installedConfigDir("/usr/local/bin"), fs::path("/etc/hrvo"));
+  EXPECT_EQ(installedConfigDir("/usr/bin/"), fs::path("/etc/hrvo"));
+  EXPECT_EQ(installedConfigDir("/opt/hrvo/bin"), fs::path("/opt/hrvo/etc/hrvo"));
+  EXPECT_EQ(installedConfigDir("/src/hrvo/build/services/lab"), std::nullopt);
+  EXPECT_EQ(installedConfigDir(""), std::nullopt) << "/proc/self/exe unreadable";
+  EXPECT_FALSE(executableDirectory().empty());
 }
 
 }  // namespace

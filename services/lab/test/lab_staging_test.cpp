@@ -102,10 +102,8 @@ TEST_F(StagingTest, AMissingBinaryNamesWhereItLookedAndTheFlag) {
 TEST(DefaultLabConfig, InstalledReadsTheInstalledConfigsAndTheBuildTreeTheSourceTree) {
   const fs::path source = "/src/hrvo/config/lab/lab.yaml";
   EXPECT_EQ(defaultLabConfig("/usr/local/bin", source), "/etc/hrvo/lab/lab.yaml");
-  EXPECT_EQ(defaultLabConfig("/usr/bin/", source), "/etc/hrvo/lab/lab.yaml");
   EXPECT_EQ(defaultLabConfig("/opt/hrvo/bin", source), "/opt/hrvo/etc/hrvo/lab/lab.yaml");
   EXPECT_EQ(defaultLabConfig("/src/hrvo/build/services/lab", source), source);
-  EXPECT_EQ(defaultLabConfig("", source), source) << "/proc/self/exe unreadable";
 }
 
 TEST_F(StagingTest, FilesAreCopiedBesideTheRunAndEarlierOutputsNamed) {

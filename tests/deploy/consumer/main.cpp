@@ -23,12 +23,12 @@ bool check(bool ok, const char* what) {
 }
 
 // [m] The closest the two discs' centres come over `horizon` [s] at their velocities.
-double closestApproach(const hrvo::DiscState& a, const hrvo::Vector2& v_a,
-                       const hrvo::DiscState& b, const hrvo::Vector2& v_b, double horizon) {
+double closestApproach(const hrvo::DiscState& a, const hrvo::Vector2& v_a, const hrvo::DiscState& b,
+                       const hrvo::Vector2& v_b, double horizon) {
   const hrvo::Vector2 p = b.p_W - a.p_W;
   const hrvo::Vector2 v = v_b - v_a;
-  const double t = v.squaredNorm() > 0.0 ? std::clamp(-p.dot(v) / v.squaredNorm(), 0.0, horizon)
-                                         : 0.0;
+  const double t =
+      v.squaredNorm() > 0.0 ? std::clamp(-p.dot(v) / v.squaredNorm(), 0.0, horizon) : 0.0;
   return (p + t * v).norm();
 }
 
@@ -51,9 +51,9 @@ int main() {
   bool ok = true;
   ok &= check(choice_a.feasible && choice_b.feasible, "a free velocity exists");
   ok &= check(choice_a.velocity.allFinite() && choice_b.velocity.allFinite(), "finite");
-  ok &= check(choice_a.velocity.norm() <= kMaxSpeed + 1e-9 &&
-                  choice_b.velocity.norm() <= kMaxSpeed + 1e-9,
-              "within max speed");
+  ok &= check(
+      choice_a.velocity.norm() <= kMaxSpeed + 1e-9 && choice_b.velocity.norm() <= kMaxSpeed + 1e-9,
+      "within max speed");
   ok &= check(!planner_a.lastObstacles()[0].contains(choice_a.velocity) &&
                   !planner_b.lastObstacles()[0].contains(choice_b.velocity),
               "outside the obstacle");
@@ -62,16 +62,15 @@ int main() {
   // Each keeps the other on the same side (the HRVO's tie-break, velocity_obstacle.h), so the
   // two sidesteps are opposite in the world frame.
   ok &= check(choice_a.velocity.y() * choice_b.velocity.y() < 0.0, "they pass the same way");
-  ok &= check(closestApproach(a, choice_a.velocity, b, choice_b.velocity, 10.0) >=
-                  2.0 * kRadius - 1e-6,
-              "they pass without touching");
+  ok &= check(
+      closestApproach(a, choice_a.velocity, b, choice_b.velocity, 10.0) >= 2.0 * kRadius - 1e-6,
+      "they pass without touching");
 
   // The other exported libraries link as well.
-  ok &= check(std::abs(hrvo::kinematics::wrapAngle(3.0 * std::numbers::pi) - std::numbers::pi) <
-                  1e-9 ||
-                  std::abs(hrvo::kinematics::wrapAngle(3.0 * std::numbers::pi) +
-                           std::numbers::pi) < 1e-9,
-              "kinematics::wrapAngle(3 pi) is +-pi");
+  ok &= check(
+      std::abs(hrvo::kinematics::wrapAngle(3.0 * std::numbers::pi) - std::numbers::pi) < 1e-9 ||
+          std::abs(hrvo::kinematics::wrapAngle(3.0 * std::numbers::pi) + std::numbers::pi) < 1e-9,
+      "kinematics::wrapAngle(3 pi) is +-pi");
   hrvo::estimation::ConstantVelocityKalmanFilter filter;
   filter.initialize(a.p_W, 0.0);
   ok &= check(filter.update({0.04, 0.0}, 0.1), "estimation: the filter takes a measurement");
