@@ -7,8 +7,9 @@
 #   configs -> /etc/hrvo for the prefixes /usr/local and /usr, else <prefix>/etc/hrvo (staging),
 #              component hrvo_config; an existing file is kept (it holds this lab's edits) and
 #              the shipped one is written beside it as <name>.dist (install_configs.cmake).
-#              hrvo-lab installed reads lab/lab.yaml there (services/lab/lab_staging.h,
-#              defaultLabConfig), whose templates, QoS profiles and scenarios it names beside it.
+#              Installed executables look for them there (hrvo::sys::installedConfigDir, the
+#              same rule): hrvo-lab reads lab/lab.yaml, which names the templates, QoS profiles
+#              and scenarios beside it.
 # The units name /usr/local/bin/hrvo-* and /etc/hrvo/...: install with the default prefix.
 set(HRVO_INSTALL_SYSTEMD_UNITDIR "lib/systemd/system" CACHE STRING
     "Where the systemd units are installed, relative to the install prefix")
