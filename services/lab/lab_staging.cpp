@@ -13,6 +13,7 @@
 
 #include "hrvo/config/yaml_map.h"
 #include "hrvo/sys/free_space.h"
+#include "hrvo/sys/install_layout.h"
 #include "hrvo/sys/output_file.h"
 
 namespace hrvo::lab {
@@ -117,13 +118,17 @@ sys::UniqueFd claimDomain(int domain) {
   return fd;
 }
 
+fs::path defaultLabConfig(const fs::path& self_dir, const fs::path& build_default) {
+  const std::optional<fs::path> installed = sys::installedConfigDir(self_dir);
+  return installed ? *installed / "lab" / "lab.yaml" : build_default;
+}
+
 fs::path findBinary(const std::string& name, const fs::path& bin_dir) {
   std::vector<fs::path> candidates;
   if (!bin_dir.empty()) {
     candidates.push_back(bin_dir / name);
   } else {
-    std::error_code error;
-    const fs::path self = fs::read_symlink("/proc/self/exe", error).parent_path();
+    const fs::path self = sys::executableDirectory();
     candidates.push_back(self / name);
     candidates.push_back(self / ".." / name.substr(std::string("hrvo-").size()) / name);
   }

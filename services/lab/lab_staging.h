@@ -63,6 +63,12 @@ sys::UniqueFd claimDomain(int domain);
 /// @throws config::ConfigError naming where it looked and --bin-dir
 std::filesystem::path findBinary(const std::string& name, const std::filesystem::path& bin_dir);
 
+/// The lab file hrvo-lab in `self_dir` reads without --config: installed, lab/lab.yaml of the
+/// installed configs (sys::installedConfigDir); in the build tree `build_default` (the source
+/// tree's config/lab/lab.yaml).
+std::filesystem::path defaultLabConfig(const std::filesystem::path& self_dir,
+                                       const std::filesystem::path& build_default);
+
 /// `argv` behind a service's --prefix words, in which "{id}", "{name}" and "{out}" become
 /// `id`, `name` and `out` (LabOptions::prefixes); no prefix: `argv` itself.
 std::vector<std::string> wrapCommand(const std::vector<std::string>* prefix, const std::string& id,
