@@ -72,8 +72,8 @@ int main() {
           std::abs(hrvo::kinematics::wrapAngle(3.0 * std::numbers::pi) + std::numbers::pi) < 1e-9,
       "kinematics::wrapAngle(3 pi) is +-pi");
   hrvo::estimation::ConstantVelocityKalmanFilter filter;
-  filter.initialize(a.p_W, 0.0);
-  ok &= check(filter.update({0.04, 0.0}, 0.1), "estimation: the filter takes a measurement");
+  filter.initialize(a.p_W, hrvo::wallTimeAt(1.0));
+  ok &= check(filter.update({0.04, 0.0}, hrvo::wallTimeAt(1.1)), "estimation: the filter takes a measurement");
   ok &= check(hrvo::agent::toString(hrvo::agent::StopReason::kEmergencyStop) != nullptr,
               "agent: a stop reason has a name");
   return ok ? 0 : 1;
