@@ -12,49 +12,41 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // [m/s] Slack on the max-speed circle so that candidates computed on it count as inside.
 constexpr double kSpeedTolerance = 1e-9;
 
-// Intersection of rays a + s * da and b + t * db with s, t >= 0, if any.
-bool intersectRays(const Vector2& a, const Vector2& da, const Vector2& b, const Vector2& db,
-                   Vector2& out) {
-  const double denominator = det(da, db);
-  // Parallel sides meet nowhere useful: any common point is also a projection or an apex.
-  if (std::abs(denominator) < 1e-12) return false;
-  const Vector2 ab = b - a;
-  const double s = det(ab, db) / denominator;
-  const double t = det(ab, da) / denominator;
-  if (s < 0.0 || t < 0.0) return false;
-  out = a + s * da;
-  return true;
-}
-
-// Points of ray o + t * d (t >= 0, d unit) on the circle |x| = radius; returns how many.
-int intersectRayCircle(const Vector2& o, const Vector2& d, double radius, Vector2 out[2]) {
-  const double b = o.dot(d);
-  const double c = o.squaredNorm() - radius * radius;
-  const double discriminant = b * b - c;
-  if (discriminant < 0.0) return 0;
-  const double root = std::sqrt(discriminant);
-  int count = 0;
-  for (const double t : {-b - root, -b + root}) {
-    if (t >= 0.0) out[count++] = o + t * d;
+// The open stretch (begin, end) of the line o + t * d inside the open cone, empty when begin >= end.
+// Each side bounds the line to one half-line: f0 + f1 * t > 0.
+void stretchInside(const VelocityObstacle& cone, const Vector2& o, const Vector2& d,
+                   double& begin, double& end) {
+  begin = -kInfinity;
+  end = kInfinity;
+  const Vector2 w = o - cone.apex;
+  const double f[2][2] = {{det(cone.right, w), det(cone.right, d)},
+                          {det(w, cone.left), det(d, cone.left)}};
+  for (const auto& [f0, f1] : f) {
+    if (f1 > 0.0) {
+      begin = std::max(begin, -f0 / f1);
+    } else if (f1 < 0.0) {
+      end = std::min(end, -f0 / f1);
+    } else if (!(f0 > 0.0)) {
+      end = -kInfinity;  // parallel to this side and outside it
+    }
   }
-  return count;
 }
 
 }  // namespace
 
 bool VelocitySolver::isFree(const Vector2& v, std::span<const VelocityObstacle> obstacles,
-                            double max_speed, int skip_a, int skip_b) {
+                            double max_speed, int skip) {
   if (v.squaredNorm() > (max_speed + kSpeedTolerance) * (max_speed + kSpeedTolerance)) {
     return false;
   }
   // Candidates near each other are mostly blocked by the same cone: try the last blocker first.
   const int count = static_cast<int>(obstacles.size());
-  if (last_blocker_ < count && last_blocker_ != skip_a && last_blocker_ != skip_b &&
+  if (last_blocker_ < count && last_blocker_ != skip &&
       obstacles[last_blocker_].contains(v)) {
     return false;
   }
   for (int k = 0; k < count; ++k) {
-    if (k == skip_a || k == skip_b || k == last_blocker_) continue;
+    if (k == skip || k == last_blocker_) continue;
     if (obstacles[k].contains(v)) {
       last_blocker_ = k;
       return false;
@@ -63,76 +55,106 @@ bool VelocitySolver::isFree(const Vector2& v, std::span<const VelocityObstacle> 
   return true;
 }
 
+bool VelocitySolver::nearestFreeOnRay(const Ray& ray, std::span<const VelocityObstacle> obstacles,
+                                      const Vector2& v_pref, double max_speed, Vector2& point) {
+  const Vector2& o = ray.origin;
+  const Vector2& d = ray.direction;
+  const double t_projection = (v_pref - o).dot(d);
+  const double t = std::clamp(t_projection, ray.t_min, ray.t_max);
+  if (isFree(o + t * d, obstacles, max_speed, ray.obstacle)) {
+    point = o + t * d;
+    return true;
+  }
+  // The blocked stretch around t, from the cone that holds t, reaches on as far as the cones that
+  // hold its ends: walk each end outwards until it is free or leaves [t_min, t_max]. Each cone
+  // is met at most once (its whole stretch is taken in), and mostly one or two are.
+  double begin = 0.0;
+  double end = 0.0;
+  stretchInside(obstacles[last_blocker_], o, d, begin, end);
+  const int limit = static_cast<int>(obstacles.size());
+  bool begin_free = false;
+  for (int step = 0; step < limit && begin >= ray.t_min; ++step) {
+    if (isFree(o + begin * d, obstacles, max_speed, ray.obstacle)) {
+      begin_free = true;
+      break;
+    }
+    double next_begin = 0.0;
+    double next_end = 0.0;
+    stretchInside(obstacles[last_blocker_], o, d, next_begin, next_end);
+    if (!(next_begin < begin)) break;  // no progress (rounding): take this end as blocked
+    begin = next_begin;
+    end = std::max(end, next_end);
+  }
+  bool end_free = false;
+  for (int step = 0; step < limit && end <= ray.t_max; ++step) {
+    if (isFree(o + end * d, obstacles, max_speed, ray.obstacle)) {
+      end_free = true;
+      break;
+    }
+    double next_begin = 0.0;
+    double next_end = 0.0;
+    stretchInside(obstacles[last_blocker_], o, d, next_begin, next_end);
+    if (!(next_end > end)) break;
+    end = next_end;
+  }
+  if (!begin_free && !end_free) return false;
+  const bool take_begin =
+      begin_free && (!end_free || std::abs(begin - t_projection) <= std::abs(end - t_projection));
+  point = o + (take_begin ? begin : end) * d;
+  return true;
+}
+
 VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles,
                                      const Vector2& v_pref, double max_speed) {
   max_speed = std::max(max_speed, 0.0);
   last_blocker_ = 0;
-  if (isFree(v_pref, obstacles, max_speed, -1, -1)) return {v_pref, true};
+  if (isFree(v_pref, obstacles, max_speed, -1)) return {v_pref, true};
 
-  // Projections of v_pref on every side, nearest first.
+  // Every side's stretch within max speed, by its distance from v_pref: no point of it is nearer.
   rays_.clear();
   for (int k = 0; k < static_cast<int>(obstacles.size()); ++k) {
     for (const Vector2* direction : {&obstacles[k].left, &obstacles[k].right}) {
-      Ray ray;
-      ray.origin = obstacles[k].apex;
-      ray.direction = *direction;
-      const double t = std::max(0.0, (v_pref - ray.origin).dot(ray.direction));
-      ray.projection = ray.origin + t * ray.direction;
-      ray.distance = (v_pref - ray.projection).norm();
-      ray.obstacle = k;
-      rays_.push_back(ray);
+      const Vector2& o = obstacles[k].apex;
+      const Vector2& d = *direction;
+      // |o + t d| <= max_speed, t >= 0.
+      const double b = o.dot(d);
+      const double discriminant = b * b - (o.squaredNorm() - max_speed * max_speed);
+      if (discriminant < 0.0) continue;
+      const double root = std::sqrt(discriminant);
+      const double t_min = std::max(0.0, -b - root);
+      const double t_max = -b + root;
+      if (t_max < t_min) continue;
+      const double t = std::clamp((v_pref - o).dot(d), t_min, t_max);
+      rays_.push_back({o, d, t_min, t_max, (v_pref - o - t * d).squaredNorm(), k});
     }
   }
   std::sort(rays_.begin(), rays_.end(),
-            [](const Ray& a, const Ray& b) { return a.distance < b.distance; });
+            [](const Ray& a, const Ray& b) { return a.squared_distance < b.squared_distance; });
 
+  // Compared squared: no root per candidate.
   Vector2 best = Vector2::Zero();
-  double best_distance = kInfinity;
-  auto consider = [&](const Vector2& v, int skip_a, int skip_b) {
-    const double distance = (v - v_pref).norm();
-    if (distance < best_distance && isFree(v, obstacles, max_speed, skip_a, skip_b)) {
-      best = v;
-      best_distance = distance;
-    }
-  };
-
-  // The first free projection is the best of all projections.
-  for (const Ray& ray : rays_) {
-    if (ray.distance >= best_distance) break;
-    consider(ray.projection, ray.obstacle, -1);
-    if (best_distance < kInfinity) break;
-  }
-
+  double best_squared = kInfinity;
   // The radial point of the max-speed circle.
   const double pref_speed = v_pref.norm();
-  if (pref_speed > 0.0 && std::abs(pref_speed - max_speed) < best_distance) {
-    consider(v_pref * (max_speed / pref_speed), -1, -1);
+  if (pref_speed > 0.0) {
+    const Vector2 radial = v_pref * (max_speed / pref_speed);
+    if (isFree(radial, obstacles, max_speed, -1)) {
+      best = radial;
+      best_squared = (pref_speed - max_speed) * (pref_speed - max_speed);
+    }
   }
-
-  // Apexes, side-side and side-circle intersections. Every such point on a ray is at least as far
-  // as the ray's projection, so only rays nearer than the best so far matter.
-  const int ray_count = static_cast<int>(rays_.size());
-  for (int i = 0; i < ray_count; ++i) {
-    const Ray& a = rays_[i];
-    if (a.distance >= best_distance) break;
-    Vector2 on_circle[2];
-    const int circle_points = intersectRayCircle(a.origin, a.direction, max_speed, on_circle);
-    for (int c = 0; c < circle_points; ++c) consider(on_circle[c], a.obstacle, -1);
-    for (int j = i + 1; j < ray_count; ++j) {
-      const Ray& b = rays_[j];
-      if (b.distance >= best_distance) break;
-      if (a.obstacle == b.obstacle) {
-        consider(a.origin, a.obstacle, -1);  // both sides of one cone meet at its apex
-        continue;
-      }
-      Vector2 crossing;
-      if (intersectRays(a.origin, a.direction, b.origin, b.direction, crossing)) {
-        consider(crossing, a.obstacle, b.obstacle);
-      }
+  for (const Ray& ray : rays_) {
+    if (ray.squared_distance >= best_squared) break;
+    Vector2 point;
+    if (!nearestFreeOnRay(ray, obstacles, v_pref, max_speed, point)) continue;
+    const double squared = (point - v_pref).squaredNorm();
+    if (squared < best_squared) {
+      best = point;
+      best_squared = squared;
     }
   }
 
-  if (best_distance < kInfinity) return {best, true};
+  if (best_squared < kInfinity) return {best, true};
   return fallback(obstacles, v_pref, max_speed);
 }
 

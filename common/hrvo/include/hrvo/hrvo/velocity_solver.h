@@ -22,10 +22,15 @@ struct VelocityChoice {
 /// outside the union of all obstacles, by the ClearPath geometric method.
 ///
 /// The free set is the max-speed disc minus the open cones, so its closest point to v_pref is
-/// v_pref itself, or lies on its boundary: the projection of v_pref on a cone side, an apex, the
-/// intersection of two sides, the intersection of a side with the max-speed circle, or the radial
-/// point of the circle. Candidates are tried nearest first; a candidate on a side is at least as far
-/// as that side's projection, which prunes the pairs.
+/// v_pref itself, or lies on its boundary: on a cone side or on the max-speed circle. Along one
+/// side the distance to v_pref grows both ways from v_pref's projection, and each other cone
+/// blocks the side on one open interval; so the side's nearest free point is the projection, or
+/// an end of the blocked stretch around it, found by walking out from the cone that holds the
+/// projection through the cones that hold each end. Those ends are ClearPath's candidates (an
+/// apex, two sides crossing, a side leaving the disc), reached without testing every pair of
+/// sides. Sides are visited nearest first and skipped once no point of theirs can beat the best so
+/// far; on the circle only the radial point needs testing (an end of a free arc is also the end
+/// of a side's stretch).
 ///
 /// When no free velocity exists (the cones cover the whole disc, as in a dense crowd where every
 /// collision, however far in the future, counts), the fallback keeps every neighbour in the problem
@@ -54,14 +59,19 @@ class VelocitySolver {
  private:
   struct Ray {
     Vector2 origin;
-    Vector2 direction;
-    Vector2 projection;  // closest point of the ray to v_pref
-    double distance;     // |v_pref - projection|
+    Vector2 direction;  // unit
+    double t_min;       // the stretch origin + t * direction, t in [t_min, t_max], within max speed
+    double t_max;
+    double squared_distance;  // from v_pref to the stretch's closest point
     int obstacle;
   };
 
+  // Within max speed and outside every obstacle but `skip` (-1: none); sets last_blocker_.
   bool isFree(const Vector2& v, std::span<const VelocityObstacle> obstacles, double max_speed,
-              int skip_a, int skip_b);
+              int skip);
+  // The free point of `ray` nearest to v_pref, if the ray has one within max speed.
+  bool nearestFreeOnRay(const Ray& ray, std::span<const VelocityObstacle> obstacles,
+                        const Vector2& v_pref, double max_speed, Vector2& point);
   VelocityChoice fallback(std::span<const VelocityObstacle> obstacles, const Vector2& v_pref,
                           double max_speed);
 
