@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # hrvo::sys: POSIX plumbing every service shares: UniqueFd (serial links, signalfd, eventfd,
-# inotify, lock files), the atomic output file and free space. The C library only.
+# inotify, lock files), child processes, the atomic output file and free space. The C library only.
 add_library(hrvo_sys
+  src/child_process.cpp
   src/free_space.cpp
   src/output_file.cpp
   src/unique_fd.cpp
@@ -12,5 +13,5 @@ target_compile_features(hrvo_sys PUBLIC cxx_std_20)
 hrvo_target_warnings(hrvo_sys)
 
 if(HRVO_BUILD_TESTS)
-  hrvo_add_test(sys_test SOURCES test/sys_test.cpp LIBS hrvo::sys)
+  hrvo_add_test(sys_test SOURCES test/sys_test.cpp test/child_process_test.cpp LIBS hrvo::sys)
 endif()

@@ -5,7 +5,7 @@
 add_subdirectory(figure)
 
 add_library(lab_core lab_config.cpp lab_plan.cpp lab_metrics.cpp lab_report.cpp lab_staging.cpp
-                     mission_loop.cpp child_process.cpp fastdds_shm.cpp)
+                     mission_loop.cpp process_group.cpp fastdds_shm.cpp)
 add_library(hrvo::lab_core ALIAS lab_core)
 target_include_directories(lab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::dds_settings for the strict parsing of the `dds:` section (the core links no Fast DDS);
@@ -42,7 +42,7 @@ endif()
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(lab_test
     SOURCES test/lab_plan_test.cpp test/lab_metrics_test.cpp test/lab_report_test.cpp
-            test/lab_staging_test.cpp test/mission_loop_test.cpp test/child_process_test.cpp
+            test/lab_staging_test.cpp test/mission_loop_test.cpp test/process_group_test.cpp
             test/fastdds_shm_test.cpp
     LIBS hrvo::lab_core yaml-cpp)
   target_compile_definitions(lab_test PRIVATE

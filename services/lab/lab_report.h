@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "child_process.h"
+#include "process_group.h"
 #include "lab_metrics.h"
 #include "lab_views.h"
 

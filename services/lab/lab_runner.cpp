@@ -5,7 +5,6 @@
 #include <sys/inotify.h>
 #include <sys/resource.h>
 #include <sys/signalfd.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -22,7 +21,7 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "child_process.h"
+#include "process_group.h"
 #include "fastdds_shm.h"
 #include "hrvo/cli/command_line.h"
 #include "hrvo/config/scenario.h"
@@ -280,11 +279,11 @@ void LabRun::prepare() {
     // directory unless the lab file names a lab's own; existing identities are kept.
     const fs::path security_dir = securityDir(lab_.security, out_);
     const fs::path tool_log = log_dir_ / "hrvo-security.log";
-    const ChildProcess tool = ChildProcess::start(
+    ChildProcess tool = ChildProcess::start(
         {"hrvo-security", securityInitCommand(lab_.security, security_dir, scenario_), tool_log,
          {}});
-    int status = 0;
-    if (::waitpid(tool.pid(), &status, 0) < 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    tool.wait();
+    if (!tool.succeeded()) {
       throw std::runtime_error("hrvo-security init failed: see " + tool_log.string());
     }
     lab_.dds = securedParticipant(lab_.dds, security_dir, kLauncherIdentity);

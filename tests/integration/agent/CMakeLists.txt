@@ -1,9 +1,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # Agent integration tests: real hrvo-agent processes fed by a scripted RobotState publisher.
-add_executable(agent_integration_test agent_integration_test.cpp
-               ${PROJECT_SOURCE_DIR}/tests/integration/dds/child_process.cpp)
+add_executable(agent_integration_test agent_integration_test.cpp)
 target_include_directories(agent_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/dds)
-target_link_libraries(agent_integration_test PRIVATE hrvo::dds GTest::gtest GTest::gtest_main)
+target_link_libraries(agent_integration_test PRIVATE hrvo::dds hrvo::sys GTest::gtest GTest::gtest_main)
 target_compile_definitions(agent_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_AGENT_PATH="$<TARGET_FILE:hrvo-agent>"

@@ -15,14 +15,13 @@ target_compile_definitions(dds_probe PRIVATE HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_F
 hrvo_target_warnings(dds_probe)
 
 add_executable(dds_integration_test
-  child_process.cpp
   discovery_test.cpp
   failure_detection_test.cpp
   late_joiner_test.cpp
   ownership_test.cpp
   round_trip_test.cpp
 )
-target_link_libraries(dds_integration_test PRIVATE hrvo::dds dds_probe_samples GTest::gtest GTest::gtest_main)
+target_link_libraries(dds_integration_test PRIVATE hrvo::dds hrvo::sys dds_probe_samples GTest::gtest GTest::gtest_main)
 target_compile_definitions(dds_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   DDS_PROBE_PATH="$<TARGET_FILE:dds_probe>"

@@ -21,7 +21,7 @@
 #include <thread>
 #include <vector>
 
-#include "child_process.h"
+#include "process_group.h"
 #include "hrvo/dds/dds.h"
 #include "fastdds_shm.h"
 #include "hrvo/config/scenario.h"

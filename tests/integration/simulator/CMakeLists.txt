@@ -4,12 +4,11 @@
 
 add_executable(simulator_integration_test
   simulator_integration_test.cpp
-  ${PROJECT_SOURCE_DIR}/tests/integration/dds/child_process.cpp
 )
 target_include_directories(simulator_integration_test PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/integration/dds)
 target_link_libraries(simulator_integration_test PRIVATE
-  hrvo::dds hrvo::oi GTest::gtest GTest::gtest_main)
+  hrvo::dds hrvo::sys hrvo::oi GTest::gtest GTest::gtest_main)
 target_compile_definitions(simulator_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_SIMULATOR_PATH="$<TARGET_FILE:hrvo-simulator>"
