@@ -69,13 +69,14 @@ for expected in "localization localhost/hrvo-localization:latest --config /etc/h
   grep -q "^hrvo-kube-test-$expected\$" <<<"$created" || fail "lab.kube.yaml: no container '$expected'"
 done
 "$tool" podman start hrvo-kube-test-agent-1 >/dev/null
-# Polls its log for the start line, for up to 10 s.
-for _ in $(seq 100); do
-  "$tool" podman logs hrvo-kube-test-agent-1 2>&1 | grep -q 'robot 1 on DDS domain' && break
-  sleep 0.1
-done
-"$tool" podman logs hrvo-kube-test-agent-1 2>&1 | grep -q 'robot 1 on DDS domain' ||
-  fail "the agent of lab.kube.yaml did not start: $("$tool" podman logs hrvo-kube-test-agent-1 2>&1)"
+# Follows its log until the start line, which a loaded machine prints well after the start, for
+# up to 60 s; the log ends early if the container stops.
+awaited='robot 1 on DDS domain'
+if ! grep -q -m1 -- "$awaited" < <(timeout 60 "$tool" podman logs --follow hrvo-kube-test-agent-1 2>&1); then
+  fail "the agent of lab.kube.yaml did not log '$awaited' within 60 s of its start (container" \
+    "$("$tool" podman inspect --format '{{.State.Status}}' hrvo-kube-test-agent-1 2>&1)):" \
+    "$("$tool" podman logs hrvo-kube-test-agent-1 2>&1)"
+fi
 state=$("$tool" podman inspect --format '{{.State.Status}}' hrvo-kube-test-agent-1)
 [ "$state" = running ] || fail "the agent of lab.kube.yaml is $state, not running"
 kube_down
