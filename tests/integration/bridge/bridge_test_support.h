@@ -246,36 +246,39 @@ class BridgeFixture : public ::testing::Test {
   std::unique_ptr<dds::test::ChildProcess> bridge_;
 };
 
+/// When Drive Direct (right, left) arrived at or after `since`, in order of arrival.
+inline std::vector<Clock::time_point> driveTimes(
+    const std::vector<EmulatedRobot::Received>& received, std::int16_t right, std::int16_t left,
+    Clock::time_point since) {
+  std::vector<Clock::time_point> times;
+  for (const auto& r : received) {
+    const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
+    if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) {
+      times.push_back(r.time);
+    }
+  }
+  return times;
+}
+
 /// A predicate on received commands: some Drive Direct (right, left) arrived after `since`.
 inline auto driveAfter(std::int16_t right, std::int16_t left, Clock::time_point since = {}) {
   return [=](const std::vector<EmulatedRobot::Received>& received) {
-    for (const auto& r : received) {
-      const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
-      if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) return true;
-    }
-    return false;
+    return !driveTimes(received, right, left, since).empty();
   };
 }
 
 /// The time of the first Drive Direct (right, left) after `since`.
 inline std::optional<Clock::time_point> firstDrive(const EmulatedRobot& robot, std::int16_t right,
                                                    std::int16_t left, Clock::time_point since) {
-  for (const auto& r : robot.commands()) {
-    const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
-    if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) return r.time;
-  }
-  return std::nullopt;
+  const std::vector<Clock::time_point> times = driveTimes(robot.commands(), right, left, since);
+  return times.empty() ? std::nullopt : std::optional(times.front());
 }
 
 /// The time of the last Drive Direct (right, left) after `since`.
 inline std::optional<Clock::time_point> lastDrive(const EmulatedRobot& robot, std::int16_t right,
                                                   std::int16_t left, Clock::time_point since) {
-  std::optional<Clock::time_point> last;
-  for (const auto& r : robot.commands()) {
-    const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
-    if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) last = r.time;
-  }
-  return last;
+  const std::vector<Clock::time_point> times = driveTimes(robot.commands(), right, left, since);
+  return times.empty() ? std::nullopt : std::optional(times.back());
 }
 
 inline void BridgeFixture::startTwoRobotsDriving(int domain_offset) {
