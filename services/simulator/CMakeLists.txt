@@ -1,8 +1,17 @@
 # SPDX-License-Identifier: Apache-2.0
 # hrvo-simulator: the world, emulated Create robots on ptys and the simulated camera (README.md).
-add_library(simulator_core
+# The emulated Create alone (the Open Interface core and the link's latency): kinematics and the
+# OI codec only, so that the bridge's integration tests drive their pty robots with it.
+add_library(simulator_robot
   delay_line.cpp
   emulated_robot.cpp
+)
+add_library(hrvo::simulator_robot ALIAS simulator_robot)
+target_include_directories(simulator_robot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(simulator_robot PUBLIC hrvo::kinematics hrvo::oi)
+hrvo_target_warnings(simulator_robot)
+
+add_library(simulator_core
   simulator_config.cpp
   simulator_core.cpp
 )
@@ -10,7 +19,8 @@ add_library(hrvo::simulator_core ALIAS simulator_core)
 target_include_directories(simulator_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # hrvo::dds_settings for the strict reading of the `dds:` section: the core links no Fast DDS.
 target_link_libraries(simulator_core
-  PUBLIC hrvo::world hrvo::config hrvo::kinematics hrvo::oi hrvo::vision hrvo::dds_settings
+  PUBLIC hrvo::simulator_robot hrvo::world hrvo::config hrvo::kinematics hrvo::oi hrvo::vision
+         hrvo::dds_settings
 )
 hrvo_target_warnings(simulator_core)
 

@@ -53,17 +53,19 @@ EmulatedRobot::EmulatedRobot(const EmulatedRobotParams& params)
       baud_code_(static_cast<std::uint8_t>(defaultBaud(params.model))),
       charge_mah_(params.initial_charge_mah) {}
 
-void EmulatedRobot::receive(std::span<const std::uint8_t> bytes, double t) {
+std::vector<oi::Command> EmulatedRobot::receive(std::span<const std::uint8_t> bytes, double t) {
   advance(t);
-  if (bytes.empty()) return;
+  if (bytes.empty()) return {};
   stats_.bytes_received += bytes.size();
   const std::size_t unknown_before = parser_.unknownOpcodes();
-  for (const oi::Command& command : parser_.feed(bytes)) {
+  std::vector<oi::Command> commands = parser_.feed(bytes);
+  for (const oi::Command& command : commands) {
     ++stats_.commands;
     apply(command, t);
   }
   stats_.unknown_bytes += parser_.unknownOpcodes() - unknown_before;
   last_byte_time_ = t;
+  return commands;
 }
 
 void EmulatedRobot::advance(double t) {
@@ -135,7 +137,7 @@ oi::SensorData EmulatedRobot::sensorData() const {
   data.charge_mah = static_cast<std::uint16_t>(std::lround(charge_mah_));
   data.capacity_mah = params_.capacity_mah;
   data.charging_sources = 0;
-  data.oi_mode_raw = oi::encodeOiMode(mode_, params_.mode_encoding);
+  data.oi_mode_raw = oi::encodeOiMode(reported_mode_.value_or(mode_), params_.mode_encoding);
   data.stream_packet_count = static_cast<std::uint8_t>(std::min<std::size_t>(stream_ids_.size(), 255));
   data.requested_velocity_mm_s = requested_velocity_mm_s_;
   data.requested_radius_mm = requested_radius_mm_;

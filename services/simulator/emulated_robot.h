@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -57,8 +58,9 @@ class EmulatedRobot {
  public:
   explicit EmulatedRobot(const EmulatedRobotParams& params = {});
 
-  /// Bytes from the host arriving at time `t` [s]; `t` never decreases across calls.
-  void receive(std::span<const std::uint8_t> bytes, double t);
+  /// Bytes from the host arriving at time `t` [s]; `t` never decreases across calls. Returns
+  /// the commands they completed, in order, whether the robot obeyed them or not.
+  std::vector<oi::Command> receive(std::span<const std::uint8_t> bytes, double t);
 
   /// Advances the robot to time `t`: odometry and battery, stream frames due, the partial
   /// command timeout.
@@ -70,6 +72,9 @@ class EmulatedRobot {
   /// Wheel drop sensor (both wheels) at time `t`: in Safe mode a drop stops and goes Passive.
   void setWheelDrop(bool dropped, double t);
   void setBumps(bool left, bool right);
+  /// Packet 35 reports `mode` instead of the robot's real mode (a lying mode byte); nothing:
+  /// the real mode again.
+  void setReportedMode(std::optional<oi::OiMode> mode) { reported_mode_ = mode; }
 
   [[nodiscard]] oi::OiMode mode() const { return mode_; }
   /// [m/s] wheel speeds the robot is executing.
@@ -92,6 +97,7 @@ class EmulatedRobot {
   EmulatedRobotParams params_;
   oi::CommandParser parser_;
   oi::OiMode mode_ = oi::OiMode::kOff;
+  std::optional<oi::OiMode> reported_mode_;
   kinematics::WheelSpeeds wheels_;
   std::int16_t requested_velocity_mm_s_ = 0;
   std::int16_t requested_radius_mm_ = 0;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <variant>
 #include <vector>
 
 #include "hrvo/oi/commands.h"
@@ -200,6 +202,50 @@ TEST(SimulatorEmulatedRobot, WheelDropInSafeModeStopsAndGoesPassive) {
   robot.setWheelDrop(false, 0.8);
   robot.receive(concat({bytesOf(oi::encodeSafe()), bytesOf(oi::encodeDriveDirect(0.2, 0.2))}), 0.9);
   EXPECT_DOUBLE_EQ(robot.wheelSpeeds().right, 0.2);
+}
+
+TEST(SimulatorEmulatedRobot, ReceiveReturnsTheCommandsItCompletedObeyedOrNot) {
+  EmulatedRobot robot;
+  // A Drive Direct while Off (ignored), Start, and the first two bytes of Safe + Drive Direct.
+  const std::vector<std::uint8_t> drive = bytesOf(oi::encodeDriveDirectMmS(100, -100));
+  const std::vector<std::uint8_t> first = concat({drive, bytesOf(oi::encodeStart()),
+                                                  bytesOf(oi::encodeSafe()), {drive[0]}});
+  const std::vector<oi::Command> completed = robot.receive(first, 0.0);
+  ASSERT_EQ(completed.size(), 3U);
+  EXPECT_TRUE(std::holds_alternative<oi::cmd::DriveDirect>(completed[0]));
+  EXPECT_TRUE(std::holds_alternative<oi::cmd::Start>(completed[1]));
+  EXPECT_TRUE(std::holds_alternative<oi::cmd::Safe>(completed[2]));
+  EXPECT_EQ(robot.stats().ignored_commands, 1U);
+  // The rest of the Drive Direct completes it.
+  const std::vector<oi::Command> rest =
+      robot.receive(std::vector<std::uint8_t>(drive.begin() + 1, drive.end()), 0.01);
+  ASSERT_EQ(rest.size(), 1U);
+  const auto* direct = std::get_if<oi::cmd::DriveDirect>(&rest[0]);
+  ASSERT_NE(direct, nullptr);
+  EXPECT_EQ(direct->right_mm_s, 100);
+  EXPECT_EQ(direct->left_mm_s, -100);
+  EXPECT_DOUBLE_EQ(robot.wheelSpeeds().right, 0.1);
+  EXPECT_TRUE(robot.receive({}, 0.02).empty());
+}
+
+TEST(SimulatorEmulatedRobot, AForcedReportedModeIsWhatPacket35SaysInItsEncoding) {
+  EmulatedRobotParams params;
+  params.mode_encoding = oi::OiModeEncoding::kPlusOne;
+  EmulatedRobot robot(params);
+  robot.receive(concat({bytesOf(oi::encodeStart()), bytesOf(oi::encodeSafe()),
+                        bytesOf(oi::encodeDriveDirect(0.2, 0.2))}),
+                0.0);
+  ASSERT_EQ(robot.mode(), oi::OiMode::kSafe);
+  EXPECT_EQ(*robot.sensorData().oi_mode_raw, oi::encodeOiMode(oi::OiMode::kSafe, params.mode_encoding));
+  robot.setReportedMode(oi::OiMode::kPassive);
+  EXPECT_EQ(*robot.sensorData().oi_mode_raw,
+            oi::encodeOiMode(oi::OiMode::kPassive, oi::OiModeEncoding::kPlusOne));
+  // Only the report lies: the robot stays in Safe and keeps driving.
+  EXPECT_EQ(robot.mode(), oi::OiMode::kSafe);
+  EXPECT_DOUBLE_EQ(robot.wheelSpeeds().right, 0.2);
+  robot.setReportedMode(std::nullopt);
+  EXPECT_EQ(*robot.sensorData().oi_mode_raw,
+            oi::encodeOiMode(oi::OiMode::kSafe, oi::OiModeEncoding::kPlusOne));
 }
 
 TEST(SimulatorEmulatedRobot, KeepsTheLastWheelSpeedsWithoutCommands) {

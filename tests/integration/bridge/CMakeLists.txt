@@ -5,11 +5,12 @@
 add_executable(bridge_integration_test
   bridge_integration_test.cpp
   bridge_qos_test.cpp
-  emulated_robot.cpp
+  pty_emulated_robot.cpp
 )
 target_include_directories(bridge_integration_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/dds)
 target_link_libraries(bridge_integration_test PRIVATE
-  hrvo::bridge_core hrvo::dds hrvo::sys hrvo::oi hrvo::serial Threads::Threads GTest::gtest GTest::gtest_main)
+  hrvo::bridge_core hrvo::dds hrvo::sys hrvo::oi hrvo::simulator_robot hrvo::serial Threads::Threads
+  GTest::gtest GTest::gtest_main)
 target_compile_definitions(bridge_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_BRIDGE_PATH="$<TARGET_FILE:hrvo-bridge>")

@@ -16,7 +16,7 @@
 #include <thread>
 
 #include "child_process.h"
-#include "emulated_robot.h"
+#include "pty_emulated_robot.h"
 #include "hrvo/dds/dds.h"
 
 namespace hrvo::bridge::test {

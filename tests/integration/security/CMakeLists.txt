@@ -13,12 +13,13 @@ hrvo_target_warnings(security_probe)
 
 add_executable(security_integration_test
   security_integration_test.cpp
-  ${PROJECT_SOURCE_DIR}/tests/integration/bridge/emulated_robot.cpp
+  ${PROJECT_SOURCE_DIR}/tests/integration/bridge/pty_emulated_robot.cpp
 )
 target_include_directories(security_integration_test PRIVATE
   ${PROJECT_SOURCE_DIR}/tests/integration/dds ${PROJECT_SOURCE_DIR}/tests/integration/bridge)
 target_link_libraries(security_integration_test PRIVATE
-  hrvo::dds hrvo::sys hrvo::oi hrvo::serial Threads::Threads GTest::gtest GTest::gtest_main)
+  hrvo::dds hrvo::sys hrvo::oi hrvo::simulator_robot hrvo::serial Threads::Threads GTest::gtest
+  GTest::gtest_main)
 target_compile_definitions(security_integration_test PRIVATE
   HRVO_DDS_QOS_FILE="${HRVO_DDS_QOS_FILE}"
   HRVO_BRIDGE_PATH="$<TARGET_FILE:hrvo-bridge>"

@@ -22,7 +22,7 @@
 #include <utility>
 
 #include "child_process.h"
-#include "emulated_robot.h"
+#include "pty_emulated_robot.h"
 #include "hrvo/dds/dds.h"
 
 namespace hrvo::security::test {

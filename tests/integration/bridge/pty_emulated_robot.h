@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
-// A test-side iRobot Create on a real pseudo-terminal: decodes what the bridge sends with
-// hrvo::oi::CommandParser, acts like the Open Interface (Start -> Passive, Safe, Drive Direct
-// only in Safe/Full, Stream), and sends stream frames at the robot's 15 ms pace. Faults: hang
-// up (close the master), reappear at the same symlink, go silent, inject raw bytes, wheel drop.
+// A test-side iRobot Create on a real pseudo-terminal: the simulator's Open Interface core
+// (hrvo::simulator::EmulatedRobot: modes, Drive Direct only in Safe/Full, Stream every 15 ms)
+// fed what the bridge writes, on the steady clock, by the robot's thread. Faults: hang up (close
+// the master), reappear at the same symlink, go silent, inject raw bytes, wheel drop, deafness,
+// a lying mode byte.
 
 #include <atomic>
 #include <chrono>
@@ -18,9 +19,9 @@
 #include <utility>
 #include <vector>
 
+#include "emulated_robot.h"
 #include "hrvo/oi/command_parser.h"
 #include "hrvo/oi/oi_mode.h"
-#include "hrvo/oi/sensor_data.h"
 #include "hrvo/serial/pseudo_terminal.h"
 
 namespace hrvo::bridge::test {
@@ -59,7 +60,7 @@ class EmulatedRobot {
   void setSilent(bool silent);
   /// Writes `bytes` to the bridge just before the next frame.
   void inject(std::vector<std::uint8_t> bytes);
-  /// Wheel drop: the robot drops to Passive (as in Safe mode) and reports the drop bit.
+  /// Wheel drop: in Safe mode the robot stops and drops to Passive; it reports the drop bits.
   void setWheelDrop(bool dropped);
   /// Deaf: bytes from the bridge are read and dropped (a radio that only sends); frames go on,
   /// the wheels keep the last Drive Direct heard.
@@ -74,29 +75,24 @@ class EmulatedRobot {
 
  private:
   void run();
-  void handle(const oi::Command& command, Clock::time_point now);
-  void sendFrame();
+  // [s] The robot core's clock: steady time since construction.
+  [[nodiscard]] double now(Clock::time_point time) const;
+  // The core's output (and injected bytes) to the bridge, unless silent.
+  void send();
 
   std::filesystem::path link_path_;
-  oi::Model model_;
-  oi::OiModeEncoding encoding_;
+  simulator::EmulatedRobotParams params_;
+  Clock::time_point epoch_;
 
   mutable std::mutex mutex_;
   mutable std::condition_variable changed_;
   std::optional<serial::PseudoTerminal> pty_;
   int connection_ = 0;
-  oi::CommandParser parser_;
+  simulator::EmulatedRobot robot_;
   std::vector<Received> received_;
   std::vector<std::vector<std::uint8_t>> bytes_;  // per connection
-  oi::OiMode mode_ = oi::OiMode::kOff;
-  std::vector<std::uint8_t> stream_ids_;
-  bool streaming_ = false;
   bool silent_ = false;
-  bool wheel_drop_ = false;
   bool deaf_ = false;
-  bool reports_passive_ = false;
-  std::int16_t right_mm_s_ = 0;
-  std::int16_t left_mm_s_ = 0;
   std::vector<std::uint8_t> injected_;
   std::atomic<std::uint64_t> frames_sent_{0};
   std::atomic<bool> stop_{false};

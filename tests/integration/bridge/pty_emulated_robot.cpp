@@ -1,18 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
-#include "emulated_robot.h"
+#include "pty_emulated_robot.h"
 
 #include <poll.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
-
-#include "hrvo/oi/stream.h"
 
 namespace hrvo::bridge::test {
 namespace {
-
-constexpr auto kFramePeriod = std::chrono::milliseconds(15);
 
 serial::PseudoTerminal makePty(const std::filesystem::path& link_path) {
   auto result = serial::PseudoTerminal::create({link_path, true});
@@ -22,11 +19,29 @@ serial::PseudoTerminal makePty(const std::filesystem::path& link_path) {
   return std::move(std::get<serial::PseudoTerminal>(result));
 }
 
+// What the bridge tests expect of the robot: the battery reads 2100 of 3000 mAh throughout, and
+// like the real OI a partial command waits for its bytes.
+simulator::EmulatedRobotParams paramsOf(oi::Model model, oi::OiModeEncoding encoding) {
+  simulator::EmulatedRobotParams params;
+  params.model = model;
+  params.mode_encoding = encoding;
+  params.command_timeout = 0.0;
+  params.voltage_mv = 15200;
+  params.capacity_mah = 3000;
+  params.initial_charge_mah = 2100.0;
+  params.idle_current_ma = 0.0;
+  params.drive_current_ma = 0.0;
+  return params;
+}
+
 }  // namespace
 
 EmulatedRobot::EmulatedRobot(std::filesystem::path link_path, oi::Model model,
                              oi::OiModeEncoding encoding)
-    : link_path_(std::move(link_path)), model_(model), encoding_(encoding), parser_(model) {
+    : link_path_(std::move(link_path)),
+      params_(paramsOf(model, encoding)),
+      epoch_(Clock::now()),
+      robot_(params_) {
   pty_.emplace(makePty(link_path_));
   bytes_.emplace_back();
   thread_ = std::thread([this] { run(); });
@@ -35,6 +50,10 @@ EmulatedRobot::EmulatedRobot(std::filesystem::path link_path, oi::Model model,
 EmulatedRobot::~EmulatedRobot() {
   stop_ = true;
   thread_.join();
+}
+
+double EmulatedRobot::now(Clock::time_point time) const {
+  return std::chrono::duration<double>(time - epoch_).count();
 }
 
 std::vector<EmulatedRobot::Received> EmulatedRobot::commands() const {
@@ -63,11 +82,11 @@ void EmulatedRobot::reappear() {
   pty_.emplace(makePty(link_path_));
   ++connection_;
   bytes_.emplace_back();
-  parser_.reset();
-  mode_ = oi::OiMode::kOff;
-  streaming_ = false;
-  right_mm_s_ = 0;
-  left_mm_s_ = 0;
+  // A fresh robot: Off, no stream, wheels still; it keeps the wheel drop it stands on.
+  const bool dropped = (robot_.sensorData().bumps_wheel_drops.value_or(0) &
+                        (oi::kWheelDropLeftBit | oi::kWheelDropRightBit)) != 0;
+  robot_ = simulator::EmulatedRobot(params_);
+  robot_.setWheelDrop(dropped, now(Clock::now()));
 }
 
 void EmulatedRobot::setSilent(bool silent) {
@@ -82,12 +101,7 @@ void EmulatedRobot::inject(std::vector<std::uint8_t> bytes) {
 
 void EmulatedRobot::setWheelDrop(bool dropped) {
   const std::lock_guard lock(mutex_);
-  wheel_drop_ = dropped;
-  if (dropped && (mode_ == oi::OiMode::kSafe)) {
-    mode_ = oi::OiMode::kPassive;  // Safe mode's reflex: stop and drop to Passive
-    right_mm_s_ = 0;
-    left_mm_s_ = 0;
-  }
+  robot_.setWheelDrop(dropped, now(Clock::now()));
 }
 
 void EmulatedRobot::setDeaf(bool deaf) {
@@ -97,84 +111,58 @@ void EmulatedRobot::setDeaf(bool deaf) {
 
 void EmulatedRobot::setReportsPassive(bool passive) {
   const std::lock_guard lock(mutex_);
-  reports_passive_ = passive;
+  robot_.setReportedMode(passive ? std::optional(oi::OiMode::kPassive) : std::nullopt);
 }
 
 std::pair<std::int16_t, std::int16_t> EmulatedRobot::wheels() const {
   const std::lock_guard lock(mutex_);
-  return {right_mm_s_, left_mm_s_};
+  const kinematics::WheelSpeeds& wheels = robot_.wheelSpeeds();
+  return {static_cast<std::int16_t>(std::lround(wheels.right * 1000.0)),
+          static_cast<std::int16_t>(std::lround(wheels.left * 1000.0))};
 }
 
 oi::OiMode EmulatedRobot::mode() const {
   const std::lock_guard lock(mutex_);
-  return mode_;
+  return robot_.mode();
 }
 
-void EmulatedRobot::handle(const oi::Command& command, Clock::time_point now) {
-  received_.push_back(Received{now, command, connection_});
-  if (std::holds_alternative<oi::cmd::Start>(command)) {
-    mode_ = oi::OiMode::kPassive;
-  } else if (std::holds_alternative<oi::cmd::Safe>(command)) {
-    if (mode_ != oi::OiMode::kOff) mode_ = wheel_drop_ ? oi::OiMode::kPassive : oi::OiMode::kSafe;
-  } else if (std::holds_alternative<oi::cmd::Full>(command)) {
-    if (mode_ != oi::OiMode::kOff) mode_ = oi::OiMode::kFull;
-  } else if (const auto* drive = std::get_if<oi::cmd::DriveDirect>(&command)) {
-    if (mode_ == oi::OiMode::kSafe || mode_ == oi::OiMode::kFull) {
-      right_mm_s_ = drive->right_mm_s;
-      left_mm_s_ = drive->left_mm_s;
-    }
-  } else if (const auto* stream = std::get_if<oi::cmd::Stream>(&command)) {
-    if (mode_ != oi::OiMode::kOff) {
-      stream_ids_ = stream->packet_ids;
-      streaming_ = true;
-    }
-  } else if (const auto* pause = std::get_if<oi::cmd::PauseResume>(&command)) {
-    streaming_ = pause->resume;
-  }
-}
-
-void EmulatedRobot::sendFrame() {
+void EmulatedRobot::send() {
+  const std::uint64_t frames_before = robot_.stats().stream_frames;
+  const std::vector<simulator::TimedBytes> output = robot_.takeOutput();
   const int fd = pty_ ? pty_->masterFd() : -1;
   if (fd < 0) return;
-  if (!injected_.empty()) {
+  // Injected bytes go just before the next frame (at once while the robot streams nothing).
+  if (!injected_.empty() && (!output.empty() || !robot_.streaming())) {
     serial::writeSome(fd, injected_);  // whole or nothing matters little: a test fault
     injected_.clear();
   }
-  if (!streaming_ || silent_) return;
-  oi::SensorData data;
-  data.bumps_wheel_drops = wheel_drop_ ? oi::kWheelDropLeftBit : 0;
-  data.oi_mode_raw = oi::encodeOiMode(reports_passive_ ? oi::OiMode::kPassive : mode_, encoding_);
-  data.voltage_mv = 15200;
-  data.current_ma = -420;
-  data.charge_mah = 2100;
-  data.capacity_mah = 3000;
-  data.requested_right_velocity_mm_s = right_mm_s_;
-  data.requested_left_velocity_mm_s = left_mm_s_;
-  const auto frame = oi::encodeStreamFrame(data, stream_ids_);
-  if (frame && serial::writeSome(fd, *frame).status == serial::IoStatus::kOk) {
-    ++frames_sent_;
+  if (silent_) return;
+  bool written = true;
+  for (const simulator::TimedBytes& chunk : output) {
+    written = serial::writeSome(fd, chunk.bytes).status == serial::IoStatus::kOk && written;
   }
+  if (written) frames_sent_ += robot_.stats().stream_frames - frames_before;
 }
 
 void EmulatedRobot::run() {
-  auto next_frame = Clock::now() + kFramePeriod;
   while (!stop_) {
     int fd = -1;
     {
       const std::lock_guard lock(mutex_);
       fd = pty_ ? pty_->masterFd() : -1;
     }
-    // Short polls: hangUp()/reappear() replace the master between them, under the lock.
+    // Short polls: hangUp()/reappear() replace the master between them, under the lock, and the
+    // core's stream frames (every 15 ms) leave within a few ms of their time.
     pollfd p{fd, POLLIN, 0};
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next_frame - Clock::now());
-    const int timeout = static_cast<int>(std::clamp<long long>(left.count(), 0, 5));
+    constexpr int kPollMs = 3;
     if (fd >= 0) {
-      ::poll(&p, 1, timeout);
+      ::poll(&p, 1, kPollMs);
     } else {
-      ::poll(nullptr, 0, timeout);
+      ::poll(nullptr, 0, kPollMs);
     }
     const std::lock_guard lock(mutex_);
-    const auto now = Clock::now();
+    const Clock::time_point time = Clock::now();
+    const double t = now(time);
     if (fd >= 0 && pty_ && pty_->masterFd() == fd && (p.revents & POLLIN) != 0) {
       std::array<std::uint8_t, 256> buffer{};
       const serial::IoResult r = serial::readSome(fd, buffer);
@@ -182,17 +170,14 @@ void EmulatedRobot::run() {
         const std::span<const std::uint8_t> chunk(buffer.data(), r.bytes);
         auto& log = bytes_.back();
         log.insert(log.end(), chunk.begin(), chunk.end());
-        for (const oi::Command& command : parser_.feed(chunk)) {
-          handle(command, now);
+        for (const oi::Command& command : robot_.receive(chunk, t)) {
+          received_.push_back(Received{time, command, connection_});
         }
         changed_.notify_all();
       }
     }
-    if (now >= next_frame) {
-      sendFrame();
-      next_frame += kFramePeriod;
-      if (next_frame < now) next_frame = now + kFramePeriod;
-    }
+    robot_.advance(t);
+    send();
   }
 }
 
