@@ -2,6 +2,7 @@
 #include "ctl_commands.h"
 
 #include <algorithm>
+#include <array>
 #include <condition_variable>
 #include <cstdio>
 #include <functional>
@@ -119,7 +120,7 @@ struct Echo {
 
 template <typename T>
 int echo(dds::Participant& participant, std::optional<long> count, const Timing& timing,
-         std::ostream& out, std::ostream& err, dds::ReaderOptions options = {}) {
+         std::ostream& out, std::ostream& err, dds::ReaderOptions options) {
   Echo state;
   state.out = &out;
   state.limit = count;
@@ -134,6 +135,41 @@ int echo(dds::Participant& participant, std::optional<long> count, const Timing&
   while (!g_interrupted && !waitUntil(state.mutex, state.changed, milliseconds(1000), enough)) {
   }
   return 0;
+}
+
+using EchoFunction = int (*)(dds::Participant&, std::optional<long>, const Timing&,
+                             std::ostream&, std::ostream&, dds::ReaderOptions);
+
+// A topic `echo` knows: its short name, its DDS name, how it is printed, and whether it is
+// written in each robot's own partition when secured.
+struct EchoableTopic {
+  std::string_view name;
+  std::string_view dds_name;
+  EchoFunction echo;
+  bool robot_partitions = false;
+};
+
+template <typename T>
+constexpr EchoableTopic echoable(std::string_view name, bool robot_partitions = false) {
+  return {name, dds::TopicTraits<T>::kTopic, &echo<T>, robot_partitions};
+}
+
+constexpr std::array kEchoTopics = {
+    echoable<msg::RobotState>("robot_state"),
+    echoable<msg::WheelCommand>("wheel_command", true),
+    echoable<msg::Goal>("goal"),
+    echoable<msg::EmergencyStop>("emergency_stop"),
+    echoable<msg::RobotTelemetry>("robot_telemetry"),
+    echoable<msg::Health>("health"),
+    echoable<msg::CameraFrame>("camera_frame"),
+};
+
+// The entry `topic` names by its short or its DDS name; nullptr if none.
+const EchoableTopic* findEchoTopic(std::string_view topic) {
+  for (const EchoableTopic& entry : kEchoTopics) {
+    if (topic == entry.name || topic == entry.dds_name) return &entry;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -195,51 +231,22 @@ int showStatus(dds::Participant& participant, milliseconds listen, bool watch,
 }
 
 std::vector<std::string> echoTopics() {
-  return {"robot_state", "wheel_command",   "goal",  "emergency_stop",
-          "robot_telemetry", "health", "camera_frame"};
+  std::vector<std::string> names;
+  for (const EchoableTopic& entry : kEchoTopics) names.emplace_back(entry.name);
+  return names;
 }
 
-bool isEchoTopic(const std::string& topic) {
-  using dds::TopicTraits;
-  const std::vector<std::string_view> dds_names = {
-      TopicTraits<msg::RobotState>::kTopic,     TopicTraits<msg::WheelCommand>::kTopic,
-      TopicTraits<msg::Goal>::kTopic,           TopicTraits<msg::EmergencyStop>::kTopic,
-      TopicTraits<msg::RobotTelemetry>::kTopic, TopicTraits<msg::Health>::kTopic,
-      TopicTraits<msg::CameraFrame>::kTopic};
-  const std::vector<std::string> names = echoTopics();
-  return std::find(names.begin(), names.end(), topic) != names.end() ||
-         std::find(dds_names.begin(), dds_names.end(), topic) != dds_names.end();
-}
+bool isEchoTopic(const std::string& topic) { return findEchoTopic(topic) != nullptr; }
 
 int echoTopic(dds::Participant& participant, const std::string& topic, std::optional<long> count,
               const Timing& timing, std::ostream& out, std::ostream& err) {
-  const auto is = [&](std::string_view name, std::string_view dds_name) {
-    return topic == name || topic == dds_name;
-  };
-  using dds::TopicTraits;
-  if (is("robot_state", TopicTraits<msg::RobotState>::kTopic)) {
-    return echo<msg::RobotState>(participant, count, timing, out, err);
-  }
-  if (is("wheel_command", TopicTraits<msg::WheelCommand>::kTopic)) {
+  if (const EchoableTopic* entry = findEchoTopic(topic)) {
     dds::ReaderOptions options;
     // Secured, each robot's commands are in its own partition.
-    if (participant.secure()) options.partitions = {std::string(dds::kAllRobotsPartition)};
-    return echo<msg::WheelCommand>(participant, count, timing, out, err, options);
-  }
-  if (is("goal", TopicTraits<msg::Goal>::kTopic)) {
-    return echo<msg::Goal>(participant, count, timing, out, err);
-  }
-  if (is("emergency_stop", TopicTraits<msg::EmergencyStop>::kTopic)) {
-    return echo<msg::EmergencyStop>(participant, count, timing, out, err);
-  }
-  if (is("robot_telemetry", TopicTraits<msg::RobotTelemetry>::kTopic)) {
-    return echo<msg::RobotTelemetry>(participant, count, timing, out, err);
-  }
-  if (is("health", TopicTraits<msg::Health>::kTopic)) {
-    return echo<msg::Health>(participant, count, timing, out, err);
-  }
-  if (is("camera_frame", TopicTraits<msg::CameraFrame>::kTopic)) {
-    return echo<msg::CameraFrame>(participant, count, timing, out, err);
+    if (entry->robot_partitions && participant.secure()) {
+      options.partitions = {std::string(dds::kAllRobotsPartition)};
+    }
+    return entry->echo(participant, count, timing, out, err, std::move(options));
   }
   std::string known;
   for (const std::string& name : echoTopics()) known += (known.empty() ? "" : ", ") + name;
