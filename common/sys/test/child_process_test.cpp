@@ -84,21 +84,21 @@ TEST(ChildProcess, StopKillsWhatIgnoresSigterm) {
   EXPECT_EQ(child.describe(), "killed by SIGKILL");
 }
 
+// What start() throws for `spec` ("" if it starts).
+std::string startError(const ProcessSpec& spec) {
+  try {
+    ChildProcess::start(spec);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "";
+}
+
 TEST(ChildProcess, AMissingBinaryIsAnErrorNamingIt) {
-  try {
-    ChildProcess::start({"ghost", {"/nonexistent/hrvo-ghost"}, {}, {}});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(),
-                 "ghost: cannot run /nonexistent/hrvo-ghost: No such file or directory");
-  }
-  try {
-    ChildProcess::start({"", {"hrvo-no-such-tool"}, {}, {}});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& error) {
-    EXPECT_STREQ(error.what(),
-                 "hrvo-no-such-tool: cannot run hrvo-no-such-tool: No such file or directory");
-  }
+  EXPECT_EQ(startError({"ghost", {"/nonexistent/hrvo-ghost"}, {}, {}}),
+            "ghost: cannot run /nonexistent/hrvo-ghost: No such file or directory");
+  EXPECT_EQ(startError({"", {"hrvo-no-such-tool"}, {}, {}}),
+            "hrvo-no-such-tool: cannot run hrvo-no-such-tool: No such file or directory");
 }
 
 TEST(ChildProcess, OutputAndErrorsGoToTheLogFile) {
