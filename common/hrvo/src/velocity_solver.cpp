@@ -72,31 +72,24 @@ bool VelocitySolver::nearestFreeOnRay(const Ray& ray, std::span<const VelocityOb
   double end = 0.0;
   stretchInside(obstacles[last_blocker_], o, d, begin, end);
   const int limit = static_cast<int>(obstacles.size());
-  bool begin_free = false;
-  for (int step = 0; step < limit && begin >= ray.t_min; ++step) {
-    if (isFree(o + begin * d, obstacles, max_speed, ray.obstacle)) {
-      begin_free = true;
-      break;
+  // Moves `edge` on (sign -1: towards t_min, +1: towards t_max) until the point there is free
+  // (true) or it leaves [t_min, t_max]; `reach`, if given, takes in how far the cones met extend
+  // the other way.
+  const auto walk = [&](double& edge, double sign, double* reach) {
+    for (int step = 0; step < limit && edge >= ray.t_min && edge <= ray.t_max; ++step) {
+      if (isFree(o + edge * d, obstacles, max_speed, ray.obstacle)) return true;
+      double next_begin = 0.0;
+      double next_end = 0.0;
+      stretchInside(obstacles[last_blocker_], o, d, next_begin, next_end);
+      const double next = sign < 0.0 ? next_begin : next_end;
+      if (!(sign * (next - edge) > 0.0)) return false;  // no progress (rounding): blocked
+      edge = next;
+      if (reach != nullptr) *reach = std::max(*reach, next_end);
     }
-    double next_begin = 0.0;
-    double next_end = 0.0;
-    stretchInside(obstacles[last_blocker_], o, d, next_begin, next_end);
-    if (!(next_begin < begin)) break;  // no progress (rounding): take this end as blocked
-    begin = next_begin;
-    end = std::max(end, next_end);
-  }
-  bool end_free = false;
-  for (int step = 0; step < limit && end <= ray.t_max; ++step) {
-    if (isFree(o + end * d, obstacles, max_speed, ray.obstacle)) {
-      end_free = true;
-      break;
-    }
-    double next_begin = 0.0;
-    double next_end = 0.0;
-    stretchInside(obstacles[last_blocker_], o, d, next_begin, next_end);
-    if (!(next_end > end)) break;
-    end = next_end;
-  }
+    return false;
+  };
+  const bool begin_free = walk(begin, -1.0, &end);
+  const bool end_free = walk(end, 1.0, nullptr);
   if (!begin_free && !end_free) return false;
   const bool take_begin =
       begin_free && (!end_free || std::abs(begin - t_projection) <= std::abs(end - t_projection));
