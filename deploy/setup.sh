@@ -7,6 +7,8 @@ set -euo pipefail
 packages=(
   # Toolchain
   build-essential cmake ninja-build pkg-config git
+  # Static analysis in CI (.ci/clang_tidy.sh): clang-tidy and its run-clang-tidy
+  clang-tidy
   # Core libraries
   libeigen3-dev libyaml-cpp-dev
   # Command lines and JSON (hrvo-ctl)

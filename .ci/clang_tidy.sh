@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# clang-tidy (the root .clang-tidy) over the project's own C++ sources: every .cpp under common/,
+# services/ and tests/ in the build's compile_commands.json, and the headers under those folders
+# that they include; not the IDL code generated into the build tree, not system headers. Any
+# finding fails (WarningsAsErrors: '*').
+# Usage: .ci/clang_tidy.sh [build dir]. The build dir defaults to build-tidy and is configured here
+# when it has no compile_commands.json; only the generated IDL headers are built.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd -P)
+build=${1:-build-tidy}
+start=$(date +%s)
+
+if [ ! -f "$build/compile_commands.json" ]; then
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_EXPORT_COMPILE_COMMANDS=ON \
+    -DHRVO_BUILD_BENCHMARKS=OFF
+fi
+# The sources include the fastddsgen headers: generate them (and compile nothing else).
+cmake --build "$build" --target hrvo_msgs -j"$(nproc)"
+
+sources="^${root}/(common|services|tests)/.*\.(cpp|cc|cxx)$"
+count=$(grep -E -c "\"file\": \"${root}/(common|services|tests)/.*\.(cpp|cc|cxx)\"" \
+  "$build/compile_commands.json" || true)
+if [ "$count" -eq 0 ]; then
+  echo "clang-tidy: no project sources in $build/compile_commands.json" >&2
+  exit 1
+fi
+
+log=$(mktemp)
+trap 'rm -f "$log" "$log.findings"' EXIT
+status=0
+run-clang-tidy -quiet -p "$build" -j"$(nproc)" -header-filter="^${root}/(common|services|tests)/" \
+  "$sources" >"$log" 2>&1 || status=$?
+# Findings only (the tool also echoes each file's command line and "N warnings generated").
+# A header's finding is reported once per source that includes it: print and count it once.
+grep -E ': (warning|error): ' "$log" | sort -u >"$log.findings" || true
+cat "$log.findings"
+findings=$(wc -l <"$log.findings")
+if [ "$status" -ne 0 ] && [ "$findings" -eq 0 ]; then
+  cat "$log" >&2
+fi
+echo "clang-tidy: $count files checked in $(( $(date +%s) - start )) s, $findings findings"
+[ "$status" -eq 0 ] && [ "$findings" -eq 0 ]
