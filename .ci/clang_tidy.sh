@@ -33,12 +33,13 @@ status=0
 run-clang-tidy -quiet -p "$build" -j"$(nproc)" -header-filter="^${root}/(common|services|tests)/" \
   "$sources" >"$log" 2>&1 || status=$?
 # Findings only (the tool also echoes each file's command line and "N warnings generated").
-# A header's finding is reported once per source that includes it: print and count it once.
-grep -E ': (warning|error): ' "$log" | sort -u >"$log.findings" || true
+# A header's finding is reported once per source that includes it: print and count it once
+# (without the colours run-clang-tidy always asks for).
+sed 's/\x1b\[[0-9;]*m//g' "$log" | grep -E ': (warning|error): ' | sort -u >"$log.findings" || true
 cat "$log.findings"
 findings=$(wc -l <"$log.findings")
 if [ "$status" -ne 0 ] && [ "$findings" -eq 0 ]; then
-  cat "$log" >&2
+  sed 's/\x1b\[[0-9;]*m//g' "$log" >&2
 fi
 echo "clang-tidy: $count files checked in $(( $(date +%s) - start )) s, $findings findings"
 [ "$status" -eq 0 ] && [ "$findings" -eq 0 ]

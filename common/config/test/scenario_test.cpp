@@ -597,6 +597,7 @@ class LoadScenarioTest : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
 
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a name, then what the file holds.
   [[nodiscard]] std::filesystem::path write(const std::string& file_name,
                                             const std::string& text) const {
     std::filesystem::path path = dir_ / file_name;

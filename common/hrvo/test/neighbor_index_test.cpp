@@ -10,6 +10,7 @@ namespace hrvo {
 namespace {
 
 // The k nearest within range by brute force, ties by index.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): NeighborIndex::query's order, to compare.
 std::vector<int> bruteForce(const std::vector<Vector2>& points, int self, double range, int k) {
   std::vector<std::pair<double, int>> all;
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
@@ -37,6 +38,7 @@ TEST(NeighborIndex, MatchesBruteForceOnRandomPoints) {
         for (const int k : {0, 1, 10}) {
           index.query(self, range, k, found);
           std::vector<int> ids;
+          ids.reserve(found.size());
           for (const auto& n : found) ids.push_back(n.index);
           EXPECT_EQ(ids, bruteForce(points, self, range, k))
               << "count " << count << " self " << self << " range " << range << " k " << k;

@@ -11,6 +11,7 @@ namespace {
 constexpr double kTol = 1e-9;
 const double kCos30 = std::sqrt(3.0) / 2.0;
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): position, velocity, radius, as DiscState.
 DiscState disc(double x, double y, double vx, double vy, double radius = 0.5) {
   DiscState state;
   state.p_W = {x, y};

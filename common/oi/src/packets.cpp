@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hrvo/oi/packets.h"
 
+#include <algorithm>
 #include <array>
 
 namespace hrvo::oi {
@@ -152,12 +153,9 @@ bool isAvailable(std::uint8_t id, Model model) {
   if (members.empty()) {
     return false;
   }
-  for (const std::uint8_t member : members) {
-    if (!available(kPackets[member - kFirstPacketId])) {
-      return false;
-    }
-  }
-  return true;
+  return std::ranges::all_of(members, [&available](const std::uint8_t member) {
+    return available(kPackets[member - kFirstPacketId]);
+  });
 }
 
 std::optional<std::size_t> dataSize(std::span<const std::uint8_t> ids) {

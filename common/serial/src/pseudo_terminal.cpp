@@ -2,6 +2,7 @@
 #include "hrvo/serial/pseudo_terminal.h"
 
 #include <fcntl.h>
+// NOLINTNEXTLINE(modernize-deprecated-headers): POSIX declares these here, not in <cstdlib>.
 #include <stdlib.h>  // posix_openpt, grantpt, unlockpt, ptsname_r
 #include <termios.h>
 #include <unistd.h>

@@ -84,7 +84,7 @@ void FrameRenderer::blur(const cv::Mat& source, cv::Mat& target, const cv::Rect&
 
 cv::Rect FrameRenderer::drawDisc(const RobotAppearance& robot, cv::Mat& frame) const {
   std::vector<cv::Point> rims;
-  rims.reserve(2 * kRimPoints);
+  rims.reserve(2 * static_cast<std::size_t>(kRimPoints));
   const double scale = 1 << kShiftBits;
   for (const double z : {0.0, robot.height}) {
     for (int i = 0; i < kRimPoints; ++i) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hrvo/world/world.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace hrvo::world {
@@ -77,10 +78,8 @@ void World::markArrivals() {
 }
 
 bool World::allArrived() const {
-  for (const RobotTruth& robot : robots_) {
-    if (robot.spec.goal_W && !robot.arrived()) return false;
-  }
-  return true;
+  return std::ranges::all_of(
+      robots_, [](const RobotTruth& robot) { return !robot.spec.goal_W || robot.arrived(); });
 }
 
 }  // namespace hrvo::world

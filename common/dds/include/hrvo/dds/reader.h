@@ -47,7 +47,7 @@ class Reader {
 
   /// Blocks until at least `count` writers are matched or the timeout expires.
   /// @return true if matched in time.
-  bool waitForMatch(int count, std::chrono::milliseconds timeout) const;
+  [[nodiscard]] bool waitForMatch(int count, std::chrono::milliseconds timeout) const;
 
   [[nodiscard]] const std::string& topic() const;
 

@@ -50,7 +50,7 @@ class Writer {
 
   /// Blocks until at least `count` readers are matched or the timeout expires.
   /// @return true if matched in time.
-  bool waitForMatch(int count, std::chrono::milliseconds timeout) const;
+  [[nodiscard]] bool waitForMatch(int count, std::chrono::milliseconds timeout) const;
 
   [[nodiscard]] const std::string& topic() const;
 

@@ -59,8 +59,8 @@ class HrvoPlanner {
   void setResponseTime(double seconds) { options_.response_time = seconds; }
 
   /// The obstacles built by the last plan() call, for inspection and tests.
-  std::span<const VelocityObstacle> lastObstacles() const { return obstacles_; }
-  const PlannerOptions& options() const { return options_; }
+  [[nodiscard]] std::span<const VelocityObstacle> lastObstacles() const { return obstacles_; }
+  [[nodiscard]] const PlannerOptions& options() const { return options_; }
 
  private:
   PlannerOptions options_;

@@ -35,7 +35,7 @@ struct VelocityObstacle {
 
   /// True when v is inside the cone by more than `tolerance` [m/s] from both sides: velocities on
   /// the boundary (grazing) are outside.
-  bool contains(const Vector2& v, double tolerance = kBoundaryTolerance) const {
+  [[nodiscard]] bool contains(const Vector2& v, double tolerance = kBoundaryTolerance) const {
     const Vector2 w = v - apex;
     return det(right, w) > tolerance && det(w, left) > tolerance;
   }

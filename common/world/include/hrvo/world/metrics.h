@@ -59,7 +59,7 @@ class MetricsRecorder {
   /// Adds one snapshot. No allocation once warmed up, except for a pair's first collision.
   void observe(const World& world);
   /// Final metrics; the solver and infeasibility figures are filled in by the caller.
-  Metrics finish(const World& world) const;
+  [[nodiscard]] Metrics finish(const World& world) const;
 
  private:
   struct Track {

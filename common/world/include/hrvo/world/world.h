@@ -20,7 +20,7 @@ struct RobotTruth {
   /// [s] When it last came within goal_radius and has stayed since (absent while outside).
   std::optional<double> arrival_time;
   /// Within goal_radius of its goal now.
-  bool arrived() const { return arrival_time.has_value(); }
+  [[nodiscard]] bool arrived() const { return arrival_time.has_value(); }
 };
 
 /// The world a scenario describes: true poses integrated from the last command of each robot
@@ -31,9 +31,9 @@ class World {
  public:
   explicit World(const config::Scenario& scenario);
 
-  double time() const { return time_; }
-  const std::vector<RobotTruth>& robots() const { return robots_; }
-  config::Kinematics kinematics() const { return kinematics_; }
+  [[nodiscard]] double time() const { return time_; }
+  [[nodiscard]] const std::vector<RobotTruth>& robots() const { return robots_; }
+  [[nodiscard]] config::Kinematics kinematics() const { return kinematics_; }
 
   /// Commands a differential-drive robot's wheels [m/s] (ignored for moving obstacles).
   void setWheelSpeeds(int index, const kinematics::WheelSpeeds& wheels);
@@ -48,7 +48,7 @@ class World {
   void step(double dt);
 
   /// True when every robot with a goal is within goal_radius of it.
-  bool allArrived() const;
+  [[nodiscard]] bool allArrived() const;
 
  private:
   void markArrivals();
