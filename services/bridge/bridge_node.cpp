@@ -141,7 +141,7 @@ BridgeNode::~BridgeNode() {
 
 void BridgeNode::onWheelCommand(const msg::WheelCommand& sample) {
   ++samples_received_;
-  if (known_ids_.count(sample.robot_id()) == 0) {
+  if (!known_ids_.contains(sample.robot_id())) {
     ++dropped_unknown_id_;
     return;
   }
@@ -226,6 +226,7 @@ void BridgeNode::drainEvents(Time now) {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a link's index and what poll() saw on it.
 void BridgeNode::serviceLink(std::size_t index, short revents, Time now) {
   RobotLink& link = core_.links()[index];
   const int fd = fds_[index].get();

@@ -104,7 +104,7 @@ SimulatorNode::~SimulatorNode() {
 
 void SimulatorNode::onGoal(int robot_id, double x, double y) {
   const std::lock_guard lock(goals_mutex_);
-  if (goals_expected_.count(robot_id) == 0) return;
+  if (!goals_expected_.contains(robot_id)) return;
   if (options_.endless && all_goals_received_.load()) {
     // The world is run()'s: the change waits there. Invalid goals are dropped by the core.
     goal_changes_[robot_id] = Eigen::Vector2d(x, y);
@@ -210,7 +210,7 @@ void SimulatorNode::run() {
   const SteadyClock::time_point start = SteadyClock::now();
   dds_->epoch = std::chrono::system_clock::now();
   const double rtf = config_.real_time_factor;
-  const auto wallAt = [&](double sim_time) {
+  const auto wall_at = [&](double sim_time) {
     return start + std::chrono::duration_cast<SteadyClock::duration>(
                        std::chrono::duration<double>(sim_time / rtf + paused_));
   };
@@ -242,7 +242,7 @@ void SimulatorNode::run() {
       fds.push_back(pollfd{ports_[i].fd(), POLLIN, 0});
       fd_links.push_back(i);
     }
-    const auto wait = wallAt(core_.nextStepTime()) - SteadyClock::now();
+    const auto wait = wall_at(core_.nextStepTime()) - SteadyClock::now();
     const auto wait_ns = std::max<std::int64_t>(
         0, std::chrono::duration_cast<std::chrono::nanoseconds>(wait).count());
     const timespec timeout{static_cast<time_t>(wait_ns / 1000000000),
@@ -257,20 +257,21 @@ void SimulatorNode::run() {
       }
     }
     const double behind =
-        std::chrono::duration<double>(SteadyClock::now() - wallAt(core_.nextStepTime())).count();
+        std::chrono::duration<double>(SteadyClock::now() - wall_at(core_.nextStepTime())).count();
     if (behind > catch_up) {
       paused_ += behind - catch_up;
       ++pauses_;
     }
     // Catch up with wall time, one physics step at a time. Frames whose moment passed more than a
     // period ago are dropped, not rendered in a burst (which made the host later still).
-    while (!core_.finished() && wallAt(core_.nextStepTime()) <= SteadyClock::now()) {
+    while (!core_.finished() && wall_at(core_.nextStepTime()) <= SteadyClock::now()) {
       core_.step();
       serviceLinks();
       const SteadyClock::time_point now = SteadyClock::now();
-      max_lag_ = std::max(max_lag_, std::chrono::duration<double>(now - wallAt(core_.time())).count());
+      max_lag_ =
+          std::max(max_lag_, std::chrono::duration<double>(now - wall_at(core_.time())).count());
       if (!core_.frameDue()) continue;
-      if (wallAt(core_.time() + core_.framePeriod()) <= now) {
+      if (wall_at(core_.time() + core_.framePeriod()) <= now) {
         core_.dropFrame();
         ++frames_dropped_late_;
       } else {

@@ -103,6 +103,7 @@ YamlMap YamlMap::parse(const std::string& text, const std::string& origin,
   return YamlMap(std::make_shared<Impl>(std::move(reader), std::string(), base_directory, root));
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the file, then the key path in it.
 YamlMap YamlMap::fromNode(const YAML::Node& node, const std::string& origin,
                           const std::string& path, const std::filesystem::path& base_directory) {
   detail::NodeReader reader(origin);

@@ -77,6 +77,7 @@ bool MatchCounter::waitFor(int count, std::chrono::milliseconds timeout) const {
   return changed_.wait_for(lock, timeout, [&] { return count_ >= count; });
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a profile not in the file throws.
 WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
                        std::string_view profile, WriterEvents events, const WriterOptions& options)
     : participant_(participant),
@@ -167,6 +168,7 @@ void WriterCore::on_liveliness_lost(fdds::DataWriter* /*writer*/,
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a profile not in the file throws.
 ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
                        std::string_view profile, RawCallback on_data, ReaderEvents events,
                        const ReaderOptions& options)

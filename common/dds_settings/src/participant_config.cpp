@@ -3,6 +3,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstdlib>
 #include <system_error>
@@ -32,13 +33,10 @@ const std::string kDomainRule = "must be an integer in [0, 232]";
 const std::string kIdentityRule = "must be letters, digits, '-' and '_' only";
 
 bool isIdentityName(const std::string& name) {
-  if (name.empty()) return false;
-  for (const char c : name) {
-    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                    c == '-' || c == '_';
-    if (!ok) return false;
-  }
-  return true;
+  return !name.empty() && std::ranges::all_of(name, [](const char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
+           c == '_';
+  });
 }
 
 std::filesystem::path fromBase(const config::YamlMap& map, const std::filesystem::path& path) {
@@ -125,8 +123,9 @@ ParticipantConfig applyEnvironment(ParticipantConfig config, const EnvLookup& en
     config.security.enabled = true;
   }
   if (const auto identity = env("HRVO_DDS_IDENTITY")) {
-    if (!isIdentityName(*identity))
+    if (!isIdentityName(*identity)) {
       fail("environment", "HRVO_DDS_IDENTITY", kIdentityRule, *identity);
+    }
     config.security.identity = *identity;
   }
   if (const auto enabled = env("HRVO_DDS_SECURITY")) {

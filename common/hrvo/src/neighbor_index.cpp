@@ -44,6 +44,7 @@ void NeighborIndex::query(int self, double range, int max_neighbors,
   queryAround(positions_[self], self, range, max_neighbors, out);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an index, then a range in m.
 void NeighborIndex::queryAround(const Vector2& point, int exclude, double range,
                                 int max_neighbors, std::vector<Neighbor>& out) const {
   out.clear();
@@ -81,12 +82,12 @@ void NeighborIndex::search(int node_id, const Vector2& point, int self, double& 
     }
     return;
   }
-  auto boxDistanceSq = [&](const Node& child) {
+  auto box_distance_sq = [&](const Node& child) {
     const Vector2 gap = (child.min - point).cwiseMax(point - child.max).cwiseMax(0.0);
     return gap.squaredNorm();
   };
-  const double left_sq = boxDistanceSq(nodes_[node.left]);
-  const double right_sq = boxDistanceSq(nodes_[node.right]);
+  const double left_sq = box_distance_sq(nodes_[node.left]);
+  const double right_sq = box_distance_sq(nodes_[node.right]);
   // Nearer child first, so the range shrinks early.
   const int first = left_sq <= right_sq ? node.left : node.right;
   const int second = left_sq <= right_sq ? node.right : node.left;

@@ -13,6 +13,7 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kSpeedTolerance = 1e-9;
 
 // Intersection of rays a + s * da and b + t * db with s, t >= 0, if any.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): two rays, each a point and a direction.
 bool intersectRays(const Vector2& a, const Vector2& da, const Vector2& b, const Vector2& db,
                    Vector2& out) {
   const double denominator = det(da, db);
@@ -42,8 +43,10 @@ int intersectRayCircle(const Vector2& o, const Vector2& d, double radius, Vector
 
 }  // namespace
 
-bool VelocitySolver::isFree(const Vector2& v, std::span<const VelocityObstacle> obstacles,
-                            double max_speed, int skip_a, int skip_b) {
+bool VelocitySolver::isFree(
+    const Vector2& v, std::span<const VelocityObstacle> obstacles,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): m/s, then indices.
+    double max_speed, int skip_a, int skip_b) {
   if (v.squaredNorm() > (max_speed + kSpeedTolerance) * (max_speed + kSpeedTolerance)) {
     return false;
   }

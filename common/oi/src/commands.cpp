@@ -89,6 +89,7 @@ std::array<std::uint8_t, 5> encodeDriveDirectMmS(std::int16_t right_mm_s, std::i
   return opcodeTwoInt16(opcode::kDriveDirect, clampSpeed(right_mm_s), clampSpeed(left_mm_s));
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the order of Drive (137) on the wire.
 std::array<std::uint8_t, 5> encodeDrive(std::int16_t velocity_mm_s, std::int16_t radius_mm) {
   const bool special = radius_mm == kDriveRadiusStraight || radius_mm == kDriveRadiusStraightAlt;
   const std::int16_t radius =

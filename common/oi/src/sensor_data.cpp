@@ -120,7 +120,8 @@ bool appendSingle(const SensorData& data, const PacketInfo& info, std::vector<st
 }
 
 // Decodes the single packets `ids` laid out back to back in `bytes` (sizes already checked).
-bool decodeSingles(std::span<const std::uint8_t> ids, std::span<const std::uint8_t> bytes,
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): bytes, then ids, as every decoder here.
+bool decodeSingles(std::span<const std::uint8_t> bytes, std::span<const std::uint8_t> ids,
                    SensorData& out, bool check_ranges) {
   SensorData result = out;
   std::size_t pos = 0;
@@ -177,15 +178,16 @@ bool decodePacketData(std::uint8_t id, std::span<const std::uint8_t> bytes, Sens
                       bool check_ranges) {
   if (packetInfo(id)) {
     const std::uint8_t single[] = {id};
-    return decodeSingles(single, bytes, out, check_ranges);
+    return decodeSingles(bytes, single, out, check_ranges);
   }
   const auto members = groupMembers(id);
   if (members.empty()) {
     return false;
   }
-  return decodeSingles(members, bytes, out, check_ranges);
+  return decodeSingles(bytes, members, out, check_ranges);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): bytes, then ids, as every decoder here.
 std::optional<SensorData> decodeSensorReply(std::span<const std::uint8_t> bytes,
                                             std::span<const std::uint8_t> ids,
                                             bool check_ranges) {

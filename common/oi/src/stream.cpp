@@ -63,6 +63,7 @@ std::optional<std::vector<std::uint8_t>> encodeStreamFrame(const SensorData& dat
   return frame;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): bytes, then ids, as every decoder here.
 std::optional<SensorData> decodeStreamFrame(std::span<const std::uint8_t> frame,
                                             std::span<const std::uint8_t> ids,
                                             bool check_ranges) {

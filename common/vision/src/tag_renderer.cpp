@@ -28,6 +28,7 @@ TagRenderer::TagRenderer(const TagFamily& family, const TagStyle& style)
   for (int id = 0; id < family.codeCount(); ++id) cells_.push_back(family.cells(id));
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a floor pose (x, y, heading), then height.
 Eigen::Isometry3d TagRenderer::poseOnRobot(double x, double y, double heading, double height) {
   Eigen::Isometry3d X_FloorTag = Eigen::Isometry3d::Identity();
   X_FloorTag.linear() = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -35,6 +36,7 @@ Eigen::Isometry3d TagRenderer::poseOnRobot(double x, double y, double heading, d
   return X_FloorTag;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the tag id, then its edge in m.
 cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_FloorTag,
                            const CameraModel& camera, cv::Mat& image) const {
   HRVO_CHECK(id >= 0 && id < codeCount(), "tag id out of range");
@@ -43,11 +45,14 @@ cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_Floor
 
   // The camera must be on the printed side.
   const Eigen::Isometry3d X_CameraTag = camera.X_CameraFloor() * X_FloorTag;
-  const Eigen::Vector3d p_T_camera = X_CameraTag.inverse().translation();
-  if (!(p_T_camera.z() > 0.0)) return {};
+  const Eigen::Vector3d p_TCamera = X_CameraTag.inverse().translation();
+  if (!(p_TCamera.z() > 0.0)) return {};
 
   // Pixel bounding box of the whole square.
-  double u_min = 1e300, u_max = -1e300, v_min = 1e300, v_max = -1e300;
+  double u_min = 1e300;
+  double u_max = -1e300;
+  double v_min = 1e300;
+  double v_max = -1e300;
   const double h = 0.5 * outer;
   for (const Eigen::Vector3d& corner_T :
        {Eigen::Vector3d(-h, -h, 0), Eigen::Vector3d(h, -h, 0), Eigen::Vector3d(h, h, 0),
@@ -83,15 +88,15 @@ cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_Floor
   const bool distorted = !camera.distortion().isZero();
 
   // Cell coordinates (col, row, 1) ~ of an image point.
-  const auto cellsAt = [&](double u, double v) -> Eigen::Vector3d {
+  const auto cells_at = [&](double u, double v) -> Eigen::Vector3d {
     if (!distorted) return H * Eigen::Vector3d(u, v, 1.0);
     const Eigen::Vector2d xy = camera.normalizedFromPixel(Eigen::Vector2d(u, v));
     return G * Eigen::Vector3d(xy.x(), xy.y(), 1.0);
   };
   // The cell of an image point; coordinates left of / above the tag are -1, right of / below
   // it total_width_; kBehind if the point does not map onto the tag plane in front.
-  const auto cellOf = [&](double u, double v) -> CellIndex {
-    const Eigen::Vector3d c = cellsAt(u, v);
+  const auto cell_of = [&](double u, double v) -> CellIndex {
+    const Eigen::Vector3d c = cells_at(u, v);
     if (!(c.z() > 0.0)) return {kBehind, kBehind};
     const auto index = [&](double x) {
       return x < 0.0 ? -1 : (x >= w ? total_width_ : static_cast<int>(x));
@@ -107,7 +112,7 @@ cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_Floor
   const int black = style_.black;
   const int white = style_.white;
   const auto shade = [&](int col, int row) {
-    return cells[static_cast<std::size_t>(row * total_width_ + col)] != 0 ? white : black;
+    return cells[(static_cast<std::size_t>(row) * total_width_) + col] != 0 ? white : black;
   };
 
   // A pixel whose four corners lie in one cell lies in it whole (a homography keeps a pixel a
@@ -117,11 +122,11 @@ cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_Floor
   top_.resize(static_cast<std::size_t>(box_width) + 1);
   bottom_.resize(static_cast<std::size_t>(box_width) + 1);
   for (int i = 0; i <= box_width; ++i) {
-    top_[static_cast<std::size_t>(i)] = cellOf(u0 - 0.5 + i, v0 - 0.5);
+    top_[static_cast<std::size_t>(i)] = cell_of(u0 - 0.5 + i, v0 - 0.5);
   }
   for (int v = v0; v <= v1; ++v) {
     for (int i = 0; i <= box_width; ++i) {
-      bottom_[static_cast<std::size_t>(i)] = cellOf(u0 - 0.5 + i, v + 0.5);
+      bottom_[static_cast<std::size_t>(i)] = cell_of(u0 - 0.5 + i, v + 0.5);
     }
     std::uint8_t* out = image.ptr<std::uint8_t>(v) + u0;
     for (int p = 0; p < box_width; ++p) {
@@ -153,7 +158,7 @@ cv::Rect TagRenderer::draw(int id, double size, const Eigen::Isometry3d& X_Floor
       for (int j = 0; j < s; ++j) {
         const double sv = v - 0.5 + (j + 0.5) * step;
         for (int i = 0; i < s; ++i) {
-          const Eigen::Vector3d c = cellsAt(u - 0.5 + (i + 0.5) * step, sv);
+          const Eigen::Vector3d c = cells_at(u - 0.5 + (i + 0.5) * step, sv);
           if (!(c.z() > 0.0)) {
             ++outside;
             continue;
