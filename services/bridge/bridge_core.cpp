@@ -262,7 +262,7 @@ void RobotLink::enterActive(Time now) {
   sent_wheels_.clear();
   not_obeying_ = false;
   if (!estop_ && !shutting_down_ && setpoint_ && commandFresh(now)) {
-    enqueueDrive(now, setpoint_->right_speed, setpoint_->left_speed);
+    enqueueDrive(now, *setpoint_);
   } else {
     enqueueStop(now);
   }
@@ -316,7 +316,7 @@ void RobotLink::onSetpoint(Time now, const Setpoint& setpoint) {
   setpoint_ = setpoint;
   setpoint_time_ = now;
   if (phase_ == Phase::kActive && !estop_ && !shutting_down_ && !not_obeying_) {
-    enqueueDrive(now, setpoint.right_speed, setpoint.left_speed);
+    enqueueDrive(now, setpoint);
   }
 }
 
@@ -367,12 +367,13 @@ void RobotLink::enqueue(std::span<const std::uint8_t> bytes) {
   outbox_.insert(outbox_.end(), bytes.begin(), bytes.end());
 }
 
-void RobotLink::enqueueDrive(Time now, double right_speed, double left_speed) {
-  const auto bytes = oi::encodeDriveDirect(right_speed, left_speed, config_.max_wheel_speed);
+void RobotLink::enqueueDrive(Time now, const Setpoint& wheels) {
+  const auto bytes =
+      oi::encodeDriveDirect(wheels.right_speed, wheels.left_speed, config_.max_wheel_speed);
   driving_ = bytes != oi::encodeDriveDirectMmS(0, 0);
   ++counters_.drive_commands;
-  const SentWheels wheels{now, oi::wheelSpeedToMmS(right_speed, config_.max_wheel_speed),
-                          oi::wheelSpeedToMmS(left_speed, config_.max_wheel_speed)};
+  const SentWheels sent{now, oi::wheelSpeedToMmS(wheels.right_speed, config_.max_wheel_speed),
+                        oi::wheelSpeedToMmS(wheels.left_speed, config_.max_wheel_speed)};
   forgetOldWheels(now);
   if (drive_offset_) {
     // Newest only: a queued command that has not begun to go out is replaced in place (the robot
@@ -380,12 +381,12 @@ void RobotLink::enqueueDrive(Time now, double right_speed, double left_speed) {
     std::copy(bytes.begin(), bytes.end(),
               outbox_.begin() + static_cast<std::ptrdiff_t>(*drive_offset_));
     ++counters_.drives_coalesced;
-    if (!sent_wheels_.empty()) sent_wheels_.back() = wheels;
+    if (!sent_wheels_.empty()) sent_wheels_.back() = sent;
     return;
   }
   drive_offset_ = outbox_.size();
   enqueue(bytes);
-  sent_wheels_.push_back(wheels);
+  sent_wheels_.push_back(sent);
 }
 
 std::vector<LinkAction> RobotLink::takeActions() { return std::exchange(actions_, {}); }

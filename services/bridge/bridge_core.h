@@ -193,13 +193,14 @@ class RobotLink {
   void onFrame(Time now, const oi::SensorData& data);
   void fail(Time now, LinkState reported, const std::string& reason);
   void enqueue(std::span<const std::uint8_t> bytes);
-  void enqueueDrive(Time now, double right_speed, double left_speed);
-  void enqueueStop(Time now) { enqueueDrive(now, 0.0, 0.0); }
+  // Takes the Setpoint whole: two loose speeds are easily swapped (the wire sends right first).
+  void enqueueDrive(Time now, const Setpoint& wheels);
+  void enqueueStop(Time now) { enqueueDrive(now, Setpoint{}); }
   // Checks a frame's requested wheel speeds against what was sent (Active phase).
   void checkObeying(Time now, const oi::SensorData& data);
   void forgetOldWheels(Time now);
   void sendSafe(Time now);
-  void enterActive(Time now);
+  [[nodiscard]] void enterActive(Time now);
   bool commandFresh(Time now) const;
   void emitTelemetry();
 

@@ -37,16 +37,19 @@ class CommandParser {
   void reset() { pending_.clear(); }
 
   /// True if no command is partially received.
-  bool idle() const { return pending_.empty(); }
+  [[nodiscard]] bool idle() const { return pending_.empty(); }
   /// Bytes of the partially received command (opcode included).
-  std::size_t pendingBytes() const { return pending_.size(); }
+  [[nodiscard]] std::size_t pendingBytes() const { return pending_.size(); }
   /// Opcode of the partially received command, if any.
-  std::optional<std::uint8_t> pendingOpcode() const;
+  [[nodiscard]] std::optional<std::uint8_t> pendingOpcode() const;
 
-  Model model() const { return model_; }
-  std::size_t bytesTotal() const { return bytes_total_; }          ///< bytes fed
-  std::size_t commandsParsed() const { return commands_parsed_; }  ///< commands yielded
-  std::size_t unknownOpcodes() const { return unknown_opcodes_; }  ///< bytes skipped
+  [[nodiscard]] Model model() const { return model_; }
+  /// Bytes fed.
+  [[nodiscard]] std::size_t bytesTotal() const { return bytes_total_; }
+  /// Commands yielded.
+  [[nodiscard]] std::size_t commandsParsed() const { return commands_parsed_; }
+  /// Bytes skipped.
+  [[nodiscard]] std::size_t unknownOpcodes() const { return unknown_opcodes_; }
 
  private:
   Model model_;

@@ -24,7 +24,9 @@ struct StreamParserStats {
   std::size_t range_errors = 0;       ///< checksum and layout fine, a value out of range
 
   /// Frames that had a plausible header and N but failed validation.
-  std::size_t framesCorrupt() const { return checksum_errors + layout_errors + range_errors; }
+  [[nodiscard]] std::size_t framesCorrupt() const {
+    return checksum_errors + layout_errors + range_errors;
+  }
 };
 
 /// Host side: finds, validates and decodes stream frames [19][N][id1][data1]...[checksum] for
@@ -54,12 +56,12 @@ class StreamParser {
   /// Drops buffered bytes (e.g. after reopening the link), counting them as skipped.
   void reset();
 
-  const std::vector<std::uint8_t>& ids() const { return ids_; }
+  [[nodiscard]] const std::vector<std::uint8_t>& ids() const { return ids_; }
   /// [bytes] whole frame: N + 3.
-  std::size_t frameSize() const { return payload_size_ + 3; }
+  [[nodiscard]] std::size_t frameSize() const { return payload_size_ + 3; }
   /// Bytes held back waiting for the rest of a possible frame.
-  std::size_t buffered() const { return buffer_.size() - start_; }
-  const StreamParserStats& stats() const { return stats_; }
+  [[nodiscard]] std::size_t buffered() const { return buffer_.size() - start_; }
+  [[nodiscard]] const StreamParserStats& stats() const { return stats_; }
 
  private:
   StreamParser(std::vector<std::uint8_t> ids, std::size_t payload_size, bool check_ranges);
