@@ -200,8 +200,8 @@ class RobotLink {
   void checkObeying(Time now, const oi::SensorData& data);
   void forgetOldWheels(Time now);
   void sendSafe(Time now);
-  [[nodiscard]] void enterActive(Time now);
-  bool commandFresh(Time now) const;
+  void enterActive(Time now);
+  [[nodiscard]] bool commandFresh(Time now) const;
   void emitTelemetry();
 
   RobotConfig config_;

@@ -9,6 +9,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace hrvo::lab {
 namespace {
@@ -16,8 +17,9 @@ namespace {
 // Splits a CSV file into rows of `columns` fields, checking the header.
 class CsvReader {
  public:
-  CsvReader(const std::string& text, const std::string& origin, const std::string& header)
-      : in_(text), origin_(origin) {
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a swap fails every header check.
+  CsvReader(const std::string& text, std::string origin, const std::string& header)
+      : in_(text), origin_(std::move(origin)) {
     std::string first;
     std::getline(in_, first);
     ++line_;

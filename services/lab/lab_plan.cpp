@@ -113,6 +113,7 @@ std::vector<FloorPoint> floorPoints(const config::Scenario& scenario) {
 void farthestFirst(std::vector<FloorPoint>& points) {
   const auto median = [&](int axis) {
     std::vector<double> values;
+    values.reserve(points.size());
     for (const FloorPoint& point : points) values.push_back(point.p_W[axis]);
     const auto middle = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
     std::nth_element(values.begin(), middle, values.end());
@@ -329,6 +330,7 @@ std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_t
   return emit(node, "hrvo-simulator settings written by hrvo-lab for " + plan.scenario.name);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the template, then what fills it in.
 std::string localizationSettings(const RunPlan& plan, const YAML::Node& localization_template,
                                  const YAML::Node& camera_view, int camera_id) {
   YAML::Node node = YAML::Clone(localization_template);

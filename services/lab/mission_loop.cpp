@@ -22,8 +22,8 @@ double secondsBetween(LabClock::time_point from, LabClock::time_point to) {
 
 }  // namespace
 
-MissionLoop::MissionLoop(const config::Scenario& scenario, MissionSettings settings)
-    : scenario_(scenario),
+MissionLoop::MissionLoop(config::Scenario scenario, MissionSettings settings)
+    : scenario_(std::move(scenario)),
       settings_(std::move(settings)),
       progress_period_(settings_.soak_duration
                            ? std::max(settings_.progress_period, kSoakProgressPeriod)
@@ -69,7 +69,7 @@ MissionStep MissionLoop::step(const LabSnapshot& lab) {
   double due = next_progress_;
   if (settings_.soak_duration) due = std::min({due, next_sample_, *settings_.soak_duration});
   for (const auto& [robot_id, at] : settings_.kill_agents) {
-    if (killed_.count(robot_id) == 0) due = std::min(due, at);
+    if (!killed_.contains(robot_id)) due = std::min(due, at);
   }
   step.wait = std::max(kMinWait, due - t);
   return step;
@@ -77,7 +77,7 @@ MissionStep MissionLoop::step(const LabSnapshot& lab) {
 
 void MissionLoop::killDue(const LabSnapshot& lab, MissionStep& step) {
   for (const auto& [robot_id, at] : settings_.kill_agents) {
-    if (lab.t < at || killed_.count(robot_id) != 0) continue;
+    if (lab.t < at || killed_.contains(robot_id)) continue;
     killed_.insert(robot_id);
     expected_exits_.insert(agentInstance(robot_id));
     step.kill_agents.push_back(robot_id);
@@ -107,21 +107,25 @@ bool estimateReached(const RobotView& view, const config::RobotSpec& spec,
 std::string progressLine(const config::Scenario& scenario, const LabSnapshot& lab,
                          const std::map<int, int>& legs, double telemetry_stale,
                          std::optional<double> soak_duration) {
-  int arrived = 0, with_goal = 0, links_up = 0, legs_total = 0;
-  std::uint64_t states = 0, commands = 0;
+  int arrived = 0;
+  int with_goal = 0;
+  int links_up = 0;
+  int legs_total = 0;
+  std::uint64_t states = 0;
+  std::uint64_t commands = 0;
   double closest = std::numeric_limits<double>::infinity();
   std::string notes;
   const RobotView none;
-  const auto viewOf = [&](int id) -> const RobotView& {
+  const auto view_of = [&](int id) -> const RobotView& {
     const auto view = lab.robots.find(id);
     return view != lab.robots.end() ? view->second : none;
   };
   for (const config::RobotSpec& a : scenario.robots) {
-    const RobotView& view = viewOf(a.id);
+    const RobotView& view = view_of(a.id);
     states += view.states;
     for (const config::RobotSpec& b : scenario.robots) {
       if (b.id <= a.id) continue;
-      const RobotView& other = viewOf(b.id);
+      const RobotView& other = view_of(b.id);
       closest =
           std::min(closest, std::hypot(view.x - other.x, view.y - other.y) - a.radius - b.radius);
     }
@@ -174,7 +178,7 @@ std::optional<std::string> silentService(const std::map<std::string, HealthView>
                                          LabClock::time_point now, double silence,
                                          const std::set<std::string>& ignored) {
   for (const auto& [instance, view] : health) {
-    if (ignored.count(instance) != 0) continue;
+    if (ignored.contains(instance)) continue;
     const double silent = secondsBetween(view.arrival, now);
     if (silent <= silence) continue;
     char line[200];

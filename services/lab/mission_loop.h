@@ -64,7 +64,7 @@ struct MissionStep {
 /// agents it killed on purpose) and a mission on one the simulator did not end by max_time.
 class MissionLoop {
  public:
-  MissionLoop(const config::Scenario& scenario, MissionSettings settings);
+  MissionLoop(config::Scenario scenario, MissionSettings settings);
 
   MissionStep step(const LabSnapshot& lab);
 

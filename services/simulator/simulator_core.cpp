@@ -175,13 +175,10 @@ bool SimulatorCore::tagHidden(int robot_id) const {
 }
 
 bool SimulatorCore::linkUp(std::size_t link) const {
-  for (const FaultSpec& fault : config_.faults) {
-    if (fault.kind == FaultSpec::Kind::kLinkDrop && fault.robot_id == robot_ids_.at(link) &&
-        active(fault)) {
-      return false;
-    }
-  }
-  return true;
+  return std::ranges::none_of(config_.faults, [&](const FaultSpec& fault) {
+    return fault.kind == FaultSpec::Kind::kLinkDrop && fault.robot_id == robot_ids_.at(link) &&
+           active(fault);
+  });
 }
 
 void SimulatorCore::step() {
