@@ -39,6 +39,7 @@ std::string format(const char* pattern, auto... values) {
 
 }  // namespace
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a swap fails the JSON parse at once.
 Json labMetrics(const std::string& simulator_metrics, const std::string& origin,
                 const LabMeasurements& lab) {
   Json metrics = Json::parse(simulator_metrics, nullptr, /*allow_exceptions=*/false);

@@ -86,7 +86,7 @@ SharedMemoryNeed sharedMemoryNeed(std::uint64_t participant_bytes, std::uint64_t
                                   int agents) {
   SharedMemoryNeed need{participant_bytes, 1};  // the launcher's own
   const auto add = [&](const std::string& service, std::uint64_t bytes, int count) {
-    if (prefixes.count(service) != 0) return;
+    if (prefixes.contains(service)) return;
     need.bytes += bytes * static_cast<std::uint64_t>(count);
     need.participants += count;
   };

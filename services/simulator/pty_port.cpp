@@ -87,6 +87,7 @@ void PtyPort::close() {
   slave_path_.clear();
 }
 
+// NOLINTNEXTLINE(readability-make-member-function-const): it drains the pty; not const.
 std::vector<std::uint8_t> PtyPort::read() {
   std::vector<std::uint8_t> bytes;
   if (!isOpen()) return bytes;
@@ -99,6 +100,7 @@ std::vector<std::uint8_t> PtyPort::read() {
   return bytes;
 }
 
+// NOLINTNEXTLINE(readability-make-member-function-const): it writes to the pty; not const.
 std::size_t PtyPort::write(std::span<const std::uint8_t> bytes) {
   if (!isOpen() || bytes.empty()) return 0;
   const ssize_t n = ::write(master_, bytes.data(), bytes.size());

@@ -22,8 +22,8 @@ constexpr std::size_t kEncapsulationBytes = 4;  // identifier and options
 class IdFilter final : public fdds::IContentFilter {
  public:
   explicit IdFilter(IdSet set) : set_(std::move(set)) {}
-  bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& /*info*/,
-                const GUID_t& /*reader*/) const override {
+  [[nodiscard]] bool evaluate(const SerializedPayload& payload, const FilterSampleInfo& /*info*/,
+                              const GUID_t& /*reader*/) const override {
     return idFilterKeeps(set_, payload.data, payload.length);
   }
 
