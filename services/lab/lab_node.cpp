@@ -102,8 +102,9 @@ LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenar
       dds::ReaderEvents{}, own);
   dds::ReaderOptions command_options = own;
   // With DDS Security every robot's commands are in its own partition.
-  if (dds_->participant.secure())
+  if (dds_->participant.secure()) {
     command_options.partitions = {std::string(dds::kAllRobotsPartition)};
+  }
   dds_->command_reader = std::make_unique<dds::Reader<msg::WheelCommand>>(
       dds_->participant,
       [this](const msg::WheelCommand& command, const dds::SampleInfo&) {

@@ -108,7 +108,7 @@ class SignalFd {
   }
   [[nodiscard]] int fd() const { return fd_.get(); }
   /// Drains the queue; true if SIGINT or SIGTERM was among the signals.
-  bool interrupted() const {
+  [[nodiscard]] bool interrupted() const {
     bool stop = false;
     signalfd_siginfo info{};
     while (::read(fd_.get(), &info, sizeof info) == static_cast<ssize_t>(sizeof info)) {
@@ -227,6 +227,7 @@ void LabRun::progress(const std::string& line) const {
   std::fflush(stdout);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): service, instance, id, as logged.
 std::vector<std::string> LabRun::wrapped(const std::string& service, const std::string& name,
                                          const std::string& id,
                                          std::vector<std::string> argv) const {
@@ -254,8 +255,9 @@ void LabRun::prepare() {
   scenario_ = config::loadScenario(scenario_file_);
   requireLabScenario(scenario_, scenario_file_);
   for (const auto& [robot_id, at] : options_.kill_agents) {
-    const auto robot = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
-                                    [&](const config::RobotSpec& r) { return r.id == robot_id; });
+    const auto robot =
+        std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
+                     [id = robot_id](const config::RobotSpec& r) { return r.id == id; });
     if (robot == scenario_.robots.end() || !robot->goal_W) {
       throw config::ConfigError("--kill-agent: robot " + std::to_string(robot_id) +
                                 " has no agent in " + scenario_file_.string());
@@ -320,12 +322,12 @@ void LabRun::startSimulator() {
   // A soak run measures the processes' memory: no measurement logs, which grow in memory
   // until the process exits (the frame truth here, the command log in the bridge).
   if (options_.soak_duration) {
-    argv.push_back("--endless");
+    argv.emplace_back("--endless");
   } else {
     argv.insert(argv.end(), {"--frame-truth", (run_dir_ / "frame_truth.csv").string()});
   }
   for (const std::string& fault : options_.simulator_faults) {
-    argv.push_back("--fault");
+    argv.emplace_back("--fault");
     argv.push_back(fault);
   }
   // inotify before the start, so the ports file cannot appear unseen.
@@ -506,6 +508,7 @@ void LabRun::sampleMemory(double t) {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a timeout in s, then a descriptor.
 void LabRun::waitForEvents(double seconds, int extra_fd) {
   std::vector<pollfd> fds = {{signals_->fd(), POLLIN, 0}};
   if (node_) fds.push_back({node_->eventFd(), POLLIN, 0});
@@ -520,7 +523,7 @@ void LabRun::checkChildren() {
   for (ChildProcess* child : processes_.reap()) {
     // The simulator ends a run; it ends a soak run only by failing.
     if (child->name() == "simulator" && mission_start_ && !options_.soak_duration) continue;
-    if (expected_exits_.count(child->name()) != 0) continue;
+    if (expected_exits_.contains(child->name())) continue;
     throw RunFailed(child->name() + " exited unexpectedly (" + child->describe() + "); see " +
                     (log_dir_ / (child->name() + ".log")).string());
   }
@@ -541,7 +544,7 @@ void LabRun::shutdown() {
   // ports of its domain) that nobody holds are its leftovers.
   const int domain = lab_.dds.domain_id;
   const ShmGroupFilter runs_own = [&](const std::string& group) {
-    return shm_groups_before_.count(group) == 0 || shmPortDomain(group) == domain;
+    return !shm_groups_before_.contains(group) || shmPortDomain(group) == domain;
   };
   // node_ is gone: the launcher holds no participant any more.
   shm_files_removed_ = removeZombieShmFiles("/dev/shm", runs_own, ShmCaller::kHoldsNoParticipant);
@@ -552,7 +555,7 @@ void LabRun::shutdown() {
 int LabRun::report() {
   // Every service must have stopped cleanly on SIGTERM, except the agents killed on purpose.
   for (const ChildProcess& child : processes_.children()) {
-    if (child.name() == "simulator" || expected_exits_.count(child.name()) != 0) continue;
+    if (child.name() == "simulator" || expected_exits_.contains(child.name())) continue;
     if (!child.succeeded() && failure_.empty()) {
       failure_ = child.name() + " did not stop cleanly (" + child.describe() + ")";
     }

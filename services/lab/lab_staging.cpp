@@ -34,7 +34,7 @@ void writeFile(const fs::path& path, const std::string& text) {
 }
 
 fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
-  const fs::path copy = dir / name;
+  fs::path copy = dir / name;
   std::error_code error;
   if (fs::exists(copy) && fs::equivalent(file, copy, error)) return copy;
   if (!fs::copy_file(file, copy, fs::copy_options::overwrite_existing, error)) {
@@ -71,8 +71,9 @@ void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
   }
   std::error_code error;
   const std::optional<std::uint64_t> available = sys::freeBytes(existing, &error);
-  if (!available)
+  if (!available) {
     throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
+  }
   if (*available < needed) {
     throw std::runtime_error(dir.string() + ": " + std::to_string(*available >> 20) +
                              " MiB free, the run's results need up to " +

@@ -46,7 +46,7 @@ std::string describeError(const CLI::ParseError& error, const CLI::App& app) {
     const std::string& word = left.front();
     return (word.rfind('-', 0) == 0 ? "unknown option '" : "unexpected argument '") + word + "'";
   }
-  const std::string what = error.what();
+  std::string what = error.what();
   if (dynamic_cast<const CLI::ArgumentMismatch*>(&error) != nullptr) {
     // CLI11 says "--config: 1 required TEXT missing".
     const std::size_t colon = what.find(": ");

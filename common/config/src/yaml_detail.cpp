@@ -199,7 +199,7 @@ std::string readFile(const std::filesystem::path& file) {
   // One byte beyond the cap tells a file that is too large; reading stops there, so a file
   // without end (/dev/zero) costs the cap and not all memory.
   std::string text;
-  std::array<char, 64 * 1024> chunk{};
+  std::array<char, std::size_t{64} * 1024> chunk{};
   while (in && text.size() <= kMaxConfigFileBytes) {
     const std::size_t wanted = std::min(chunk.size(), kMaxConfigFileBytes + 1 - text.size());
     in.read(chunk.data(), static_cast<std::streamsize>(wanted));

@@ -93,7 +93,7 @@ WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std
   if (options.ownership_strength) {
     qos.ownership_strength().value = *options.ownership_strength;
   }
-  topic_ = participant_.acquireTopic(topic_name_, std::move(type));
+  topic_ = participant_.acquireTopic(topic_name_, type);
   writer_ = publisher_->create_datawriter(topic_, qos, this, fdds::StatusMask::all());
   if (writer_ == nullptr) {
     participant_.releaseTopic(topic_);
@@ -186,7 +186,7 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
                    std::string(profile) + "' (topic " + topic_name_ + ")");
   }
   sample_ = type_.create_data();
-  topic_ = participant_.acquireTopic(topic_name_, std::move(type));
+  topic_ = participant_.acquireTopic(topic_name_, type);
   HRVO_CHECK(!(options.only_ids && options.except_ids), "only_ids and except_ids together");
   HRVO_CHECK(!options.only_ids || !options.only_ids->empty(), "only_ids without an id");
   if (options.only_ids || (options.except_ids && !options.except_ids->empty())) {

@@ -141,6 +141,7 @@ class SigbusGuard {
         "(HRVO_DDS_PROFILE=hrvo_udp_only)\n";
     struct sigaction action {};
     action.sa_handler = [](int) {
+      // NOLINTNEXTLINE(readability-implicit-bool-conversion): (void)! drops a warn_unused_result.
       (void)!::write(STDERR_FILENO, kLine, sizeof kLine - 1);
       ::_exit(1);
     };
@@ -283,9 +284,9 @@ ParticipantImpl::~ParticipantImpl() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, fdds::TypeSupport type) {
+fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, const fdds::TypeSupport& type) {
   const std::lock_guard lock(mutex_);
-  const std::string type_name = type.get_type_name();
+  const std::string& type_name = type.get_type_name();
   auto found = topics_.find(name);
   if (found != topics_.end()) {
     if (found->second.topic->get_type_name() != type_name) {

@@ -33,7 +33,7 @@ class ParticipantImpl {
   /// The topic of that name, created on first use (and the type registered); counted.
   /// @throws DdsError if the name is taken by another type or Fast DDS refuses.
   eprosima::fastdds::dds::Topic* acquireTopic(const std::string& name,
-                                              eprosima::fastdds::dds::TypeSupport type);
+                                              const eprosima::fastdds::dds::TypeSupport& type);
   /// One use less; the topic is deleted with its last user.
   void releaseTopic(eprosima::fastdds::dds::Topic* topic);
   /// A view of `topic` for one reader that keeps only the samples of `ids`, or with `except`

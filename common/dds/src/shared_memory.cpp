@@ -7,7 +7,7 @@
 namespace hrvo::dds {
 namespace {
 
-constexpr std::uint64_t kMiB = 1024 * 1024;
+constexpr std::uint64_t kMiB = std::uint64_t{1024} * 1024;
 constexpr std::uint64_t kPageBytes = 4096;
 
 constexpr std::uint64_t roundUp(std::uint64_t bytes, std::uint64_t unit) {
@@ -28,7 +28,7 @@ std::uint64_t shmSegmentBytes(std::uint64_t profile_segment_bytes,
 std::uint64_t shmParticipantBytes(std::uint64_t segment_bytes) {
   // Measured with Fast DDS 2.9: an 8 MiB segment is an 8,413,728-byte file (25 KiB header), a
   // port a 52,416-byte file, a lock or mutex file one page.
-  constexpr std::uint64_t kSegmentHeaderBytes = 64 * 1024;
+  constexpr std::uint64_t kSegmentHeaderBytes = std::uint64_t{64} * 1024;
   constexpr std::uint64_t kPortBytes = 52416;
   constexpr std::uint64_t kPortFiles = 3;  // metatraffic and user unicast, the domain's multicast
   const std::uint64_t port = roundUp(kPortBytes, kPageBytes) + 2 * kPageBytes;

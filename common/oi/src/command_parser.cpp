@@ -93,7 +93,7 @@ std::optional<std::size_t> commandLength(std::span<const std::uint8_t> received,
     case Shape::kCountList:
       return received.size() < 2 ? std::size_t{2} : std::size_t{2} + received[1];
     case Shape::kSong:
-      return received.size() < 3 ? std::size_t{3} : std::size_t{3} + 2U * received[2];
+      return received.size() < 3 ? std::size_t{3} : std::size_t{3} + (std::size_t{2} * received[2]);
   }
   return std::nullopt;
 }

@@ -57,7 +57,7 @@ std::vector<std::uint8_t> TagFamily::cells(int id) const {
   const int border_start = (total - family_->width_at_border) / 2;
   const std::uint32_t nbits = family_->nbits;
   for (std::uint32_t i = 0; i < nbits; ++i) {
-    if ((code >> (nbits - i - 1U)) & 1U) {
+    if (((code >> (nbits - i - 1U)) & 1U) != 0) {
       // Positions are stored unsigned but are negative for some families: cast to signed.
       const int x = static_cast<std::int32_t>(family_->bit_x[i]) + border_start;
       const int y = static_cast<std::int32_t>(family_->bit_y[i]) + border_start;

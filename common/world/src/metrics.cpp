@@ -135,7 +135,7 @@ void MetricsRecorder::checkPairsWithin(const std::vector<RobotTruth>& robots, do
     if (!min_clearance_ || clearance < *min_clearance_) min_clearance_ = clearance;
     if (clearance < -kCollisionDepth) collided_.insert(std::minmax(a.spec.id, b.spec.id));
   };
-  const auto checkAgainst = [&](int begin, int end, int other) {
+  const auto check_against = [&](int begin, int end, int other) {
     for (int k = begin; k < end; ++k) check(grid_[k].robot, grid_[other].robot);
   };
 
@@ -145,14 +145,14 @@ void MetricsRecorder::checkPairsWithin(const std::vector<RobotTruth>& robots, do
     const std::int64_t cell = grid_[begin].cell;
     int end = begin + 1;
     while (end < count && grid_[end].cell == cell) ++end;
-    for (int k = begin; k < end; ++k) checkAgainst(k + 1, end, k);
-    for (int k = end; k < count && grid_[k].cell == cell + 1; ++k) checkAgainst(begin, end, k);
+    for (int k = begin; k < end; ++k) check_against(k + 1, end, k);
+    for (int k = end; k < count && grid_[k].cell == cell + 1; ++k) check_against(begin, end, k);
     // The upper row's three cells are consecutive keys; the cells come in increasing order, so the
     // start of that range only moves forward.
     const std::int64_t upper_first = cell + kRowStride - 1;
     while (above < count && grid_[above].cell < upper_first) ++above;
     for (int k = above; k < count && grid_[k].cell <= upper_first + 2; ++k) {
-      checkAgainst(begin, end, k);
+      check_against(begin, end, k);
     }
     begin = end;
   }

@@ -19,12 +19,12 @@ namespace hrvo::dds {
 inline const std::filesystem::path kShmDir = "/dev/shm";
 
 /// [bytes] Fast DDS's SHM segment when a profile uses its builtin transports.
-inline constexpr std::uint64_t kFastDdsDefaultSegmentBytes = 512 * 1024;
+inline constexpr std::uint64_t kFastDdsDefaultSegmentBytes = std::uint64_t{512} * 1024;
 
 /// [bytes] The smallest segment of a participant that writes large samples (camera frames):
 /// measured, a 786 KB frame at 15 Hz takes p50 ~11 ms through a 512 KiB segment and ~0.6 ms
 /// through 4-8 MiB (../shared/notes/fastdds.md).
-inline constexpr std::uint64_t kLargeSampleMinSegmentBytes = 8 * 1024 * 1024;
+inline constexpr std::uint64_t kLargeSampleMinSegmentBytes = std::uint64_t{8} * 1024 * 1024;
 
 /// [bytes] The segment of a participant whose largest sample is `largest_sample_bytes` (0: only
 /// small ones): the profile's segment, or for large samples room for three in flight and at
