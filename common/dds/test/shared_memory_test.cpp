@@ -13,8 +13,8 @@
 namespace hrvo::dds {
 namespace {
 
-constexpr std::uint64_t kMiB = 1024 * 1024;
-constexpr std::uint64_t kSmallSegment = 512 * 1024;
+constexpr std::uint64_t kMiB = std::uint64_t{1024} * 1024;
+constexpr std::uint64_t kSmallSegment = std::uint64_t{512} * 1024;
 
 TEST(SharedMemory, SmallWritersKeepTheProfilesSegment) {
   EXPECT_EQ(shmSegmentBytes(kSmallSegment, 0), kSmallSegment);

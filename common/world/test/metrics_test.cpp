@@ -106,6 +106,7 @@ TEST(Metrics, MotionIsSampledAtTheSensingPeriodCollisionsAtEveryStep) {
   EXPECT_EQ(sampled.finish(crossing).collisions, 1);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a disc as RobotSpec has it.
 config::RobotSpec disc(int id, double x, double y, double radius) {
   config::RobotSpec spec;
   spec.id = id;
@@ -137,6 +138,7 @@ struct BruteForce {
 };
 
 // Ids of the `k` robots whose centres are nearest robot `self`'s.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): as NeighborIndex::query, to compare.
 std::vector<int> nearestCentres(const World& world, int self, int k) {
   const auto& robots = world.robots();
   std::vector<std::pair<double, int>> by_distance;
@@ -148,6 +150,7 @@ std::vector<int> nearestCentres(const World& world, int self, int k) {
   }
   std::sort(by_distance.begin(), by_distance.end());
   std::vector<int> ids;
+  ids.reserve(static_cast<std::size_t>(k));
   for (int n = 0; n < k; ++n) ids.push_back(by_distance[n].second);
   return ids;
 }
@@ -213,6 +216,7 @@ TEST(Metrics, CollisionsAndMinClearanceMatchBruteForceOverRandomCrowds) {
     const Crowd& crowd = crowds[c];
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     std::vector<Eigen::Vector2d> centres;
+    centres.reserve(static_cast<std::size_t>(crowd.clusters));
     for (int k = 0; k < crowd.clusters; ++k) {
       centres.emplace_back(crowd.spread * unit(rng), crowd.spread * unit(rng));
     }

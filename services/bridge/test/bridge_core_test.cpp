@@ -13,6 +13,7 @@ namespace {
 
 const WallTime kWall0 = WallTime{} + std::chrono::hours(24 * 365 * 50);
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): left, right, as CommandSample has them.
 CommandSample command(int id, WallTime stamp, double left = 0.1, double right = 0.1) {
   CommandSample c;
   c.robot_id = id;

@@ -27,6 +27,7 @@ inline RobotConfig testRobot(int id = 1, oi::Model model = oi::Model::kCreate2,
 }
 
 /// One stream frame for the bridge's id list.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the OI's packet order (right 41, left 42).
 inline std::vector<std::uint8_t> frame(std::uint8_t oi_mode_raw, std::uint8_t bumps = 0,
                                        std::int16_t right_mm_s = 0, std::int16_t left_mm_s = 0) {
   oi::SensorData data;

@@ -11,7 +11,7 @@
 namespace hrvo::simulator {
 namespace {
 
-const char* kFourCorners = R"(
+const char* const kFourCorners = R"(
 name: four
 time_step: 0.0666667
 max_time: 2.0
@@ -75,24 +75,25 @@ TEST(SimulatorCore, AHiddenTagIsNotInTheFramesWhileTheFaultLasts) {
   config.faults.push_back(FaultSpec{FaultSpec::Kind::kTagHidden, 2, 0.2, 0.3, 0.0});
   SimulatorCore core(fourCorners(), config, SimulatorCore::Start::kOnRequest);
   vision::TagDetector detector;
-  const auto idsSeen = [&] {
+  const auto ids_seen = [&] {
     cv::Mat frame;
     core.renderFrame(frame);
     std::vector<int> ids;
-    for (const vision::TagDetection& detection : detector.detect(frame)) ids.push_back(detection.id);
+    for (const vision::TagDetection& detection : detector.detect(frame))
+      ids.push_back(detection.id);
     std::sort(ids.begin(), ids.end());
     return ids;
   };
   while (core.time() < 0.3) core.step();  // before the mission: fault times are mission times
-  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 2, 3, 4, 9}));
+  EXPECT_EQ(ids_seen(), (std::vector<int>{1, 2, 3, 4, 9}));
   core.startMission();
   while (core.missionTime() < 0.25) core.step();
   EXPECT_TRUE(core.tagHidden(9));
   EXPECT_FALSE(core.tagHidden(1));
-  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 3, 4}));
+  EXPECT_EQ(ids_seen(), (std::vector<int>{1, 3, 4}));
   while (core.missionTime() < 0.55) core.step();
   EXPECT_FALSE(core.tagHidden(9));
-  EXPECT_EQ(idsSeen(), (std::vector<int>{1, 2, 3, 4, 9}));
+  EXPECT_EQ(ids_seen(), (std::vector<int>{1, 2, 3, 4, 9}));
 }
 
 TEST(SimulatorCore, FaultsDropLinksChangeLatencyAndDropWheels) {

@@ -118,6 +118,7 @@ Options parseOptions(int argc, char** argv) {
         usage("unknown flag " + flag);
       }
     } catch (const std::logic_error&) {
+      // NOLINTNEXTLINE(performance-inefficient-string-concatenation): once, on the way out.
       usage("bad value '" + value + "' of " + flag);
     }
   }

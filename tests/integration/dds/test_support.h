@@ -45,6 +45,7 @@ inline ParticipantConfig testConfig(int domain,
 
 /// A participant that writes width x height mono8 CameraFrames, its shared-memory segment sized
 /// for them as the simulator's is.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a domain id, then width x height.
 inline ParticipantConfig cameraConfig(int domain, std::uint64_t width = 1024,
                                       std::uint64_t height = 768) {
   ParticipantConfig config = testConfig(domain);
