@@ -67,7 +67,7 @@ TEST(LabFuzzFindings, AWheelBaseTheBridgeRefusesIsRefusedByThePlan) {
 // the settings files' header comment and its second line was read as a key.
 TEST(LabFuzzFindings, AScenarioNameWithALineBreakStaysInTheHeaderComment) {
   const hrvo::fuzz::Problem problem =
-      checkFourCornersWith("name: four_corners", "name: \"four\\ncorners: 1\\r\"");
+      checkFourCornersWith("name: four_corners", R"(name: "four\ncorners: 1\r")");
   EXPECT_FALSE(problem) << *problem;
 }
 

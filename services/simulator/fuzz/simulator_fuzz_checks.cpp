@@ -38,6 +38,7 @@ robots:
 // [m/s] the Create's top wheel speed (Open Interface: +-500 mm/s).
 constexpr double kMaxWheelSpeed = oi::kMaxWheelSpeedMmS / 1000.0;
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): what broke, then in which field.
 Problem problem(std::string_view what, std::string_view which, std::size_t index) {
   std::string text(what);
   text += ": ";

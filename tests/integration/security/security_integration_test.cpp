@@ -96,7 +96,8 @@ class SecurityIntegration : public ::testing::Test {
     std::filesystem::remove_all(dir_, error);
   }
 
-  dds::ParticipantConfig secured(const std::filesystem::path& lab, const std::string& identity) {
+  dds::ParticipantConfig secured(const std::filesystem::path& lab,
+                                 const std::string& identity) const {
     dds::ParticipantConfig config{HRVO_DDS_QOS_FILE, "hrvo_default", domain_};
     config.security = dds::SecurityConfig{true, lab, identity};
     return config;
@@ -127,8 +128,9 @@ class SecurityIntegration : public ::testing::Test {
     telemetry_reader_ = std::make_unique<dds::Reader<msg::RobotTelemetry>>(
         *monitor_, [this](const msg::RobotTelemetry& t, const dds::SampleInfo&) {
           const std::lock_guard lock(mutex_);
-          if (t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE)
+          if (t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE) {
             safe_.insert(t.robot_id());
+          }
           changed_.notify_all();
         });
     dds::ReaderOptions all_robots;
@@ -211,7 +213,7 @@ class SecurityIntegration : public ::testing::Test {
       const std::lock_guard lock(mutex_);
       std::cout << identity << " attempt " << attempt << ": robot " << robot
                 << " not driven within 15 s; the monitor "
-                << (commands_seen_.count({robot, mm_s}) > 0 ? "saw" : "did not see")
+                << (commands_seen_.contains({robot, mm_s}) ? "saw" : "did not see")
                 << " its commands\n";
     }
     return 0;
@@ -231,6 +233,7 @@ class SecurityIntegration : public ::testing::Test {
   /// The intruders write robot 1 at 0.3 m/s (in its partition and the default one) and listen;
   /// then agent-1 drives robot 1 at 0.1 m/s. Robot 1 must see only 0.1 m/s; the intruders'
   /// listeners must have received nothing, while the monitor saw the bridge's telemetry.
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): who writes, then who listens.
   void expectIntrudersIgnored(const Env& writer_env, const Env& listener_env) {
     ChildProcess& in_partition = startProbe(
         {"command", "--robot", "1", "--speed", "0.3", "--partition", "robot_1"}, writer_env);
@@ -249,7 +252,7 @@ class SecurityIntegration : public ::testing::Test {
       // The monitor reads every robot's partition: it sees agent-1, never an intruder.
       std::unique_lock lock(mutex_);
       EXPECT_TRUE(changed_.wait_for(lock, 10s, [&] {
-        return commands_seen_.count({1, 100}) > 0;
+        return commands_seen_.contains({1, 100});
       })) << "the monitor never saw agent-1's commands";
       EXPECT_EQ(commands_seen_.count({1, 300}), 0U) << "the monitor saw an intruder's command";
     }
@@ -349,9 +352,8 @@ TEST_F(SecurityIntegration, TheOperatorMayStopTheRobotsButNotDriveThem) {
   const auto ctl = [&](const std::string& identity) {
     // Its own lines, stderr too, among Fast DDS's log lines.
     return std::make_unique<ChildProcess>(
-        std::vector<std::string>{"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1", HRVO_CTL_PATH,
-                                 "--config", config.string(), "--timeout", "20", "estop",
-                                 "engage"},
+        std::vector<std::string>{"/bin/sh", "-c", R"(exec "$0" "$@" 2>&1)", HRVO_CTL_PATH,
+                                 "--config", config.string(), "--timeout", "20", "estop", "engage"},
         Env{{"HRVO_DDS_IDENTITY", identity}});
   };
   const auto ctl_line = [](ChildProcess& process) {

@@ -23,7 +23,7 @@ config::RobotSpec robot(int id, Eigen::Vector2d start_W, std::optional<Eigen::Ve
 }
 
 // Rows every 0.05 s (so 1.25 s multiples are hit exactly) for t in [0, duration].
-void addStraightRun(std::vector<TraceRow>& rows, int id, Eigen::Vector2d start_W,
+void addStraightRun(std::vector<TraceRow>& rows, int id, const Eigen::Vector2d& start_W,
                     Eigen::Vector2d v_W, double duration) {
   for (int i = 0; i / 20.0 <= duration + 1e-9; ++i) {
     const double t = i / 20.0;
@@ -193,7 +193,7 @@ TEST(TraceFigure, WorldXGoesRightAndYGoesUp) {
   const cv::Vec3b blue = hsvOf(robotColour(0));
   for (int row = 0; row < image.rows; ++row) {
     for (int col = 0; col < image.cols; ++col) {
-      const cv::Vec3b pixel = image.at<cv::Vec3b>(row, col);
+      const cv::Vec3b& pixel = image.at<cv::Vec3b>(row, col);
       if (!sameHue(hsv.at<cv::Vec3b>(row, col), blue)) continue;
       if (brightness(pixel) > 550) light_sum += cv::Point2d(col, row), ++light;
       if (brightness(pixel) < 300) dark_sum += cv::Point2d(col, row), ++dark;
