@@ -9,50 +9,16 @@
 namespace hrvo::fuzz {
 namespace {
 
-constexpr std::array<std::string_view, 40> kHostileScalars = {".nan",
-                                                              ".NaN",
-                                                              ".inf",
-                                                              "-.inf",
-                                                              "+.inf",
-                                                              "1e999",
-                                                              "-1e999",
-                                                              "1e308",
-                                                              "-1e308",
-                                                              "4.9e-324",
-                                                              "-1",
-                                                              "0",
-                                                              "-0",
-                                                              "-0.0",
-                                                              "2147483648",
-                                                              "-2147483649",
-                                                              "99999999999999999999",
-                                                              "1e9",
-                                                              "0x10",
-                                                              "0o17",
-                                                              "1_000",
-                                                              "\"0.5\"",
-                                                              "'1'",
-                                                              "~",
-                                                              "null",
-                                                              "",
-                                                              "[]",
-                                                              "{}",
-                                                              "[1, 2, 3]",
-                                                              "[.nan, 0]",
-                                                              "{a: 1}",
-                                                              "yes",
-                                                              "on",
-                                                              "True",
-                                                              "!!str 3",
-                                                              "!!binary aGk=",
-                                                              "&anchor 1",
-                                                              "*anchor",
-                                                              R"("a\nb\tc\x01")",
-                                                              R"("\u00e9\U0001F600")"};
+constexpr std::array<std::string_view, 40> kHostileScalars = {
+    ".nan", ".NaN", ".inf", "-.inf", "+.inf", "1e999", "-1e999", "1e308", "-1e308", "4.9e-324",
+    "-1", "0", "-0", "-0.0", "2147483648", "-2147483649", "99999999999999999999", "1e9",
+    "0x10", "0o17", "1_000", "\"0.5\"", "'1'", "~", "null", "", "[]", "{}", "[1, 2, 3]",
+    "[.nan, 0]", "{a: 1}", "yes", "on", "True", "!!str 3", "!!binary aGk=", "&anchor 1",
+    "*anchor", R"("a\nb\tc\x01")", R"("\u00e9\U0001F600")"};
 
 constexpr std::array<std::string_view, 12> kKeys = {
-    "id",        "radius",   "robots", "dds",       "camera",     "domain_id", "profiles_file",
-    R"("a\nb")", "? [1, 2]", "<<",     "time_step", "unknown_key"};
+    "id", "radius", "robots", "dds", "camera", "domain_id", "profiles_file", R"("a\nb")",
+    "? [1, 2]", "<<", "time_step", "unknown_key"};
 
 std::vector<std::string> splitLines(std::string_view text) {
   std::vector<std::string> lines;
