@@ -83,7 +83,7 @@ class FileWatch {
   FileWatch& operator=(const FileWatch&) = delete;
 
   /// True once dir/name exists; false if the watch failed.
-  bool waitFor(const std::string& name) const {
+  [[nodiscard]] bool waitFor(const std::string& name) const {
     while (!fs::exists(dir_ / name)) {
       char buffer[4096];
       if (fd_ < 0 || ::read(fd_, buffer, sizeof buffer) <= 0) return false;
@@ -119,6 +119,7 @@ class LabRunTest : public ::testing::Test {
   }
 
   // hrvo-lab `command` (run or soak) to the end.
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): arguments after, then a wrapper before.
   int launch(const std::string& command, const fs::path& scenario, int domain,
              const std::vector<std::string>& extra = {},
              const std::vector<std::string>& prefix = {}, double timeout = 220.0) {
@@ -135,10 +136,12 @@ class LabRunTest : public ::testing::Test {
     return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   }
 
-  YAML::Node metrics() const { return YAML::LoadFile((out_ / "metrics.json").string()); }
+  [[nodiscard]] YAML::Node metrics() const {
+    return YAML::LoadFile((out_ / "metrics.json").string());
+  }
 
   // Final ground-truth row of every robot.
-  std::map<int, TraceRow> finalRows() const {
+  [[nodiscard]] std::map<int, TraceRow> finalRows() const {
     std::ifstream trace(out_ / "trace.csv");
     std::map<int, TraceRow> last;
     for (const TraceRow& row : parseTraceCsv(trace, (out_ / "trace.csv").string())) {
@@ -147,7 +150,7 @@ class LabRunTest : public ::testing::Test {
     return last;
   }
 
-  std::vector<TraceRow> rows() const {
+  [[nodiscard]] std::vector<TraceRow> rows() const {
     std::ifstream trace(out_ / "trace.csv");
     return parseTraceCsv(trace, (out_ / "trace.csv").string());
   }
@@ -160,9 +163,9 @@ class LabRunTest : public ::testing::Test {
     EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
   }
 
-  std::set<std::string> newZombieShmFiles() const {
+  [[nodiscard]] std::set<std::string> newZombieShmFiles() const {
     return zombieShmFiles("/dev/shm", [this](const std::string& group) {
-      return shm_groups_before_.count(group) == 0;
+      return !shm_groups_before_.contains(group);
     });
   }
 
@@ -257,7 +260,8 @@ class LabOverloadTest : public LabRunTest, public ::testing::WithParamInterface<
   // remote_participant->m_guid' failed": 2 of 18 starved circle_16 runs, once in the bridge, once
   // in the localization). A library fault after the mission, not the lab's: only that abort, only
   // while the launcher was stopping the process, is let through (and recorded).
-  bool knownFastDdsShutdownAbort(const std::string& name, const std::string& end) const {
+  [[nodiscard]] bool knownFastDdsShutdownAbort(const std::string& name,
+                                               const std::string& end) const {
     return end == "killed by SIGABRT" &&
            log_.find(cat(name, " did not stop cleanly (killed by SIGABRT)")) != std::string::npos &&
            readText(out_ / "logs" / cat(name, ".log")).find("check_remote_participant_liveliness") !=
@@ -284,8 +288,8 @@ TEST_P(LabOverloadTest, AStarvedLabStartsLateAndSlowsButNeverCollides) {
   EXPECT_EQ(m["collisions"].as<int>(), 0) << log_;
   EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
   for (const auto& process : m["processes"]) {
-    const std::string name = process.first.as<std::string>();
-    const std::string end = process.second.as<std::string>();
+    const auto name = process.first.as<std::string>();
+    const auto end = process.second.as<std::string>();
     if (end != "exit status 0" && knownFastDdsShutdownAbort(name, end)) {
       RecordProperty("fast_dds_shutdown_abort", name);
       std::cout << name << ": Fast DDS 2.9 assertion at shutdown (known library fault)\n";
@@ -442,7 +446,7 @@ fs::path shortFourCorners(const fs::path& dir) {
   std::string text = readText(fs::path(HRVO_SCENARIO_DIR) / "four_corners.yaml");
   const std::string key = "max_time: 60.0";
   text.replace(text.find(key), key.size(), "max_time: 25.0");
-  const fs::path path = dir / "four_corners_25s.yaml";
+  fs::path path = dir / "four_corners_25s.yaml";
   std::ofstream(path) << text;
   return path;
 }
@@ -659,7 +663,7 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
   // Fast DDS's lease check (PDP::check_remote_participant_liveliness).
   const fs::path lab_log = out_ / "hrvo-lab.log";
   std::optional<std::chrono::steady_clock::time_point> mission_start;
-  const auto floodIsOver = [&] {
+  const auto flood_is_over = [&] {
     if (!mission_start && readText(lab_log).find("mission starts") != std::string::npos) {
       mission_start = std::chrono::steady_clock::now();
     }
@@ -679,7 +683,7 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
         // Far from the lab (100 m away), so that they are no neighbour of anyone.
         state.robot_id(id);
         state.x(100.0 + id % 32);
-        state.y(100.0 + id / 32);
+        state.y(100.0 + static_cast<double>(id / 32));
         state.capture_stamp(dds::nowStamp());
         state.last_seen_stamp(state.capture_stamp());
         stranger->states.write(state);
@@ -689,7 +693,7 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
         goal.stamp(state.capture_stamp());
         stranger->goals.write(goal);
       }
-      if (floodIsOver()) {
+      if (flood_is_over()) {
         stranger.reset();
         break;
       }

@@ -63,7 +63,7 @@ class SimulatorProcess : public ::testing::Test {
   }
 
   std::filesystem::path writeScenario(const std::string& text) {
-    const std::filesystem::path path = dir_ / "scenario.yaml";
+    std::filesystem::path path = dir_ / "scenario.yaml";
     std::ofstream(path) << text;
     return path;
   }
@@ -82,7 +82,7 @@ class SimulatorProcess : public ::testing::Test {
     FAIL() << "the simulator printed no ports file line";
   }
 
-  dds::ParticipantConfig participantConfig(int domain) {
+  static dds::ParticipantConfig participantConfig(int domain) {
     return dds::ParticipantConfig{HRVO_DDS_QOS_FILE, std::string(dds::kDefaultParticipantProfile),
                                   domain};
   }
@@ -106,10 +106,10 @@ TEST_F(SimulatorProcess, PublishesCameraFramesOfTheRightSizeAndRate) {
   {
     dds::Reader<msg::CameraFrame> reader(
         participant, [&](const msg::CameraFrame& frame, const dds::SampleInfo&) {
-          const bool well_formed = frame.width() == 1024 && frame.height() == 768 &&
-                                   frame.step() == 1024 && frame.encoding() == "mono8" &&
-                                   frame.data().size() == 1024U * 768U && frame.camera_id() == 0 &&
-                                   dds::isValidStamp(frame.capture_stamp());
+          const bool well_formed =
+              frame.width() == 1024 && frame.height() == 768 && frame.step() == 1024 &&
+              frame.encoding() == "mono8" && frame.data().size() == std::size_t{1024} * 768 &&
+              frame.camera_id() == 0 && dds::isValidStamp(frame.capture_stamp());
           {
             const std::lock_guard lock(mutex);
             entries.push_back(Entry{frame.sequence_number(), dds::fromStamp(frame.capture_stamp()),
@@ -180,6 +180,7 @@ struct StreamResult {
 };
 
 // Reads the stream until `wanted` Full frames arrived, the port hung up or `timeout` passed.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a descriptor, then a count of frames.
 StreamResult readStream(int fd, std::size_t wanted, std::chrono::milliseconds timeout) {
   auto parser = *oi::StreamParser::create(kStreamIds);
   StreamResult result;
