@@ -37,12 +37,13 @@ int localizationDomain(int offset) {
 }
 
 // Tags 1..4 on robots 11..14 (robot 14 a moving obstacle), the simulator's default camera.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a file name, then the source's YAML.
 std::filesystem::path writeConfig(const std::string& name, const std::string& source =
                                                                  "source: {kind: dds, camera_id: 0}\n") {
   const vision::CameraModel camera = loc::test::simulatorCamera();
   const auto& k = camera.intrinsics();
   const auto p = camera.X_FloorCamera().translation();
-  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  auto path = std::filesystem::path(::testing::TempDir()) / name;
   char camera_block[512];
   std::snprintf(camera_block, sizeof camera_block,
                 "camera:\n  width: %d\n  height: %d\n"
@@ -67,7 +68,7 @@ std::filesystem::path writeConfig(const std::string& name, const std::string& so
 std::unique_ptr<ChildProcess> startLocalization(int domain, const std::filesystem::path& config,
                                                 bool with_log = false) {
   std::vector<std::string> argv{HRVO_LOCALIZATION_PATH, "--config", config.string()};
-  if (with_log) argv.insert(argv.begin(), {"/bin/sh", "-c", "exec \"$0\" \"$@\" 2>&1"});
+  if (with_log) argv.insert(argv.begin(), {"/bin/sh", "-c", R"(exec "$0" "$@" 2>&1)"});
   return std::make_unique<ChildProcess>(
       argv, std::map<std::string, std::string>{{"HRVO_DDS_DOMAIN", std::to_string(domain)}});
 }
@@ -97,7 +98,7 @@ struct Lab {
         states_reader(participant, states.callback()),
         health_reader(participant, health.callback()) {}
 
-  bool matched() {
+  [[nodiscard]] bool matched() const {
     return frames.waitForMatch(1, 20s) && states_reader.waitForMatch(1, 20s) &&
            health_reader.waitForMatch(1, 20s);
   }
@@ -173,7 +174,7 @@ TEST(LocalizationProcess, RobotStatesCarryFrameStampsAndTruePoses) {
       EXPECT_EQ(state.cooperative(), index != 3);
       EXPECT_GT(state.covariance()[0], 0.0);
       EXPECT_GT(state.heading_variance(), 0.0);
-      if (last_sequence.count(state.robot_id()) > 0) {
+      if (last_sequence.contains(state.robot_id())) {
         EXPECT_EQ(state.sequence_number(), last_sequence[state.robot_id()] + 1);
       }
       last_sequence[state.robot_id()] = state.sequence_number();
@@ -214,27 +215,27 @@ TEST(LocalizationProcess, BadFramesAreCountedAndUnseenRobotsStayPublished) {
   lab.frames.write(frameOf(image, sequence++, t0));
   ASSERT_EQ(lab.statesFor(toStamp(t0), 4, 2s).size(), 4U);
 
-  const auto sendBad = [&](CameraFrame frame) {
+  const auto send_bad = [&](const CameraFrame& frame) {
     lab.frames.write(frame);
     std::this_thread::sleep_for(100ms);  // one at a time: none supersedes another
   };
   const cv::Mat small(480, 640, CV_8UC1, cv::Scalar(150));
   const WallTime t1 = t0 + 100ms;
-  sendBad(frameOf(small, sequence++, t1));                 // wrong size
+  send_bad(frameOf(small, sequence++, t1));  // wrong size
   CameraFrame rgb = frameOf(image, sequence++, t1 + 1ms);
   rgb.encoding("rgb8");
-  sendBad(rgb);                                            // wrong encoding
+  send_bad(rgb);  // wrong encoding
   CameraFrame truncated = frameOf(image, sequence++, t1 + 2ms);
   auto data = truncated.data();
   data.resize(data.size() / 2);
   truncated.data(data);
-  sendBad(truncated);                                      // data shorter than step * height
-  sendBad(frameOf(image, sequence++, t1 + 3ms, 5));        // another camera
+  send_bad(truncated);                                // data shorter than step * height
+  send_bad(frameOf(image, sequence++, t1 + 3ms, 5));  // another camera
   const WallTime backwards = t0 - 100ms;
-  sendBad(frameOf(image, sequence++, backwards));          // stamp going backwards
+  send_bad(frameOf(image, sequence++, backwards));  // stamp going backwards
   CameraFrame unset = frameOf(image, sequence++, t1 + 4ms);
   unset.capture_stamp(builtin_interfaces::msg::Time{});
-  sendBad(unset);                                          // unset stamp
+  send_bad(unset);  // unset stamp
 
   // Still working; robot 12's tag disappears: it stays published as estimated when last
   // measured, with the stamp of that frame, also past lost_after (0.4 s).

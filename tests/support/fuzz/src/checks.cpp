@@ -41,6 +41,7 @@ void enforce(const Problem& problem) {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a swap fails every check at once.
 Problem checkConfigMessage(std::string_view message, std::string_view origin) {
   std::string prefix(origin);
   prefix += ": ";
@@ -97,6 +98,7 @@ std::string readText(const std::filesystem::path& file) {
   return text.str();
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the fuzz drivers' seed, count, size order.
 Problem runRandomInputs(const Check& check, std::uint64_t seed, int iterations,
                         std::size_t max_size) {
   std::mt19937_64 rng(seed);
@@ -119,6 +121,7 @@ Problem runRandomInputs(const Check& check, std::uint64_t seed, int iterations,
   return std::nullopt;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the fuzz drivers' seed, count, size order.
 Problem runMutatedYaml(const Check& check, const std::vector<std::string>& seeds,
                        std::uint64_t seed, int iterations) {
   std::mt19937_64 rng(seed);
