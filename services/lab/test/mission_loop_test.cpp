@@ -38,7 +38,7 @@ config::Scenario twoRobotsAndAnObstacle() {
 class MissionLoopTest : public ::testing::Test {
  protected:
   // The lab at mission time t: robots at their starts, links up, every service fresh.
-  LabSnapshot at(double t) const {
+  [[nodiscard]] LabSnapshot at(double t) const {
     LabSnapshot lab;
     lab.t = t;
     lab.now = epoch_ + milliseconds(static_cast<long>(std::lround(t * 1000)));

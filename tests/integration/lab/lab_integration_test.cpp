@@ -160,7 +160,7 @@ class LabRunTest : public ::testing::Test {
   void expectNothingLeft() const {
     EXPECT_EQ(processesMentioning(cat(out_.string(), "/")), std::vector<std::string>{});
     EXPECT_EQ(metrics()["shm_zombie_files_left"].as<int>(), 0);
-    [[nodiscard]] EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
+    EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
   }
 
   [[nodiscard]] std::set<std::string> newZombieShmFiles() const {
