@@ -117,7 +117,7 @@ std::set<std::string> zombieShmFiles(const fs::path& dir, const ShmGroupFilter& 
   for (const auto& [group, files] : groups) {
     bool held = false;
     for (const std::string& file : files) {
-      held = held || in_use.count(file) != 0;
+      held = held || in_use.contains(file);
       if (file == group + std::string(kLockSuffix)) held = held || lockedByAnother(dir / file);
     }
     if (held) continue;

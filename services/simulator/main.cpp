@@ -93,6 +93,7 @@ int run(int argc, char** argv) {
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return *exit_status;
   hrvo::log::configure("hrvo-simulator", log_level);
   std::vector<sim::FaultSpec> faults;
+  faults.reserve(fault_specs.size());
   for (const std::string& spec : fault_specs) faults.push_back(*sim::parseFault(spec));
 
   sim::SimulatorConfig config;

@@ -138,6 +138,7 @@ RobotParams ScenarioReader::readParams(const Entries& entries, const std::string
 }
 
 /// max_speed >= pref_speed, blaming the key this level gives (max_speed first).
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): pref, then max, as in the rule.
 void ScenarioReader::checkSpeeds(const RobotParams& level, double inherited_pref_speed,
                                  double inherited_max_speed) const {
   const double pref_speed = level.pref_speed ? level.pref_speed->value : inherited_pref_speed;
@@ -156,6 +157,7 @@ void ScenarioReader::checkSpeeds(const RobotParams& level, double inherited_pref
 }
 
 template <typename T>
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): own before inherited, the precedence.
 T pick(const std::optional<Given<T>>& own, const std::optional<Given<T>>& inherited, T fallback) {
   if (own) {
     return own->value;

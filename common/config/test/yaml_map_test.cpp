@@ -481,6 +481,7 @@ class YamlMapFile : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(directory_); }
 
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a name, then what the file holds.
   [[nodiscard]] std::filesystem::path write(const std::string& name,
                                             const std::string& text) const {
     std::filesystem::path file = directory_ / name;

@@ -78,9 +78,11 @@ BoundaryPoint nearestOnOverlapDisc(const Vector2& p, double r, double step, cons
 
 }  // namespace
 
+// NOLINTBEGIN(bugprone-easily-swappable-parameters): ORCA's A and B, then radius, share, horizon.
 HalfPlane reciprocalHalfPlane(const Vector2& p_AB, const Vector2& v_A, const Vector2& v_B,
                               double combined_radius, double responsibility, double time_horizon,
                               double time_step) {
+  // NOLINTEND(bugprone-easily-swappable-parameters)
   const double r = std::max(combined_radius, 0.0);
   const Vector2 v_AB = v_A - v_B;
   const BoundaryPoint boundary =
@@ -218,10 +220,9 @@ bool HalfPlaneProgram::nearestOfWorkingSet(const Vector2& v_pref, double max_spe
   const double pref_speed = v_pref.norm();
   if (pref_speed > max_speed) {
     auto admissible = [&](const Vector2& v) {
-      for (const std::size_t k : working_) {
-        if (constraints_[k].offset - constraints_[k].normal.dot(v) > tolerance_) return false;
-      }
-      return true;
+      return std::ranges::none_of(working_, [&](const std::size_t k) {
+        return constraints_[k].offset - constraints_[k].normal.dot(v) > tolerance_;
+      });
     };
     const Vector2 radial = v_pref * (max_speed / pref_speed);
     if (admissible(radial)) {
@@ -288,6 +289,7 @@ void HalfPlaneProgram::restrictEdge(Edge& edge, const Constraint& other) const {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an index, then a speed in m/s.
 void HalfPlaneProgram::addToMinimax(std::size_t member, double max_speed) {
   const Constraint& added = constraints_[working_[member]];
   const std::span<const std::size_t> before(working_.data(), member);

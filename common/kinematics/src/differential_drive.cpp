@@ -22,6 +22,7 @@ double wrapAngle(double angle) {
   return wrapped;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): heading [rad], then tau [s].
 WheelCommandResult wheelSpeedsFor(const Eigen::Vector2d& v_new, double theta, double tau,
                                   const DifferentialDriveParams& params) {
   const double speed = v_new.norm();
@@ -54,6 +55,7 @@ WheelCommandResult wheelSpeedsFor(const Eigen::Vector2d& v_new, double theta, do
   return {wheels, WheelBranch::kShifted};
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a length [m], then a step [s].
 Pose2 integrate(const Pose2& pose, const WheelSpeeds& wheels, double wheel_base, double dt) {
   // Eq. (2): v = (v_r + v_l) / 2; eq. (4): omega = (v_r - v_l) / L.
   const double v = 0.5 * (wheels.right + wheels.left);

@@ -19,7 +19,7 @@
 namespace hrvo::serial {
 namespace {
 
-PseudoTerminal makePty(PseudoTerminal::Options options = {}) {
+PseudoTerminal makePty(const PseudoTerminal::Options& options = {}) {
   auto result = PseudoTerminal::create(options);
   if (auto* error = std::get_if<IoError>(&result)) {
     ADD_FAILURE() << error->message;
@@ -38,6 +38,7 @@ sys::UniqueFd openPort(const std::filesystem::path& path, std::uint32_t baud = 5
 }
 
 // Reads until `count` bytes arrived or 2 s passed.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a descriptor, then a count.
 std::vector<std::uint8_t> readBytes(int fd, std::size_t count) {
   std::vector<std::uint8_t> out;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);

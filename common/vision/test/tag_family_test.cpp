@@ -25,7 +25,7 @@ TEST(VisionTagFamily, CellsHaveWhiteRingBlackBorderAndTheCodeBits) {
     int white_inside = 0;
     for (int row = 0; row < 10; ++row) {
       for (int col = 0; col < 10; ++col) {
-        const std::uint8_t cell = cells[static_cast<std::size_t>(row * 10 + col)];
+        const std::uint8_t cell = cells[(static_cast<std::size_t>(row) * 10) + col];
         const bool ring = row == 0 || row == 9 || col == 0 || col == 9;
         const bool border = !ring && (row == 1 || row == 8 || col == 1 || col == 8);
         if (ring) {

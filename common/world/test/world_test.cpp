@@ -1,17 +1,19 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hrvo/world/world.h"
 
-#include <cmath>
 #include <gtest/gtest.h>
+#include <cmath>
+#include <utility>
 
 namespace hrvo::world {
 namespace {
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a start.
 config::RobotSpec robot(int id, double x, double y, std::optional<Eigen::Vector2d> goal) {
   config::RobotSpec spec;
   spec.id = id;
   spec.start_W = {x, y};
-  spec.goal_W = goal;
+  spec.goal_W = std::move(goal);
   return spec;
 }
 

@@ -76,7 +76,7 @@ TEST(BridgeParserFuzz, IntactFramesHiddenInGarbageAreAllFound) {
     const int n = gap(rng);
     for (int k = 0; k < n; ++k) {
       // Garbage without the header byte cannot swallow the frame that follows it.
-      std::uint8_t b = static_cast<std::uint8_t>(byte(rng));
+      auto b = static_cast<std::uint8_t>(byte(rng));
       stream.push_back(b == oi::kStreamHeader ? 0 : b);
     }
     const auto f = frame(2, static_cast<std::uint8_t>(i % 16));

@@ -22,8 +22,9 @@ namespace K = msg::RobotTelemetry_Constants;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a name, then what the file holds.
 std::filesystem::path writeTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  auto path = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(path) << text;
   return path;
 }
@@ -79,7 +80,7 @@ TEST(CtlJson, ACameraFrameCarriesItsSizeNotItsPixels) {
   frame.width(64);
   frame.height(48);
   frame.encoding("mono8");
-  frame.data().assign(64 * 48, 7);
+  frame.data().assign(std::size_t{64} * 48, 7);
   const auto parsed = nlohmann::json::parse(jsonLine(toJson(frame)));
   EXPECT_EQ(parsed["data_bytes"], 64 * 48);
   EXPECT_FALSE(parsed.contains("data"));

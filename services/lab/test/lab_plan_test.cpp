@@ -13,7 +13,7 @@
 namespace hrvo::lab {
 namespace {
 
-const char* kScenario = R"(
+const char* const kScenario = R"(
 name: two
 time_step: 0.2
 max_time: 30
@@ -288,10 +288,11 @@ TEST(LabConfig, ShippedFileLoadsAndErrorsNameTheKey) {
 }
 
 /// A lab file beside the shipped one's templates, with `extra` appended.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a name, then what is appended.
 std::filesystem::path labFile(const std::string& name, const std::string& extra,
                               const std::string& dds_extra = "") {
   const std::filesystem::path shipped = std::filesystem::absolute(HRVO_LAB_CONFIG).parent_path();
-  const std::filesystem::path file = std::filesystem::temp_directory_path() / name;
+  std::filesystem::path file = std::filesystem::temp_directory_path() / name;
   std::ofstream(file) << "dds: {" << dds_extra << "profiles_file: " << (shipped / "../dds/hrvo_qos.xml").string()
                       << "}\ntemplates: {simulator: " << (shipped / "../simulator/four_corners.yaml").string()
                       << ", localization: " << (shipped / "../localization/four_corners.yaml").string()

@@ -12,6 +12,7 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a count, then quantiles.
 Distribution of(std::size_t samples, double p50, double p99) {
   Distribution d;
   d.samples = samples;

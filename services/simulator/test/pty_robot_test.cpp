@@ -27,7 +27,7 @@ namespace {
 
 namespace oi = hrvo::oi;
 
-const char* kScenario = R"(
+const char* const kScenario = R"(
 name: one_robot
 time_step: 0.0666667
 max_time: 60.0
@@ -77,6 +77,7 @@ class PtyRobotTest : public ::testing::Test {
     ASSERT_EQ(::write(host_, bytes.data(), bytes.size()), static_cast<ssize_t>(bytes.size()));
   }
 
+  // NOLINTNEXTLINE(readability-make-member-function-const): it drains the pty; not const.
   std::vector<std::uint8_t> hostRead() {
     std::vector<std::uint8_t> bytes;
     std::uint8_t buffer[4096];

@@ -3,6 +3,7 @@
 // and the emergency stop, and checks the WheelCommands (and Health) that come back over DDS.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -29,7 +30,7 @@ int agentDomain(int offset) {
 }
 
 std::filesystem::path writeAgentConfig(const std::string& name) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  auto path = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(path) << "dds: {profiles_file: " << HRVO_DDS_QOS_FILE << "}\n"
                       << "timing: {command_period: 0.0667, stale_after: 0.5}\n";
   return path;
@@ -42,6 +43,7 @@ std::unique_ptr<ChildProcess> startAgent(int robot_id, int domain, const std::st
       std::map<std::string, std::string>{{"HRVO_DDS_DOMAIN", std::to_string(domain)}});
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the RobotState fields' order.
 RobotState stateOf(int id, WallTime capture, double x, double y, double heading, double vx,
                    double vy, bool cooperative = true) {
   RobotState state;
@@ -53,7 +55,7 @@ RobotState stateOf(int id, WallTime capture, double x, double y, double heading,
   state.vx(vx);
   state.vy(vy);
   std::array<double, 16> covariance{};
-  for (int i = 0; i < 4; ++i) covariance[i * 5] = 1e-6;
+  for (std::size_t i = 0; i < 4; ++i) covariance[i * 5] = 1e-6;
   state.covariance(covariance);
   state.heading_variance(1e-6);
   state.radius(0.17);
@@ -61,6 +63,7 @@ RobotState stateOf(int id, WallTime capture, double x, double y, double heading,
   return state;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a point.
 Goal goalOf(int id, double x, double y) {
   Goal goal;
   goal.robot_id(id);
@@ -97,7 +100,7 @@ struct Lab {
 
   // True once `agents` agents have matched the state, goal and emergency-stop writers and the
   // command reader.
-  bool matched(int agents) {
+  [[nodiscard]] bool matched(int agents) const {
     return states.waitForMatch(agents, 20s) && commands_reader.waitForMatch(agents, 20s) &&
            goals.waitForMatch(agents, 20s) && estop.waitForMatch(agents, 20s);
   }
@@ -315,13 +318,10 @@ TEST(AgentProcesses, AStateFromTheFutureDoesNotTakeControl) {
   // Reported in the next Health, while true states keep coming (once they end, Health reports the
   // robot stopping instead).
   const auto reported = [&] {
-    for (const auto& entry : lab.health.entries()) {
-      if (entry.sample.dropped_untimely() == 1 &&
-          entry.sample.last_error().find("s ahead of this clock") != std::string::npos) {
-        return true;
-      }
-    }
-    return false;
+    return std::ranges::any_of(lab.health.entries(), [](const auto& entry) {
+      return entry.sample.dropped_untimely() == 1 &&
+             entry.sample.last_error().find("s ahead of this clock") != std::string::npos;
+    });
   };
   for (int frame = 0; frame < 60 && !reported(); ++frame) {
     lab.states.write(stateOf(1, std::chrono::system_clock::now(), 0.1, 0.0, 0.0, 0.25, 0.0));
@@ -353,16 +353,16 @@ TEST(AgentProcesses, AnExtraRobotStateWriterIsReported) {
   ASSERT_TRUE(
       lab.health.waitUntil(reports("robot 1 is not in the states: waiting, wheels stopped"), 5s));
   // Frames at the camera's rate until Health tells the next reason (at most 10 s of them).
-  const auto framesUntil = [&](const std::string& error) {
+  const auto frames_until = [&](const std::string& error) {
     for (int frame = 0; frame < 150; ++frame) {
       lab.states.write(stateOf(1, std::chrono::system_clock::now(), 0.0, 0.0, 0.0, 0.0, 0.0));
       if (lab.health.waitUntil(reports(error), 66ms)) return true;
     }
     return false;
   };
-  ASSERT_TRUE(framesUntil("robot 1 has no goal (1 Goal writer matched): waiting, wheels stopped"));
+  ASSERT_TRUE(frames_until("robot 1 has no goal (1 Goal writer matched): waiting, wheels stopped"));
   lab.goals.write(goalOf(1, 3.0, 0.0));
-  ASSERT_TRUE(framesUntil(
+  ASSERT_TRUE(frames_until(
       "2 RobotState writers on the domain: another localization or a tool publishes states"));
 }
 
@@ -417,15 +417,12 @@ TEST(AgentProcesses, UnknownRobotIdWaitsQuietlyAndReportsIt) {
   lab.states.write(stateOf(1, std::chrono::system_clock::now(), 0.0, 0.0, 0.0, 0.0, 0.0));
   ASSERT_TRUE(lab.health.waitUntil(
       [](const auto& entries) {
-        for (const auto& entry : entries) {
-          if (entry.sample.instance() == "agent_42" &&
-              entry.sample.last_error().find("robot 42 is not in the states") !=
-                  std::string::npos &&
-              entry.sample.samples_received() >= 1) {
-            return true;
-          }
-        }
-        return false;
+        return std::ranges::any_of(entries, [](const auto& entry) {
+          return entry.sample.instance() == "agent_42" &&
+                 entry.sample.last_error().find("robot 42 is not in the states") !=
+                     std::string::npos &&
+                 entry.sample.samples_received() >= 1;
+        });
       },
       10s));
   ASSERT_TRUE(lab.commands.waitUntil(

@@ -164,6 +164,7 @@ void drawCross(cv::Mat& image, const cv::Point2d& centre, double half_px,
   cv::line(image, *c, *d, colour, 2, cv::LINE_AA, kShift);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a size, then a fraction of the width.
 void drawText(cv::Mat& image, const std::string& text, cv::Point at, double font_scale,
               double align_x) {
   int baseline = 0;
@@ -188,6 +189,7 @@ void drawGrid(cv::Mat& image, const FigureLayout& layout) {
   const int top = kTopPx;
   const int bottom = layout.height_px - kBottomPx;
   // At most one line per kMinGridStepPx of plot, so garbage coordinates cannot spin the loops.
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a range in m, then its length in px.
   const auto lines = [&](double low, double high, int length_px) {
     const double first = std::ceil(low / step);
     const double last = std::floor(high / step);

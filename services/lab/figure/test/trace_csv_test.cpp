@@ -103,8 +103,9 @@ TEST(TraceCsv, GarbageGivesRowsOrATraceCsvErrorNeverACrash) {
     std::string text = kHeader;
     for (int line = pick(0, 4); line > 0; --line) {
       for (int field = pick(6, 8); field > 0; --field) {
-        for (int c = pick(0, 5); c > 0; --c)
+        for (int c = pick(0, 5); c > 0; --c) {
           text += characters[pick(0, static_cast<int>(characters.size()) - 1)];
+        }
         if (field > 1) text += ',';
       }
       text += '\n';
