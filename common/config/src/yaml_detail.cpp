@@ -215,6 +215,7 @@ std::string readFile(const std::filesystem::path& file) {
   return text;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the text, then the file it came from.
 YAML::Node parseDocument(const std::string& text, const std::string& origin) {
   const auto syntax_error = [&](const YAML::Mark& mark, std::string_view message) {
     std::string where(kDocumentPath);
