@@ -45,7 +45,7 @@ void loadProfilesOnce(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   const std::lock_guard lock(mutex);
-  if (loaded.count(text.str()) != 0) {
+  if (loaded.contains(text.str())) {
     return;
   }
   if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(canonical.string()) !=
@@ -158,8 +158,8 @@ class SigbusGuard {
 
 }  // namespace
 
-ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_view name)
-    : config_(config) {
+ParticipantImpl::ParticipantImpl(ParticipantConfig config, std::string_view name)
+    : config_(std::move(config)) {
   if (config_.domain_id < 0 || config_.domain_id > kMaxDomainId) {
     throw DdsConfigError("domain id must be in [0, 232] (got '" +
                          std::to_string(config_.domain_id) + "')");
@@ -296,7 +296,7 @@ fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, const fdds::
     ++found->second.users;
     return found->second.topic;
   }
-  if (registered_types_.count(type_name) == 0) {
+  if (!registered_types_.contains(type_name)) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw DdsError("cannot register type '" + type_name + "' (" + describe() + ")");
     }

@@ -25,7 +25,7 @@ namespace hrvo::dds::detail {
 class ParticipantImpl {
  public:
   /// @throws DdsError
-  ParticipantImpl(const ParticipantConfig& config, std::string_view name);
+  ParticipantImpl(ParticipantConfig config, std::string_view name);
   ~ParticipantImpl();
   ParticipantImpl(const ParticipantImpl&) = delete;
   ParticipantImpl& operator=(const ParticipantImpl&) = delete;

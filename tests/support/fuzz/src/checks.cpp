@@ -121,8 +121,8 @@ Problem runRandomInputs(const Check& check, std::uint64_t seed, int iterations,
   return std::nullopt;
 }
 
-// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the fuzz drivers' seed, count, size order.
 Problem runMutatedYaml(const Check& check, const std::vector<std::string>& seeds,
+                       // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): seed, then count.
                        std::uint64_t seed, int iterations) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<int> byte(0, 255);
