@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
 #include "hrvo/dds/dds.h"
 #include "lab_plan.h"
@@ -22,6 +23,7 @@ static_assert(kLinkNotObeying == msg::RobotTelemetry_Constants::LINK_NOT_OBEYING
 namespace {
 
 /// One Goal of `spec`'s robot at (x, y) [m] with its preferred speed.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a point (x, y).
 bool writeGoal(dds::Writer<msg::Goal>& writer, const config::RobotSpec& spec, double x, double y,
                const builtin_interfaces::msg::Time& stamp) {
   msg::Goal goal;
@@ -46,8 +48,8 @@ struct LabNode::Dds {
   std::unique_ptr<dds::Reader<msg::Health>> health_reader;
 };
 
-LabNode::LabNode(const dds::ParticipantConfig& participant, const config::Scenario& scenario)
-    : scenario_(scenario), event_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
+LabNode::LabNode(const dds::ParticipantConfig& participant, config::Scenario scenario)
+    : scenario_(std::move(scenario)), event_fd_(::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {
   if (!event_fd_) throw std::runtime_error(std::string("eventfd: ") + std::strerror(errno));
   for (const config::RobotSpec& robot : scenario_.robots) robots_[robot.id] = RobotView{};
   dds_ = std::make_unique<Dds>(participant);
@@ -200,6 +202,7 @@ bool LabNode::publishGoals() {
   return all;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a point.
 bool LabNode::publishGoal(int robot_id, double x, double y) {
   const auto spec = std::find_if(scenario_.robots.begin(), scenario_.robots.end(),
                                  [&](const config::RobotSpec& r) { return r.id == robot_id; });

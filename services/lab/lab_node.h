@@ -26,7 +26,7 @@ namespace hrvo::lab {
 class LabNode {
  public:
   /// @throws dds::DdsError
-  LabNode(const dds::ParticipantConfig& participant, const config::Scenario& scenario);
+  LabNode(const dds::ParticipantConfig& participant, config::Scenario scenario);
   ~LabNode();
   LabNode(const LabNode&) = delete;
   LabNode& operator=(const LabNode&) = delete;
