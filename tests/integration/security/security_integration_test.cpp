@@ -96,8 +96,8 @@ class SecurityIntegration : public ::testing::Test {
     std::filesystem::remove_all(dir_, error);
   }
 
-  dds::ParticipantConfig secured(const std::filesystem::path& lab,
-                                 const std::string& identity) const {
+  [[nodiscard]] dds::ParticipantConfig secured(const std::filesystem::path& lab,
+                                               const std::string& identity) const {
     dds::ParticipantConfig config{HRVO_DDS_QOS_FILE, "hrvo_default", domain_};
     config.security = dds::SecurityConfig{true, lab, identity};
     return config;
