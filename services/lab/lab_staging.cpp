@@ -33,6 +33,7 @@ void writeFile(const fs::path& path, const std::string& text) {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): where to, what, and under which name.
 fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
   fs::path copy = dir / name;
   std::error_code error;

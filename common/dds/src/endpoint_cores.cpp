@@ -77,9 +77,11 @@ bool MatchCounter::waitFor(int count, std::chrono::milliseconds timeout) const {
   return changed_.wait_for(lock, timeout, [&] { return count_ >= count; });
 }
 
-// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a profile not in the file throws.
-WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
-                       std::string_view profile, WriterEvents events, const WriterOptions& options)
+WriterCore::WriterCore(
+    ParticipantImpl& participant, const fdds::TypeSupport& type,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): unknown profiles throw.
+    std::string_view topic, std::string_view profile, WriterEvents events,
+    const WriterOptions& options)
     : participant_(participant),
       topic_name_(topic),
       events_(std::move(events)),
@@ -168,10 +170,11 @@ void WriterCore::on_liveliness_lost(fdds::DataWriter* /*writer*/,
   }
 }
 
-// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a profile not in the file throws.
-ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
-                       std::string_view profile, RawCallback on_data, ReaderEvents events,
-                       const ReaderOptions& options)
+ReaderCore::ReaderCore(
+    ParticipantImpl& participant, const fdds::TypeSupport& type,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): unknown profiles throw.
+    std::string_view topic, std::string_view profile, RawCallback on_data, ReaderEvents events,
+    const ReaderOptions& options)
     : participant_(participant),
       type_(type),
       topic_name_(topic),

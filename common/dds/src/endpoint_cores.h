@@ -37,7 +37,7 @@ class MatchCounter {
 class WriterCore final : public eprosima::fastdds::dds::DataWriterListener {
  public:
   /// @throws DdsError
-  WriterCore(ParticipantImpl& participant, eprosima::fastdds::dds::TypeSupport type,
+  WriterCore(ParticipantImpl& participant, const eprosima::fastdds::dds::TypeSupport& type,
              std::string_view topic, std::string_view profile, WriterEvents events,
              const WriterOptions& options);
   ~WriterCore() override;
@@ -84,7 +84,7 @@ class ReaderCore final : public eprosima::fastdds::dds::DataReaderListener {
   using RawCallback = std::function<void(const void* sample, const SampleInfo& info)>;
 
   /// @throws DdsError
-  ReaderCore(ParticipantImpl& participant, eprosima::fastdds::dds::TypeSupport type,
+  ReaderCore(ParticipantImpl& participant, const eprosima::fastdds::dds::TypeSupport& type,
              std::string_view topic, std::string_view profile, RawCallback on_data,
              ReaderEvents events, const ReaderOptions& options);
   ~ReaderCore() override;

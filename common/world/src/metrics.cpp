@@ -110,9 +110,10 @@ void MetricsRecorder::observeClearance(const std::vector<RobotTruth>& robots) {
 // Checks every counted pair whose centres are at most cell_size apart: the grid entries sorted by
 // cell, each cell against itself and the forward half of its 8 neighbours (right; upper left,
 // upper, upper right), so that each pair of cells is visited once.
-// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the grid's corner, then its cell size.
-void MetricsRecorder::checkPairsWithin(const std::vector<RobotTruth>& robots, double min_x,
-                                       double min_y, double cell_size) {
+void MetricsRecorder::checkPairsWithin(
+    const std::vector<RobotTruth>& robots, double min_x,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): corner, cell.
+    double min_y, double cell_size) {
   const double inverse_cell_size = 1.0 / cell_size;
   for (GridEntry& entry : grid_) {
     const kinematics::Pose2& pose = robots[entry.robot].pose;

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 namespace hrvo::lab {
 namespace {
@@ -16,8 +17,8 @@ namespace {
 config::RobotSpec robot(int id, Eigen::Vector2d start_W, std::optional<Eigen::Vector2d> goal_W) {
   config::RobotSpec spec;
   spec.id = id;
-  spec.start_W = start_W;
-  spec.goal_W = goal_W;
+  spec.start_W = std::move(start_W);
+  spec.goal_W = std::move(goal_W);
   spec.radius = 0.17;
   return spec;
 }
@@ -193,7 +194,7 @@ TEST(TraceFigure, WorldXGoesRightAndYGoesUp) {
   const cv::Vec3b blue = hsvOf(robotColour(0));
   for (int row = 0; row < image.rows; ++row) {
     for (int col = 0; col < image.cols; ++col) {
-      const cv::Vec3b& pixel = image.at<cv::Vec3b>(row, col);
+      const auto& pixel = image.at<cv::Vec3b>(row, col);
       if (!sameHue(hsv.at<cv::Vec3b>(row, col), blue)) continue;
       if (brightness(pixel) > 550) light_sum += cv::Point2d(col, row), ++light;
       if (brightness(pixel) < 300) dark_sum += cv::Point2d(col, row), ++dark;
