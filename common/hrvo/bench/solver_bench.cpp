@@ -17,6 +17,7 @@ struct Scene {
   std::vector<hrvo::NeighborDisc> neighbors;
 };
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): neighbours per scene, then scenes.
 std::vector<Scene> makeScenes(int neighbor_count, int scene_count) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

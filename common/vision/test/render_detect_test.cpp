@@ -26,7 +26,8 @@ std::vector<RobotAppearance> gridOfRobots(int tag_id_base) {
     RobotAppearance robot;
     robot.tag_id = tag_id_base + 7 * i;
     robot.x = -1.5 + (i % 4) + 0.05 * std::sin(i);
-    robot.y = -1.5 + static_cast<double>(i / 4) + 0.05 * std::cos(i);
+    // NOLINTNEXTLINE(bugprone-integer-division): i / 4 is the row, on purpose.
+    robot.y = -1.5 + (i / 4) + 0.05 * std::cos(i);
     robot.heading = -std::numbers::pi + 2.0 * std::numbers::pi * i / 16.0 + 0.1;
     robots.push_back(robot);
   }

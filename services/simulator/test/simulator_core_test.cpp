@@ -79,8 +79,9 @@ TEST(SimulatorCore, AHiddenTagIsNotInTheFramesWhileTheFaultLasts) {
     cv::Mat frame;
     core.renderFrame(frame);
     std::vector<int> ids;
-    for (const vision::TagDetection& detection : detector.detect(frame))
+    for (const vision::TagDetection& detection : detector.detect(frame)) {
       ids.push_back(detection.id);
+    }
     std::sort(ids.begin(), ids.end());
     return ids;
   };

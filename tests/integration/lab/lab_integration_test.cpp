@@ -119,10 +119,11 @@ class LabRunTest : public ::testing::Test {
   }
 
   // hrvo-lab `command` (run or soak) to the end.
-  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): arguments after, then a wrapper before.
-  int launch(const std::string& command, const fs::path& scenario, int domain,
-             const std::vector<std::string>& extra = {},
-             const std::vector<std::string>& prefix = {}, double timeout = 220.0) {
+  int launch(
+      const std::string& command, const fs::path& scenario, int domain,
+      // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): arguments after, wrapper before.
+      const std::vector<std::string>& extra = {}, const std::vector<std::string>& prefix = {},
+      double timeout = 220.0) {
     std::vector<std::string> argv = prefix;
     argv.insert(argv.end(), {HRVO_LAB_PATH, command, scenario.string(), "--out", out_.string(),
                              "--domain", std::to_string(domain)});
@@ -683,7 +684,8 @@ TEST_F(LabRunTest, AFloodOfStrangeIdsDoesNotStopTheLab) {
         // Far from the lab (100 m away), so that they are no neighbour of anyone.
         state.robot_id(id);
         state.x(100.0 + id % 32);
-        state.y(100.0 + static_cast<double>(id / 32));
+        // NOLINTNEXTLINE(bugprone-integer-division): the row of a 32-wide grid, on purpose.
+        state.y(100.0 + id / 32);
         state.capture_stamp(dds::nowStamp());
         state.last_seen_stamp(state.capture_stamp());
         stranger->states.write(state);
