@@ -21,6 +21,7 @@
 // make it with `hrvo-security init DIR --robots 1 --monitor`).
 
 #include <benchmark/benchmark.h>
+// NOLINTNEXTLINE(modernize-deprecated-headers): POSIX declares kill() here, not in <csignal>.
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -29,6 +30,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +45,7 @@
 
 #include "hrvo/dds/dds.h"
 
+// NOLINTNEXTLINE(readability-redundant-declaration): POSIX says to declare it; glibc may not.
 extern char** environ;
 
 namespace {
@@ -130,6 +133,7 @@ msg::CameraFrame makeSample() {
 
 /// Publisher role, in the child process.
 template <typename T>
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): profile, domain, rate, count: named.
 int publish(const std::string& profile, int domain, double rate_hz, long count) {
   signal(SIGTERM, onTerminate);
   ParticipantConfig config = benchConfig(profile, domain, publisherIdentity<T>());
@@ -161,6 +165,7 @@ class PublisherProcess {
  public:
   explicit PublisherProcess(std::vector<std::string> args) {
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (auto& arg : args) {
       argv.push_back(arg.data());
     }
@@ -186,12 +191,14 @@ class PublisherProcess {
 
 double percentile(std::vector<double> values, double p) {
   std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
+  const auto index =
+      static_cast<std::size_t>(std::lround(p * static_cast<double>(values.size() - 1)));
   return values[std::min(index, values.size() - 1)];
 }
 
 /// Subscriber role: the benchmark itself.
 template <typename T>
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): rate, then sample count.
 void latency(benchmark::State& state, const char* label, const std::string& profile, double rate_hz,
              long samples) {
   const int domain = benchDomain();

@@ -43,7 +43,7 @@ Crowd makeCrowd(int count) {
     state.v_W = 0.2 * hrvo::Vector2(std::cos(heading), std::sin(heading));
     crowd.states.push_back(state);
     crowd.positions.push_back(p);
-    crowd.preferred.push_back(0.25 * hrvo::Vector2(std::cos(heading), std::sin(heading)));
+    crowd.preferred.emplace_back(0.25 * hrvo::Vector2(std::cos(heading), std::sin(heading)));
   }
   return crowd;
 }

@@ -19,6 +19,7 @@ using hrvo::vision::RobotAppearance;
 
 // n robots on a square grid `pitch` apart (0.42 m: discs 8 cm apart), all inside an overhead
 // camera's view that keeps the tags ~29 px across as in the lab.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a count, then a spacing in m.
 std::vector<RobotAppearance> grid(int n, double pitch) {
   const int side = static_cast<int>(std::ceil(std::sqrt(n)));
   std::vector<RobotAppearance> robots;
@@ -26,6 +27,7 @@ std::vector<RobotAppearance> grid(int n, double pitch) {
     RobotAppearance robot;
     robot.tag_id = i;
     robot.x = pitch * (i % side - 0.5 * (side - 1));
+    // NOLINTNEXTLINE(bugprone-integer-division): i / side is the row, on purpose.
     robot.y = pitch * (i / side - 0.5 * (side - 1));
     robot.heading = 0.37 * i;
     robots.push_back(robot);
