@@ -24,8 +24,9 @@ cmake --build "$build" --target hrvo_msgs -j"$(nproc)"
 
 # The project's sources in the database, narrowed by the regexes given (each file once: a source
 # compiled into two targets is listed twice).
-mapfile -t files < <(sed -n -E "s#^ *\"file\": \"(${root}/(common|services|tests)/.*\\.(cpp|cc|cxx))\",?\$#\\1#p" \
-  "$build/compile_commands.json" | sort -u)
+own="${root}/(common|services|tests)/.*\\.(cpp|cc|cxx)"
+mapfile -t files < <(sed -n -E "s#^ *\"file\": \"(${own})\",?\$#\\1#p" "$build/compile_commands.json" |
+  sort -u)
 if [ "$#" -gt 0 ]; then
   mapfile -t files < <(printf '%s\n' "${files[@]}" | grep -E "$(IFS='|'; echo "$*")" || true)
 fi
