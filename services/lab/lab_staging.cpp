@@ -34,8 +34,9 @@ void writeFile(const fs::path& path, const std::string& text) {
   }
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): where to, what, and under which name.
 fs::path copyInto(const fs::path& dir, const fs::path& file, const fs::path& name) {
-  const fs::path copy = dir / name;
+  fs::path copy = dir / name;
   std::error_code error;
   if (fs::exists(copy) && fs::equivalent(file, copy, error)) return copy;
   if (!fs::copy_file(file, copy, fs::copy_options::overwrite_existing, error)) {
@@ -72,8 +73,9 @@ void requireFreeSpace(const fs::path& dir, std::uintmax_t needed) {
   }
   std::error_code error;
   const std::optional<std::uint64_t> available = sys::freeBytes(existing, &error);
-  if (!available)
+  if (!available) {
     throw std::runtime_error(dir.string() + ": cannot tell its free space: " + error.message());
+  }
   if (*available < needed) {
     throw std::runtime_error(dir.string() + ": " + std::to_string(*available >> 20) +
                              " MiB free, the run's results need up to " +
@@ -87,7 +89,7 @@ SharedMemoryNeed sharedMemoryNeed(std::uint64_t participant_bytes, std::uint64_t
                                   int agents) {
   SharedMemoryNeed need{participant_bytes, 1};  // the launcher's own
   const auto add = [&](const std::string& service, std::uint64_t bytes, int count) {
-    if (prefixes.count(service) != 0) return;
+    if (prefixes.contains(service)) return;
     need.bytes += bytes * static_cast<std::uint64_t>(count);
     need.participants += count;
   };

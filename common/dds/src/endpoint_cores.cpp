@@ -77,8 +77,11 @@ bool MatchCounter::waitFor(int count, std::chrono::milliseconds timeout) const {
   return changed_.wait_for(lock, timeout, [&] { return count_ >= count; });
 }
 
-WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
-                       std::string_view profile, WriterEvents events, const WriterOptions& options)
+WriterCore::WriterCore(
+    ParticipantImpl& participant, const fdds::TypeSupport& type,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): unknown profiles throw.
+    std::string_view topic, std::string_view profile, WriterEvents events,
+    const WriterOptions& options)
     : participant_(participant),
       topic_name_(topic),
       events_(std::move(events)),
@@ -92,7 +95,7 @@ WriterCore::WriterCore(ParticipantImpl& participant, fdds::TypeSupport type, std
   if (options.ownership_strength) {
     qos.ownership_strength().value = *options.ownership_strength;
   }
-  topic_ = participant_.acquireTopic(topic_name_, std::move(type));
+  topic_ = participant_.acquireTopic(topic_name_, type);
   writer_ = publisher_->create_datawriter(topic_, qos, this, fdds::StatusMask::all());
   if (writer_ == nullptr) {
     participant_.releaseTopic(topic_);
@@ -167,9 +170,11 @@ void WriterCore::on_liveliness_lost(fdds::DataWriter* /*writer*/,
   }
 }
 
-ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std::string_view topic,
-                       std::string_view profile, RawCallback on_data, ReaderEvents events,
-                       const ReaderOptions& options)
+ReaderCore::ReaderCore(
+    ParticipantImpl& participant, const fdds::TypeSupport& type,
+    // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): unknown profiles throw.
+    std::string_view topic, std::string_view profile, RawCallback on_data, ReaderEvents events,
+    const ReaderOptions& options)
     : participant_(participant),
       type_(type),
       topic_name_(topic),
@@ -184,7 +189,7 @@ ReaderCore::ReaderCore(ParticipantImpl& participant, fdds::TypeSupport type, std
                    std::string(profile) + "' (topic " + topic_name_ + ")");
   }
   sample_ = type_.create_data();
-  topic_ = participant_.acquireTopic(topic_name_, std::move(type));
+  topic_ = participant_.acquireTopic(topic_name_, type);
   HRVO_CHECK(!(options.only_ids && options.except_ids), "only_ids and except_ids together");
   HRVO_CHECK(!options.only_ids || !options.only_ids->empty(), "only_ids without an id");
   if (options.only_ids || (options.except_ids && !options.except_ids->empty())) {

@@ -45,7 +45,7 @@ void loadProfilesOnce(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   const std::lock_guard lock(mutex);
-  if (loaded.count(text.str()) != 0) {
+  if (loaded.contains(text.str())) {
     return;
   }
   if (fdds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(canonical.string()) !=
@@ -141,6 +141,7 @@ class SigbusGuard {
         "(HRVO_DDS_PROFILE=hrvo_udp_only)\n";
     struct sigaction action {};
     action.sa_handler = [](int) {
+      // NOLINTNEXTLINE(readability-implicit-bool-conversion): (void)! drops a warn_unused_result.
       (void)!::write(STDERR_FILENO, kLine, sizeof kLine - 1);
       ::_exit(1);
     };
@@ -157,8 +158,8 @@ class SigbusGuard {
 
 }  // namespace
 
-ParticipantImpl::ParticipantImpl(const ParticipantConfig& config, std::string_view name)
-    : config_(config) {
+ParticipantImpl::ParticipantImpl(ParticipantConfig config, std::string_view name)
+    : config_(std::move(config)) {
   if (config_.domain_id < 0 || config_.domain_id > kMaxDomainId) {
     throw DdsConfigError("domain id must be in [0, 232] (got '" +
                          std::to_string(config_.domain_id) + "')");
@@ -283,9 +284,9 @@ ParticipantImpl::~ParticipantImpl() {
   fdds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
-fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, fdds::TypeSupport type) {
+fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, const fdds::TypeSupport& type) {
   const std::lock_guard lock(mutex_);
-  const std::string type_name = type.get_type_name();
+  const std::string& type_name = type.get_type_name();
   auto found = topics_.find(name);
   if (found != topics_.end()) {
     if (found->second.topic->get_type_name() != type_name) {
@@ -295,7 +296,7 @@ fdds::Topic* ParticipantImpl::acquireTopic(const std::string& name, fdds::TypeSu
     ++found->second.users;
     return found->second.topic;
   }
-  if (registered_types_.count(type_name) == 0) {
+  if (!registered_types_.contains(type_name)) {
     if (type.register_type(participant_) != ReturnCode_t::RETCODE_OK) {
       throw DdsError("cannot register type '" + type_name + "' (" + describe() + ")");
     }
