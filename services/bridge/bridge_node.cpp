@@ -22,7 +22,7 @@ namespace {
 
 // [ns] since the epoch, as the command log writes a stamp; 0: unset.
 std::int64_t logNanos(std::optional<WallTime> time) {
-  return time ? time->time_since_epoch().count() : 0;
+  return time ? nanosSinceEpoch(*time) : 0;
 }
 
 namespace msg = hrvo_msgs::msg;

@@ -110,7 +110,7 @@ Distribution localizationError(const std::string& frame_truth_csv, const std::st
   std::vector<double> errors;
   for (const StateSample& state : states) {
     const auto found =
-        truth.find({state.capture.time_since_epoch().count(), state.robot_id});
+        truth.find({nanosSinceEpoch(state.capture), state.robot_id});
     if (found == truth.end()) continue;  // a frame before the mission
     errors.push_back(std::hypot(state.x - found->second.first, state.y - found->second.second));
   }
@@ -143,7 +143,7 @@ CommandLatency commandLatency(const std::string& command_log_csv, const std::str
     const WallTime received{Duration(csv.integer(f[4]))};
     if (!since || capture <= WallTime() || capture < *since) continue;  // no state, pre-mission
     // Only the command the state triggered: the agent's periodic repeats of it are not latency.
-    if (!seen.insert({robot, capture.time_since_epoch().count()}).second) continue;
+    if (!seen.insert({robot, nanosSinceEpoch(capture)}).second) continue;
     to_command.push_back(seconds(stamp - capture));
     to_bridge.push_back(seconds(received - capture));
   }

@@ -190,7 +190,7 @@ void SimulatorNode::publishFrame() {
                 frame.ptr<std::uint8_t>(r), static_cast<std::size_t>(frame.cols));
   }
   if (!options_.frame_truth.empty() && core_.missionStarted()) {
-    const std::int64_t stamp_ns = dds::nanosSinceEpoch(captured);
+    const std::int64_t stamp_ns = nanosSinceEpoch(captured);
     char row[160];
     for (const world::RobotTruth& robot : core_.world().robots()) {
       std::snprintf(row, sizeof row, "%u,%lld,%.4f,%d,%.6f,%.6f,%.6f\n", sequence,

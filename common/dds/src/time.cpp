@@ -9,10 +9,6 @@ namespace {
 constexpr std::int64_t kNanosecondsPerSecond = 1'000'000'000;
 }  // namespace
 
-std::int64_t nanosSinceEpoch(WallTime time) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
-}
-
 builtin_interfaces::msg::Time toStamp(WallTime time) {
   const std::int64_t ns = nanosSinceEpoch(time);
   // Floor division keeps nanosec in [0, 1e9) for times before the epoch as well.

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 namespace hrvo {
 
@@ -32,8 +33,8 @@ inline Duration fromSeconds(double s) {
 /// The time `s` seconds after the Unix epoch (virtual clocks, tests, seconds read from a log).
 inline WallTime wallTimeAt(double s) { return WallTime(fromSeconds(s)); }
 
-/// [s] since the Unix epoch: for logs and messages that print seconds.
-constexpr double secondsSinceEpoch(WallTime time) { return seconds(time.time_since_epoch()); }
+/// [ns] since the Unix epoch: the integer the lab's CSV logs carry (0 there: unset).
+constexpr std::int64_t nanosSinceEpoch(WallTime time) { return time.time_since_epoch().count(); }
 
 /// The wall clock now, in nanoseconds.
 inline WallTime wallNow() { return std::chrono::time_point_cast<Duration>(WallClock::now()); }

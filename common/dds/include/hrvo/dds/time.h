@@ -15,9 +15,6 @@ builtin_interfaces::msg::Time toStamp(WallTime time);
 /// A message stamp as wall-clock time. Does not check validity (see isSet()).
 WallTime fromStamp(const builtin_interfaces::msg::Time& stamp);
 
-/// [ns] since the Unix epoch (the integer the lab's CSV logs carry).
-std::int64_t nanosSinceEpoch(WallTime time);
-
 /// The current wall-clock time as a stamp.
 builtin_interfaces::msg::Time nowStamp();
 
