@@ -21,6 +21,7 @@ if(HRVO_BUILD_TESTS)
     SOURCES test/velocity_obstacle_test.cpp test/velocity_solver_test.cpp
             test/neighbor_index_test.cpp test/solver_property_test.cpp
             test/half_plane_program_test.cpp test/unseen_neighbor_test.cpp
+            test/wall_obstacle_test.cpp
     LIBS hrvo::hrvo)
 endif()
 

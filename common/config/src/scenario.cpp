@@ -6,10 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <limits>
 #include <map>
 #include <string_view>
 #include <utility>
 
+#include "map_reader.h"
 #include "yaml_detail.h"
 
 namespace hrvo::config {
@@ -23,8 +25,9 @@ using detail::formatNumber;
 using detail::indexPath;
 using detail::render;
 
-constexpr std::array<std::string_view, 7> kTopLevelKeys = {
-    "name", "time_step", "max_time", "kinematics", "defaults", "robots", "sensing"};
+constexpr std::array<std::string_view, 9> kTopLevelKeys = {
+    "name",   "time_step", "max_time", "kinematics", "defaults",
+    "robots", "sensing",   "arena",    "obstacles"};
 /// Keys that a robot may give itself or inherit from `defaults`.
 constexpr std::array<std::string_view, 8> kSharedRobotKeys = {
     "cooperative", "radius",      "pref_speed",    "max_speed",
@@ -86,6 +89,7 @@ class ScenarioReader {
   [[nodiscard]] SensingSpec readSensing(const YAML::Node& node, double time_step) const;
   void checkOverlaps(const std::vector<RobotSpec>& robots) const;
   void checkGoals(const std::vector<RobotSpec>& robots) const;
+  void checkWalls(const std::vector<RobotSpec>& robots, const arena::StaticMap& map) const;
 
   detail::NodeReader reader_;
 };
@@ -345,6 +349,65 @@ void ScenarioReader::checkGoals(const std::vector<RobotSpec>& robots) const {
   }
 }
 
+// The polygon of `map` whose wall p_W is nearest (least signed clearance) and that clearance.
+std::pair<arena::PolygonRef, double> nearestWall(const arena::StaticMap& map,
+                                                 const Eigen::Vector2d& p_W) {
+  std::pair<arena::PolygonRef, double> nearest{{}, std::numeric_limits<double>::infinity()};
+  if (map.arena) nearest = {{true, 0}, arena::signedClearance(map, {true, 0}, p_W)};
+  for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
+    const arena::PolygonRef obstacle{false, static_cast<int>(k)};
+    const double clearance = arena::signedClearance(map, obstacle, p_W);
+    if (clearance < nearest.second) nearest = {obstacle, clearance};
+  }
+  return nearest;
+}
+
+// "inside obstacles[2]" / "outside the arena" for a point beyond a polygon's wall.
+std::string beyond(const arena::PolygonRef& polygon) {
+  return polygon.is_arena ? std::string("outside the arena") : "inside " + polygon.name();
+}
+
+void ScenarioReader::checkWalls(const std::vector<RobotSpec>& robots,
+                                const arena::StaticMap& map) const {
+  if (map.empty()) return;
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    const RobotSpec& robot = robots[j];
+    const std::string path = indexPath("robots", j);
+    const auto [start_wall, start_clearance] = nearestWall(map, robot.start_W);
+    if (start_clearance < robot.radius) {
+      const std::string value =
+          concat({"[", formatNumber(robot.start_W.x()), ", ", formatNumber(robot.start_W.y()), ", ",
+                  formatNumber(robot.start_heading), "]"});
+      const std::string where =
+          start_clearance < 0.0
+              ? "centre " + beyond(start_wall)
+              : concat({"centre ", formatNumber(start_clearance), " m from ", start_wall.name(),
+                        ", radius ", formatNumber(robot.radius), " m"});
+      reader_.fail(childPath(path, "start"),
+                   concat({"robot ", std::to_string(robot.id), " starts overlapping ",
+                           start_wall.name(), ": ", where}),
+                   value);
+    }
+    if (!robot.goal_W) continue;
+    // Arrived is within goal_radius of the goal: somewhere there the disc must fit.
+    const auto [goal_wall, goal_clearance] = nearestWall(map, *robot.goal_W);
+    if (goal_clearance < 0.0) {
+      reader_.fail(childPath(path, "goal"),
+                   concat({"robot ", std::to_string(robot.id), " cannot arrive: goal ",
+                           beyond(goal_wall)}),
+                   renderPoint(*robot.goal_W));
+    }
+    if (goal_clearance + robot.goal_radius < robot.radius) {
+      reader_.fail(childPath(path, "goal"),
+                   concat({"robot ", std::to_string(robot.id), " cannot arrive: goal ",
+                           formatNumber(goal_clearance), " m from ", goal_wall.name(),
+                           ", radius ", formatNumber(robot.radius), " m, goal radius ",
+                           formatNumber(robot.goal_radius), " m"}),
+                   renderPoint(*robot.goal_W));
+    }
+  }
+}
+
 Scenario ScenarioReader::read(const YAML::Node& root) const {
   if (!root.IsDefined() || root.IsNull()) {
     reader_.fail(detail::kDocumentPath, "empty document");
@@ -392,6 +455,8 @@ Scenario ScenarioReader::read(const YAML::Node& root) const {
   }
   checkOverlaps(scenario.robots);
   checkGoals(scenario.robots);
+  scenario.map = detail::readStaticMap(reader_, top);
+  checkWalls(scenario.robots, scenario.map);
 
   if (const YAML::Node* node = find(top, "sensing")) {
     scenario.sensing = readSensing(*node, scenario.time_step);

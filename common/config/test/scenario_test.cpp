@@ -662,5 +662,60 @@ TEST_F(LoadScenarioTest, DirectoryIsNotAFile) {
   }
 }
 
+// ---------------------------------------------------------------------------------------------
+// The static map: arena and obstacles.
+
+const std::string kRoom = R"(arena: [[-3, -3], [3, -3], [3, 3], [-3, 3]]
+obstacles:
+  - [[-0.5, -0.5], [0.5, -0.5], [0.5, 0.5], [-0.5, 0.5]]
+  - [[1, 1], [2, 1], [2, 2], [1.5, 1.2], [1, 2]]
+)";
+
+TEST(ParseScenario, ArenaAndObstaclesParseInFileOrder) {
+  const Scenario scenario = parseScenario(withHeader(kRoom + kTwoRobots), kOrigin);
+  ASSERT_TRUE(scenario.map.arena.has_value());
+  EXPECT_EQ(scenario.map.arena->size(), 4U);
+  EXPECT_EQ((*scenario.map.arena)[1], Eigen::Vector2d(3, -3));
+  ASSERT_EQ(scenario.map.obstacles.size(), 2U);
+  EXPECT_EQ(scenario.map.obstacles[1].size(), 5U);  // non-convex is fine
+  EXPECT_EQ(scenario.map.obstacles[1][3], Eigen::Vector2d(1.5, 1.2));
+  EXPECT_TRUE(parseScenario(withHeader(kTwoRobots), kOrigin).map.empty());
+}
+
+TEST(ParseScenarioErrors, PolygonsMustBeSimpleAndCounterClockwise) {
+  EXPECT_EQ(errorOf(withHeader("obstacles:\n  - [[0, 0], [1, 1], [1, 0], [0, 1]]\n" + kTwoRobots)),
+            "four.yaml: obstacles[0]: edges 0 and 2 cross (got '[[0, 0], [1, 1], [1, 0], [0, 1]]')");
+  EXPECT_EQ(errorOf(withHeader("arena: [[0, 0], [1, 0]]\n" + kTwoRobots)),
+            "four.yaml: arena: has 2 vertices, needs at least 3 (got '[[0, 0], [1, 0]]')");
+  EXPECT_EQ(errorOf(withHeader("arena: [[-3, -3], [-3, 3], [3, 3], [3, -3]]\n" + kTwoRobots)),
+            "four.yaml: arena: is clockwise (got '[[-3, -3], [-3, 3], [3, 3], [3, -3]]')");
+  EXPECT_EQ(errorOf(withHeader("obstacles:\n  - [[0, 0], [1, 0], [1]]\n" + kTwoRobots)),
+            "four.yaml: obstacles[0][2]: expected a sequence of 2 numbers [x, y] (got '[1]')");
+  EXPECT_EQ(errorOf(withHeader("obstacles: {a: 1}\n" + kTwoRobots)),
+            "four.yaml: obstacles: expected a sequence of polygons (got '{a: 1}')");
+}
+
+TEST(ParseScenarioErrors, RobotsMustStartAndArriveClearOfWalls) {
+  // Robot 1 starts at (-1.5, -1.5), 1.5 from the arena's wall x = -3: an arena 1.6 wide leaves
+  // it 0.1 m, less than its radius 0.17.
+  EXPECT_EQ(errorOf(withHeader("arena: [[-1.6, -1.6], [1.6, -1.6], [1.6, 1.6], [-1.6, 1.6]]\n" +
+                               kTwoRobots)),
+            "four.yaml: robots[0].start: robot 1 starts overlapping arena: centre 0.1 m from "
+            "arena, radius 0.17 m (got '[-1.5, -1.5, 0.785]')");
+  EXPECT_EQ(errorOf(withHeader("arena: [[0, -3], [3, -3], [3, 3], [0, 3]]\n" + kTwoRobots)),
+            "four.yaml: robots[0].start: robot 1 starts overlapping arena: centre outside the "
+            "arena (got '[-1.5, -1.5, 0.785]')");
+  // Robot 2's goal (-1.5, 1.5) is inside the obstacle.
+  EXPECT_EQ(errorOf(withHeader("obstacles:\n  - [[-2, 1], [-1, 1], [-1, 2], [-2, 2]]\n" +
+                               kTwoRobots)),
+            "four.yaml: robots[1].goal: robot 2 cannot arrive: goal inside obstacles[0] "
+            "(got '[-1.5, 1.5]')");
+  // 0.1 from the obstacle's edge x = -1.4: with goal radius 0.05 the centre gets 0.15 at most.
+  EXPECT_EQ(errorOf(withHeader("obstacles:\n  - [[-1.4, 1], [-1, 1], [-1, 2], [-1.4, 2]]\n" +
+                               kTwoRobots)),
+            "four.yaml: robots[1].goal: robot 2 cannot arrive: goal 0.1 m from obstacles[0], "
+            "radius 0.17 m, goal radius 0.05 m (got '[-1.5, 1.5]')");
+}
+
 }  // namespace
 }  // namespace hrvo::config

@@ -30,7 +30,8 @@ ObstacleKind obstacleKindFor(AvoidanceMode mode, bool neighbor_cooperative) {
 }
 
 VelocityChoice HrvoPlanner::plan(const DiscState& self, const Vector2& v_pref, double max_speed,
-                                 std::span<const NeighborDisc> neighbors) {
+                                 std::span<const NeighborDisc> neighbors,
+                                 std::span<const WallSegment> walls) {
   obstacles_.clear();
   const double lead = std::max(options_.response_time, 0.0);
   DiscState ahead = self;
@@ -40,6 +41,15 @@ VelocityChoice HrvoPlanner::plan(const DiscState& self, const Vector2& v_pref, d
     other.p_W += lead * other.v_W;
     obstacles_.push_back(makeVelocityObstacle(
         ahead, other, obstacleKindFor(options_.mode, neighbor.cooperative), options_.obstacle));
+  }
+  for (const WallSegment& wall : walls) {
+    // Seen from behind now and at the prediction: hidden by the walls in front.
+    if (!facesWall(self, wall) && !facesWall(ahead, wall)) continue;
+    const VelocityObstacle obstacle =
+        makeWallObstacle(ahead, wall, options_.wall_time_horizon, options_.obstacle);
+    // Truncated beyond max speed: no admissible velocity reaches it within the horizon.
+    if (obstacle.cut_offset >= max_speed) continue;
+    obstacles_.push_back(obstacle);
   }
   return solver_.solve(obstacles_, v_pref, max_speed);
 }

@@ -50,6 +50,17 @@ VelocityObstacle makeOverlapHalfPlane(const Vector2& base_apex, const Vector2& d
   return obstacle;
 }
 
+// The directions from the origin tangent to the disc D(centre, radius), |centre| > radius: `left`
+// is the counter-clockwise one.
+void tangents(const Vector2& centre, double radius, Vector2& left, Vector2& right) {
+  const double distance = centre.norm();
+  const Vector2 along = centre / distance;
+  const double sin_alpha = radius / distance;
+  const double cos_alpha = std::sqrt(std::max(0.0, 1.0 - sin_alpha * sin_alpha));
+  left = cos_alpha * along + sin_alpha * perpLeft(along);
+  right = cos_alpha * along + sin_alpha * perpRight(along);
+}
+
 }  // namespace
 
 VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, ObstacleKind kind,
@@ -132,6 +143,66 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
     // RVO's (or VO's) pushed side.
     obstacle.apex = right_side.point;
   }
+  return obstacle;
+}
+
+bool facesWall(const DiscState& self, const WallSegment& wall) {
+  return det(wall.b - wall.a, self.p_W - wall.a) >= 0.0;
+}
+
+VelocityObstacle makeWallObstacle(const DiscState& self, const WallSegment& wall,
+                                  double time_horizon, const ObstacleOptions& options) {
+  const double margin = std::max(options.safety_margin, 0.0);
+  const double reach = self.radius + self.position_sigma + margin;
+  const Vector2 a = wall.a - self.p_W;
+  const Vector2 b = wall.b - self.p_W;
+  const Vector2 along = b - a;
+  const double length_squared = along.squaredNorm();
+  const double t = length_squared > 0.0 ? std::clamp(-a.dot(along) / length_squared, 0.0, 1.0)
+                                        : 0.0;
+  const Vector2 nearest = a + t * along;
+  const double distance = nearest.norm();
+
+  VelocityObstacle obstacle;
+  obstacle.is_static = true;
+  obstacle.relative_position = nearest;
+  obstacle.agent_velocity = self.v_W;
+  obstacle.combined_radius = reach;
+  if (!(distance > reach)) {
+    // Touching the capsule already: only moving away from its nearest point is free, at the
+    // separation speed of the bodies' overlap. On the segment itself, away is to its free side.
+    Vector2 towards = Vector2::UnitX();
+    if (distance > 0.0) {
+      towards = nearest / distance;
+    } else if (length_squared > 0.0) {
+      towards = perpRight(along) / std::sqrt(length_squared);
+    }
+    const double bodies = self.radius + margin;
+    const double recovery_time = std::max(options.overlap_recovery_time, 1e-3);
+    const double separation_speed =
+        std::clamp(std::max(bodies - distance, 0.0) / recovery_time, 0.0,
+                   std::max(options.max_separation_speed, 0.0));
+    obstacle.apex = -separation_speed * towards;
+    obstacle.left = perpLeft(towards);
+    obstacle.right = perpRight(towards);
+    obstacle.cut_normal = towards;
+    obstacle.cut_offset = -separation_speed;
+    return obstacle;
+  }
+
+  // Tangent to the capsule: the outer tangents of its two end discs.
+  Vector2 left_a;
+  Vector2 right_a;
+  Vector2 left_b;
+  Vector2 right_b;
+  tangents(a, reach, left_a, right_a);
+  tangents(b, reach, left_b, right_b);
+  obstacle.apex = Vector2::Zero();
+  obstacle.left = det(left_a, left_b) > 0.0 ? left_b : left_a;
+  obstacle.right = det(right_a, right_b) < 0.0 ? right_b : right_a;
+  // Truncated where the capsule's nearest point is reached at the horizon.
+  obstacle.cut_normal = nearest / distance;
+  obstacle.cut_offset = (distance - reach) / std::max(time_horizon, 1e-3);
   return obstacle;
 }
 

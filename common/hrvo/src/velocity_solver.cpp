@@ -13,14 +13,15 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kSpeedTolerance = 1e-9;
 
 // The open stretch (begin, end) of the line o + t * d inside the open cone, empty when begin >= end.
-// Each side bounds the line to one half-line: f0 + f1 * t > 0.
+// Each side, and the truncation, bounds the line to one half-line: f0 + f1 * t > 0.
 void stretchInside(const VelocityObstacle& cone, const Vector2& o, const Vector2& d,
                    double& begin, double& end) {
   begin = -kInfinity;
   end = kInfinity;
   const Vector2 w = o - cone.apex;
-  const double f[2][2] = {{det(cone.right, w), det(cone.right, d)},
-                          {det(w, cone.left), det(d, cone.left)}};
+  const double f[3][2] = {{det(cone.right, w), det(cone.right, d)},
+                          {det(w, cone.left), det(d, cone.left)},
+                          {cone.cut_normal.dot(o) - cone.cut_offset, cone.cut_normal.dot(d)}};
   for (const auto& [f0, f1] : f) {
     if (f1 > 0.0) {
       begin = std::max(begin, -f0 / f1);
@@ -105,20 +106,26 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
 
   // Every side's stretch within max speed, by its distance from v_pref: no point of it is nearer.
   rays_.clear();
+  // The stretch of o + t d (d unit, t >= t_from) within max speed, if any.
+  const auto add_ray = [&](const Vector2& o, const Vector2& d, double t_from, int obstacle) {
+    const double b = o.dot(d);
+    const double discriminant = b * b - (o.squaredNorm() - max_speed * max_speed);
+    if (discriminant < 0.0) return;
+    const double root = std::sqrt(discriminant);
+    const double t_min = std::max(t_from, -b - root);
+    const double t_max = -b + root;
+    if (t_max < t_min) return;
+    const double t = std::clamp((v_pref - o).dot(d), t_min, t_max);
+    rays_.push_back({o, d, t_min, t_max, (v_pref - o - t * d).squaredNorm(), obstacle});
+  };
   for (int k = 0; k < static_cast<int>(obstacles.size()); ++k) {
-    for (const Vector2* direction : {&obstacles[k].left, &obstacles[k].right}) {
-      const Vector2& o = obstacles[k].apex;
-      const Vector2& d = *direction;
-      // |o + t d| <= max_speed, t >= 0.
-      const double b = o.dot(d);
-      const double discriminant = b * b - (o.squaredNorm() - max_speed * max_speed);
-      if (discriminant < 0.0) continue;
-      const double root = std::sqrt(discriminant);
-      const double t_min = std::max(0.0, -b - root);
-      const double t_max = -b + root;
-      if (t_max < t_min) continue;
-      const double t = std::clamp((v_pref - o).dot(d), t_min, t_max);
-      rays_.push_back({o, d, t_min, t_max, (v_pref - o - t * d).squaredNorm(), k});
+    const VelocityObstacle& obstacle = obstacles[k];
+    add_ray(obstacle.apex, obstacle.left, 0.0, k);
+    add_ray(obstacle.apex, obstacle.right, 0.0, k);
+    // A truncated cone's third side: the whole cut line (beyond the cone it is free of it too).
+    if (obstacle.cut_normal.squaredNorm() > 0.0) {
+      add_ray(obstacle.cut_offset * obstacle.cut_normal, perpLeft(obstacle.cut_normal), -kInfinity,
+              k);
     }
   }
   std::sort(rays_.begin(), rays_.end(),
@@ -155,12 +162,29 @@ VelocityChoice VelocitySolver::fallback(std::span<const VelocityObstacle> obstac
                                         const Vector2& v_pref, double max_speed) {
   half_planes_.clear();
   for (const VelocityObstacle& obstacle : obstacles) {
+    if (obstacle.is_static) {
+      // A wall does not move aside: keep out of its truncation, {n . v <= offset}, on the left
+      // of the line through offset * n along perpLeft(n).
+      half_planes_.push_back(
+          {obstacle.cut_offset * obstacle.cut_normal, perpLeft(obstacle.cut_normal)});
+      continue;
+    }
     half_planes_.push_back(reciprocalHalfPlane(
         obstacle.relative_position, obstacle.agent_velocity, obstacle.neighbor_velocity,
         obstacle.combined_radius, obstacle.responsibility, options_.fallback_time_horizon,
         options_.time_step));
   }
-  return {half_plane_program_.solve(half_planes_, v_pref, max_speed), false};
+  Vector2 velocity = half_plane_program_.solve(half_planes_, v_pref, max_speed);
+  // Walls stay hard where the minimax traded them against robots: shortened until it keeps out
+  // of every wall's truncation that standing still keeps out of (offset >= 0; not those it
+  // already overlaps).
+  double scale = 1.0;
+  for (const VelocityObstacle& obstacle : obstacles) {
+    if (!obstacle.is_static || obstacle.cut_offset < 0.0) continue;
+    const double towards = obstacle.cut_normal.dot(velocity);
+    if (towards > obstacle.cut_offset) scale = std::min(scale, obstacle.cut_offset / towards);
+  }
+  return {scale * velocity, false};
 }
 
 }  // namespace hrvo

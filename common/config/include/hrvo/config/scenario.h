@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hrvo/arena/static_map.h"
 #include "hrvo/config/yaml_map.h"
 
 namespace hrvo::config {
@@ -55,6 +56,8 @@ struct Scenario {
   Kinematics kinematics = Kinematics::kDifferentialDrive;
   std::vector<RobotSpec> robots;  ///< in file order; ids unique
   std::optional<SensingSpec> sensing;
+  /// Walls and static obstacles (`arena`, `obstacles`); empty: the open plane.
+  arena::StaticMap map;
 };
 
 /// A scenario file that breaks the schema. what() is one line naming the file, the key and
@@ -78,6 +81,11 @@ class ScenarioError : public ConfigError {
 /// way. Both name a goal (of a pair, the later robot's), e.g. "four.yaml: robots[3].goal: robot 4
 /// and robot 1 cannot both arrive: goals 0 m apart, radii sum to 0.34 m, goal radii to 0.1 m
 /// (got '[1, 1]')".
+/// The static map: `arena` and each of `obstacles` must be simple counter-clockwise polygons of
+/// at least 3 vertices (arena::polygonProblem names what is wrong); a robot must start clear of
+/// every wall (its disc inside the arena, outside each obstacle) and have a goal it can reach
+/// within its goal_radius without touching one, e.g. "room.yaml: robots[0].goal: robot 1 cannot
+/// arrive: goal inside obstacles[0] (got '[0, 0]')".
 /// @throws ScenarioError
 Scenario loadScenario(const std::filesystem::path& file);
 

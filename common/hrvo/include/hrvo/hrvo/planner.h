@@ -38,6 +38,10 @@ struct PlannerOptions {
   /// robot into a cone it chose to leave (the first-order correction of acceleration-velocity
   /// obstacles). 0 builds them from the current positions, as the paper does.
   double response_time = 0.0;
+  /// [s] Walls are avoided within this horizon (makeWallObstacle): a robot may head for a wall
+  /// slowly enough not to reach it sooner, so that it can still drive along one and stop before
+  /// one. > 0.
+  double wall_time_horizon = 2.0;
 };
 
 /// One agent's decision (Fig. 3 of the paper): obstacles of all neighbours, then eq. (1).
@@ -51,8 +55,11 @@ class HrvoPlanner {
   /// @param v_pref [m/s] preferred velocity
   /// @param max_speed [m/s]
   /// @param neighbors the neighbours to avoid (already limited by range and count)
+  /// @param walls the static map's walls, free side on the left (all of them: those out of reach
+  ///   within max_speed and the wall horizon, or seen from behind, are left out here)
   VelocityChoice plan(const DiscState& self, const Vector2& v_pref, double max_speed,
-                      std::span<const NeighborDisc> neighbors);
+                      std::span<const NeighborDisc> neighbors,
+                      std::span<const WallSegment> walls = {});
 
   /// Changes the response time of the next plans [s] (an agent measures its cycle from frame
   /// stamps).

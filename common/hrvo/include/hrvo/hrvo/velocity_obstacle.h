@@ -17,13 +17,21 @@ struct DiscState {
 /// Which obstacle a neighbour induces (Section III; Section V-B for non-cooperative ones).
 enum class ObstacleKind { kVo, kRvo, kHrvo };
 
-/// A velocity obstacle: the open cone {apex + a * left + b * right : a, b > 0} in velocity space.
-/// `left` and `right` are unit directions of the sides, seen from the apex looking into the cone;
-/// the angle from `right` to `left` (counter-clockwise) is in (0, pi], pi for a half-plane.
+/// A velocity obstacle: the open cone {apex + a * left + b * right : a, b > 0} in velocity space,
+/// possibly truncated: only its velocities v with cut_normal . v > cut_offset (a static obstacle
+/// within a time horizon, makeWallObstacle). `left` and `right` are unit directions of the sides,
+/// seen from the apex looking into the cone; the angle from `right` to `left` (counter-clockwise)
+/// is in (0, pi], pi for a half-plane.
 struct VelocityObstacle {
   Vector2 apex = Vector2::Zero();  ///< [m/s]
   Vector2 left = Vector2::UnitY();
   Vector2 right = -Vector2::UnitY();
+  /// The truncation: unit normal and offset [m/s]. A zero normal (offset -1) cuts nothing.
+  Vector2 cut_normal = Vector2::Zero();
+  double cut_offset = -1.0;
+  /// A wall rather than a robot: the fallback keeps out of its truncation half-plane
+  /// {cut_normal . v > cut_offset} whole instead of a reciprocal half-plane.
+  bool is_static = false;
   /// What the fallback of the velocity selection needs when no velocity is outside every cone: the
   /// neighbour's position relative to the agent [m], both velocities [m/s], the combined (grown)
   /// radius [m], and the agent's share of the avoidance (1/2 reciprocal, 1 for a plain VO).
@@ -37,7 +45,8 @@ struct VelocityObstacle {
   /// the boundary (grazing) are outside.
   [[nodiscard]] bool contains(const Vector2& v, double tolerance = kBoundaryTolerance) const {
     const Vector2 w = v - apex;
-    return det(right, w) > tolerance && det(w, left) > tolerance;
+    return det(right, w) > tolerance && det(w, left) > tolerance &&
+           cut_normal.dot(v) - cut_offset > tolerance;
   }
 
   /// [m/s] Tolerance below which a velocity counts as on the boundary.
@@ -79,5 +88,37 @@ struct ObstacleOptions {
 /// centres use n = +x. The result is always finite.
 VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, ObstacleKind kind,
                                       const ObstacleOptions& options = {});
+
+/// A straight piece of a static wall in W [m], from `a` to `b`, with the free side on its left
+/// (an arena's edges counter-clockwise, an obstacle's edges clockwise).
+struct WallSegment {
+  Vector2 a = Vector2::Zero();
+  Vector2 b = Vector2::Zero();
+};
+
+/// The velocities with which disc `self` touches `wall` within `time_horizon` [s] (> 0): a plain
+/// velocity obstacle, the wall being static and not reciprocating.
+///
+/// Let K be the capsule of points within R = radius + position_sigma + safety_margin of the
+/// segment, p = self.p_W. The disc touches the wall at time t > 0 moving at v iff p + t v is in
+/// K, so the obstacle is the union over 0 < t <= time_horizon of (K - p) / t. Its closure:
+/// - the cone from the origin tangent to K - p. K is the convex hull of the discs D(a, R) and
+///   D(b, R), so each side is the outer of the two discs' tangents on that side;
+/// - truncated: with d the distance from p to the segment and n the unit direction from p to its
+///   nearest point, every point x of K - p has n . x >= d - R (K is convex and n . x = d - R at
+///   its nearest point), so (K - p) / t lies in {n . v >= (d - R) / t} within
+///   {n . v >= (d - R) / time_horizon}. The obstacle is the cone cut there (cut_normal n,
+///   cut_offset (d - R) / time_horizon): it holds the true one, and velocities of this size
+///   across it would reach the wall only after the horizon.
+/// Apex at the origin: stopping is always outside. When the disc already overlaps the capsule
+/// (d <= R) the obstacle is the half-plane of velocities approaching the wall's nearest point,
+/// {n . v > -s}, with s from the bodies' penetration as for two discs (makeVelocityObstacle). A
+/// degenerate segment (a = b) is a post of radius R. Always finite.
+VelocityObstacle makeWallObstacle(const DiscState& self, const WallSegment& wall,
+                                  double time_horizon, const ObstacleOptions& options = {});
+
+/// True when the centre of `self` is on the free side of the wall's line or on it (a wall seen
+/// from behind is hidden by the walls in front: they are met first).
+bool facesWall(const DiscState& self, const WallSegment& wall);
 
 }  // namespace hrvo

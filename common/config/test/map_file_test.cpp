@@ -1,0 +1,43 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "hrvo/config/map_file.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+namespace hrvo::config {
+namespace {
+
+std::string errorOf(const std::string& yaml) {
+  try {
+    parseMapFile(yaml, "lab_map.yaml");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(MapFile, ParsesArenaAndObstacles) {
+  const arena::StaticMap map = parseMapFile(
+      "arena: [[-2, -2], [2, -2], [2, 2], [-2, 2]]\nobstacles:\n  - [[0, 0], [1, 0], [0, 1]]\n",
+      "lab_map.yaml");
+  ASSERT_TRUE(map.arena.has_value());
+  ASSERT_EQ(map.obstacles.size(), 1U);
+  EXPECT_EQ(map.obstacles[0][2], Vector2(0, 1));
+  EXPECT_TRUE(parseMapFile("obstacles: []\n", "lab_map.yaml").empty());
+}
+
+TEST(MapFile, BadInputNamesFileKeyAndValue) {
+  EXPECT_EQ(errorOf("robots: []\n"),
+            "lab_map.yaml: robots: unknown key (a map file has arena and obstacles) (got '[]')");
+  EXPECT_EQ(errorOf("arena: [[0, 0], [0, 1], [1, 0]]\n"),
+            "lab_map.yaml: arena: is clockwise (got '[[0, 0], [0, 1], [1, 0]]')");
+  EXPECT_EQ(errorOf(""), "lab_map.yaml: (document): empty document");
+}
+
+TEST(MapFile, MissingFileIsAnError) {
+  EXPECT_THROW(loadMapFile("no_such_dir/lab_map.yaml"), ConfigError);
+}
+
+}  // namespace
+}  // namespace hrvo::config
