@@ -21,9 +21,11 @@ file(MAKE_DIRECTORY ${HRVO_TEST_OUT})
 # Every shipped scenario, in hrvo mode, with both kinematics: hrvo-sim exits 0 only when all
 # robots arrived and nothing collided. The *_dropouts ones see through the sensing model with
 # dropouts (seed 1). parked_in_the_way and the random rooms have goals on others' paths: robots
-# that arrived must give way and come back.
+# that arrived must give way and come back. doorway, blocks, lab_room and u_trap have walls and
+# static obstacles (a robot touching one is a collision too).
 set(_scenarios four_corners moving_obstacle four_corners_5hz headon circle_16 circle_128
-               four_corners_dropouts circle_16_dropouts parked_in_the_way random_room_20)
+               four_corners_dropouts circle_16_dropouts parked_in_the_way random_room_20
+               doorway blocks lab_room u_trap)
 foreach(scenario IN LISTS _scenarios)
   foreach(kinematics holonomic differential_drive)
     add_test(NAME scenario.${scenario}.${kinematics}

@@ -5,7 +5,7 @@ add_library(hrvo::agent_core ALIAS hrvo_agent_core)
 target_include_directories(hrvo_agent_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(hrvo_agent_core PUBLIC cxx_std_20)
-target_link_libraries(hrvo_agent_core PUBLIC hrvo::base hrvo::hrvo hrvo::kinematics Eigen3::Eigen)
+target_link_libraries(hrvo_agent_core PUBLIC hrvo::base hrvo::hrvo hrvo::arena hrvo::kinematics Eigen3::Eigen)
 hrvo_target_warnings(hrvo_agent_core)
 # In the hrvo CMake package (find_package(hrvo)) as hrvo::agent_core.
 hrvo_install_library(hrvo_agent_core EXPORT_NAME agent_core)

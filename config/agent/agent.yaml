@@ -15,6 +15,8 @@ avoidance:
   safety_margin: 0.08     # m added to every combined radius
   fallback_horizon: 10.0  # s, when no velocity avoids every collision
   tau_cycles: 3           # Section IV-B: tau = 3 dt
+  time_horizon: 10.0      # s, collisions with robots further ahead are not avoided (0: all)
+  wall_horizon: 2.0       # s, the same for walls and static obstacles
 timing:
   command_period: 0.0667  # s, a command at least this often (15 Hz)
   stale_after: 0.5        # s, own robot last measured longer ago than this stops it
@@ -30,3 +32,6 @@ ownership_strength: 10
 # The lab's robots and moving obstacles: their states have a reader of their own that a flood of
 # strange ids cannot fill (README "A flood of strange ids"). Must list this robot.
 #lab_ids: [1, 2, 3, 4]
+# The lab's walls and static obstacles (arena, obstacles: config/scenarios' keys), one file for
+# every agent and the simulator; relative to this file. None: the open floor.
+#map: ../lab/lab_map.yaml

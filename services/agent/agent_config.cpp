@@ -3,9 +3,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 
 #include <yaml-cpp/yaml.h>
 
+#include "hrvo/config/map_file.h"
 #include "hrvo/config/yaml_map.h"
 
 namespace hrvo::agent {
@@ -35,7 +37,17 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
     core.planner.solver.fallback_time_horizon =
         avoidance->positive("fallback_horizon", core.planner.solver.fallback_time_horizon);
     core.tau_cycles = avoidance->positive("tau_cycles", core.tau_cycles);
+    core.planner.obstacle.time_horizon =
+        avoidance->nonNegative("time_horizon", core.planner.obstacle.time_horizon);
+    core.planner.wall_time_horizon =
+        avoidance->positive("wall_horizon", core.planner.wall_time_horizon);
     avoidance->finish();
+  }
+  if (root.has("map")) {
+    // The lab's static map: one file for every agent (and the simulator).
+    std::filesystem::path map_file = root.string("map");
+    if (map_file.is_relative()) map_file = root.baseDirectory() / map_file;
+    core.map = std::make_shared<const arena::StaticMap>(config::loadMapFile(map_file));
   }
   if (const auto timing = root.optionalMap("timing")) {
     settings.command_period = timing->positive("command_period", settings.command_period);

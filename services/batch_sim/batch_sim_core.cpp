@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "hrvo/kinematics/differential_drive.h"
 
@@ -63,6 +64,7 @@ agent::AgentConfig agentConfigFor(const config::RobotSpec& spec, const config::S
   config.planner.obstacle = options.obstacle;
   config.planner.solver.time_step = scenario.time_step;
   config.planner.solver.fallback_time_horizon = options.fallback_time_horizon;
+  if (!scenario.map.empty()) config.map = std::make_shared<const arena::StaticMap>(scenario.map);
   return config;
 }
 

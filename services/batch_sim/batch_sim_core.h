@@ -23,10 +23,14 @@ namespace hrvo::batch_sim {
 
 /// The batch simulator's obstacle options: an 8 cm safety margin, room for neighbours that do not
 /// reciprocate exactly (one in the fallback, say) and for one cycle of motion. Chosen on dense
-/// antipodal crowds of 256-1024 robots: 3 cm left 1-4 cm contacts there, 8 cm none.
+/// antipodal crowds of 256-1024 robots: 3 cm left 1-4 cm contacts there, 8 cm none. A stuck
+/// robot avoids collisions within 10 s only (the agent's default, agent::kDefaultTimeHorizon):
+/// with every collision counted, robots arriving into a lattice of others at rest (blocks.yaml)
+/// were boxed in for good a few centimetres from their goals.
 inline ObstacleOptions defaultObstacleOptions() {
   ObstacleOptions options;
   options.safety_margin = 0.08;
+  options.time_horizon = agent::kDefaultTimeHorizon;
   return options;
 }
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "hrvo/base/check.h"
 #include "hrvo/kinematics/differential_drive.h"
@@ -19,6 +20,8 @@ constexpr double kMaxCycle = 1.0;
 // as arrived, also with its estimate a few millimetres off.
 constexpr double kRestWithin = 0.5;
 constexpr double kReturnBeyond = 0.8;
+// (sqrt(5) - 1) / 2: multiples of it modulo 1 are evenly spread for any run of ids.
+constexpr double kGoldenFraction = 0.6180339887498949;
 
 // Square root of the larger eigenvalue of the symmetric 2x2 block [[a, b], [b, c]].
 double largestSigma(double a, double b, double c) {
@@ -95,6 +98,7 @@ AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(conf
                         config_.lab_ids.end());
   std::erase(config_.lab_ids, config_.robot_id);  // its own state is not among the others
   HRVO_CHECK(config_.lab_ids.size() <= kMaxTrackedRobots / 2, "more lab_ids than the core keeps");
+  if (config_.map) walls_ = arena::wallSegments(*config_.map);
 }
 
 bool AgentCore::accept(const ObservedState& state, WallTime now) {
@@ -184,6 +188,7 @@ void AgentCore::onGoal(const GoalInput& goal) {
     return;
   }
   if (goal_ && goal_->goal_W != goal.goal_W) at_goal_ = false;
+  if (!goal_ || goal_->goal_W != goal.goal_W) route_stale_ = true;
   goal_ = goal;
 }
 
@@ -277,6 +282,100 @@ void AgentCore::selectNeighbors(const ObservedState& own, std::span<const Observ
   }
 }
 
+Vector2 AgentCore::preferredVelocityFor(const ObservedState& own, double speed, double dt) {
+  last_waypoint_ = goal_->goal_W;
+  if (walls_.empty()) return preferredVelocity(own.p_W, goal_->goal_W, speed, dt);
+  const double clearance = own.radius + std::max(config_.planner.obstacle.safety_margin, 0.0);
+  if (!roadmap_ || roadmap_->clearance() != clearance) {
+    roadmap_.emplace(*config_.map, clearance);
+    route_stale_ = true;
+  }
+  if (route_stale_) {
+    roadmap_->setGoal(goal_->goal_W);
+    route_stale_ = false;
+  }
+  std::optional<Vector2> waypoint = detour_ ? detour_->waypoint(own.p_W) : std::nullopt;
+  if (!waypoint) waypoint = roadmap_->waypoint(own.p_W);
+  if (!waypoint) ++counters_.unrouted_plans;
+  if (!waypoint || *waypoint == goal_->goal_W) {
+    return preferredVelocity(own.p_W, goal_->goal_W, speed, dt);
+  }
+  last_waypoint_ = *waypoint;
+  // Round a corner at full speed: only the goal itself is slowed for.
+  const Vector2 to_corner = *waypoint - own.p_W;
+  const double distance = to_corner.norm();
+  return distance > 0.0 ? Vector2(to_corner * (speed / distance)) : Vector2::Zero();
+}
+
+bool AgentCore::updateYield(const ObservedState& own, const Vector2& v_pref) {
+  const AgentConfig::Yield& rule = config_.yield;
+  const WallTime t = own.capture_time;
+  if (!(rule.duration > 0.0)) return false;
+  // Stuck: it has not got further from where it stood than stall_speed would have taken it in
+  // stalled_after (its net displacement, which the noise of the estimates cannot fake).
+  const double reach = rule.stall_speed * goal_->preferred_speed * rule.stalled_after;
+  if (!stalled_since_ || (own.p_W - stalled_at_).norm() > reach) {
+    stalled_since_ = t;
+    stalled_at_ = own.p_W;
+  }
+  // Staggered by id (the fractional parts of id times the golden ratio spread evenly): of robots
+  // stuck against each other one gives way first, and the others then get going.
+  const double stagger = std::fmod(kGoldenFraction * config_.robot_id, 1.0);
+  const bool stuck = stalled_since_ &&
+                     seconds(t - *stalled_since_) >= rule.stalled_after * (1.0 + stagger);
+  stuck_ = stuck;
+  if (stuck && v_pref.squaredNorm() > 0.0) {
+    // Blocked by a robot close ahead: back away from it for a while.
+    for (const NeighborDisc& neighbor : neighbors_) {
+      if (!neighbor.cooperative) continue;
+      const Vector2 to_other = neighbor.state.p_W - own.p_W;
+      const double gap = to_other.norm() - neighbor.state.radius - own.radius;
+      // Pressing towards this robot as it presses towards the other: a deadlock. One at rest
+      // (parked on its goal) steps aside by itself once this robot creeps up to it.
+      const bool pressing = neighbor.state.v_W.dot(to_other) < 0.0;
+      if (gap < rule.gap && pressing && to_other.dot(v_pref) > 0.0) {
+        if (!yield_until_ || t >= *yield_until_) ++counters_.yields;
+        yield_away_ = -to_other.normalized();
+        yield_until_ = t + fromSeconds(rule.duration);
+        break;
+      }
+    }
+  }
+  // Held up by robots at rest for long on a map (parked in a passage the route takes, where
+  // there may be no room to pass them): route round them for a while.
+  const bool held = stalled_since_ && seconds(t - *stalled_since_) >= rule.detour_after;
+  if (held && config_.map && !detour_ && v_pref.squaredNorm() > 0.0) {
+    planDetour(own, v_pref, t);
+  }
+  if (detour_ && t >= detour_until_) detour_.reset();
+  return yield_until_ && t < *yield_until_;
+}
+
+void AgentCore::planDetour(const ObservedState& own, const Vector2& v_pref, WallTime t) {
+  arena::StaticMap map = *config_.map;
+  for (const NeighborDisc& neighbor : neighbors_) {
+    const Vector2 to_other = neighbor.state.p_W - own.p_W;
+    const double gap = to_other.norm() - neighbor.state.radius - own.radius;
+    const bool at_rest =
+        neighbor.state.v_W.norm() < config_.yield.stall_speed * goal_->preferred_speed;
+    if (gap >= config_.yield.gap || !at_rest || !(to_other.dot(v_pref) > 0.0)) continue;
+    // An octagon round its disc (the roadmap grows it by this robot's radius and margin).
+    const double corner = neighbor.state.radius / std::cos(std::numbers::pi / 8.0);
+    arena::Polygon octagon;
+    for (int k = 0; k < 8; ++k) {
+      const double angle = std::numbers::pi / 8.0 + k * std::numbers::pi / 4.0;
+      octagon.emplace_back(neighbor.state.p_W +
+                           corner * Vector2(std::cos(angle), std::sin(angle)));
+    }
+    map.obstacles.push_back(std::move(octagon));
+  }
+  if (map.obstacles.size() == config_.map->obstacles.size()) return;  // none at rest ahead
+  ++counters_.detours;
+  detour_.emplace(map, roadmap_->clearance());
+  detour_->setGoal(goal_->goal_W);
+  detour_until_ = t + fromSeconds(config_.yield.detour_for);
+}
+
 bool AgentCore::contactWithin(const DiscState& self, double horizon) const {
   const double margin = config_.planner.obstacle.safety_margin;
   return std::ranges::any_of(neighbors_, [&](const NeighborDisc& neighbor) {
@@ -325,11 +424,15 @@ WheelOutput AgentCore::plan(WallTime now, std::span<const ObservedState> others)
     last_choice_ = VelocityChoice{};
     return output;
   }
-  const Vector2 v_pref =
+  Vector2 v_pref =
       output.at_goal ? Vector2::Zero()
-                     : preferredVelocity(own.p_W, goal_->goal_W,
-                                         goal_->preferred_speed * last_speed_scale_, dt);
-  const VelocityChoice choice = planner_.plan(self, v_pref, speed_limit, neighbors_);
+                     : preferredVelocityFor(own, goal_->preferred_speed * last_speed_scale_, dt);
+  output.yielding = !output.at_goal && updateYield(own, v_pref);
+  // Only a robot that is stuck looks no further than the horizon (ObstacleOptions): moving, it
+  // avoids every collision ahead, as in the paper.
+  planner_.setTimeHorizon(stuck_ ? config_.planner.obstacle.time_horizon : 0.0);
+  if (output.yielding) v_pref = yield_away_ * (goal_->preferred_speed * last_speed_scale_);
+  const VelocityChoice choice = planner_.plan(self, v_pref, speed_limit, neighbors_, walls_);
   last_choice_ = choice;
   if (!choice.feasible) ++counters_.infeasible_cycles;
   const kinematics::DifferentialDriveParams params{config_.wheel_base, speed_limit};

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 namespace hrvo::agent {
@@ -203,10 +204,11 @@ TEST(AgentCore, AtTheGoalItStepsAsideForARobotComingThrough) {
 TEST(AgentCore, AtRestTheEstimatesNoiseDoesNotMoveIt) {
   // Robots resting on their goals 0.6 m apart; the neighbour's velocity estimate has 4 mm/s of
   // noise towards this robot. At rest (v = 0) that is a collision 45 s ahead (0.18 m gap at
-  // 4 mm/s), inside the infinite-horizon cone, but not within rest_horizon: it does not move.
+  // 4 mm/s), inside an infinite-horizon cone, but not within rest_horizon: it does not move.
   const auto restingNextTo = [](double rest_horizon) {
     AgentConfig config = configFor(1);
     config.rest_horizon = rest_horizon;
+    config.planner.obstacle.time_horizon = 0.0;  // every collision, however far ahead
     AgentCore core(config);
     core.onGoal({1, {0.0, 0.0}, 0.25});
     core.onState(stateOf(2, kT0, {0.6, 0.0}, 0, {-0.004, 0.0}), at(kT0));
@@ -524,6 +526,72 @@ TEST(AgentCore, OwnStateAgesFromItsLastMeasurementNotItsCaptureTime) {
   bad.last_seen_time = at(kT0 + 0.9);
   EXPECT_FALSE(core.onState(bad, at(kT0 + 0.8)));
   EXPECT_EQ(core.counters().dropped_out_of_range, 1u);
+}
+
+// Behind a U-shaped wall that opens away from its goal, the robot heads out of the opening (for
+// the first corner of its route), not at the U's base; its velocity is the preferred one while no
+// wall is within reach at that speed. A holonomic robot driven by the core's velocities gets out
+// and round to the goal without touching a wall.
+TEST(AgentCore, LeavesAUTrapByItsRouteAndKeepsClearOfTheWalls) {
+  auto map = std::make_shared<arena::StaticMap>();
+  map->obstacles.push_back({{-1.2, -1.2}, {1.2, -1.2}, {1.2, 1.0}, {1.0, 1.0}, {1.0, -1.0},
+                            {-1.0, -1.0}, {-1.0, 1.0}, {-1.2, 1.0}});
+  map->arena = arena::Polygon{{-4, -4}, {4, -4}, {4, 4}, {-4, 4}};
+  AgentConfig config = configFor(1);
+  config.map = map;
+  config.planner.obstacle.safety_margin = 0.03;
+  AgentCore core(config);
+  const Eigen::Vector2d goal(0.0, -2.5);
+  core.onGoal({1, goal, 0.25});
+  Eigen::Vector2d p(0.0, -0.5);
+  Eigen::Vector2d v = Eigen::Vector2d::Zero();
+  double t = kT0;
+  const double dt = 1.0 / 15.0;
+  bool first = true;
+  double least_clearance = INFINITY;
+  for (int step = 0; step < 2000 && (p - goal).norm() > 0.05; ++step) {
+    const double heading = v.norm() > 0.0 ? std::atan2(v.y(), v.x()) : std::numbers::pi / 2;
+    const auto output = core.onState(stateOf(1, t, p, heading, v), at(t));
+    ASSERT_TRUE(output);
+    if (first) {
+      ASSERT_TRUE(core.lastWaypoint().has_value());
+      EXPECT_GT(core.lastWaypoint()->y(), 0.9) << core.lastWaypoint()->transpose();
+      EXPECT_GT(output->velocity.y(), 0.0);  // up, out of the opening
+      first = false;
+    }
+    v = output->velocity;
+    p += dt * v;
+    t += dt;
+    least_clearance = std::min(least_clearance, arena::clearance(*map, p) - 0.17);
+  }
+  EXPECT_LE((p - goal).norm(), 0.05) << "stuck at " << p.transpose();
+  EXPECT_GT(least_clearance, 0.0);
+  EXPECT_EQ(core.counters().unrouted_plans, 0U);
+}
+
+// Head-on with a robot that presses towards it, the robot cannot get past (the neighbour's cone
+// covers the way ahead): after stalled_after * (1 + s) without getting anywhere it backs away from
+// it, for Yield::duration; a neighbour at rest (parked) is not backed away from.
+TEST(AgentCore, BacksAwayWhenStuckAgainstARobotThatPresses) {
+  const auto run = [](Eigen::Vector2d neighbor_velocity) {
+    AgentConfig config = configFor(1);
+    AgentCore core(config);
+    core.onGoal({1, {3.0, 0.0}, 0.25});
+    std::optional<WheelOutput> output;
+    for (int k = 0; k < 100; ++k) {  // 6.7 s standing still, pressed or not
+      const double t = kT0 + k / 15.0;
+      core.onState(stateOf(2, t, {0.36, 0.0}, std::numbers::pi, neighbor_velocity), at(t));
+      output = core.onState(stateOf(1, t, {0.0, 0.0}, 0.0, {0.0, 0.0}), at(t));
+    }
+    return std::make_pair(*output, core.counters().yields);
+  };
+  const auto [pressed, pressed_yields] = run({-0.01, 0.0});
+  EXPECT_TRUE(pressed.yielding);
+  EXPECT_GE(pressed_yields, 1U);
+  EXPECT_LT(pressed.velocity.x(), 0.0);  // away from the robot at +x
+  const auto [parked, parked_yields] = run({0.0, 0.0});
+  EXPECT_FALSE(parked.yielding);
+  EXPECT_EQ(parked_yields, 0U);
 }
 
 }  // namespace

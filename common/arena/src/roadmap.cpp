@@ -147,6 +147,23 @@ std::optional<Vector2> Roadmap::waypoint(const Vector2& p_W) {
   return std::nullopt;
 }
 
+std::optional<double> Roadmap::routeLength(const Vector2& p_W) const {
+  if (!goal_) return std::nullopt;
+  const double here = arena::clearance(map_, p_W);
+  if (!(here > 0.0) || !(goal_clearance_ > 0.0)) return std::nullopt;
+  const double first_leg = std::min(clearance_, here);
+  if (clearPath(p_W, *goal_, std::min(first_leg, goal_clearance_))) return (*goal_ - p_W).norm();
+  std::optional<double> shortest;
+  for (std::size_t k = 0; k < nodes_.size(); ++k) {
+    if (!(cost_[k] < kInfinity)) continue;
+    const double length = (nodes_[k] - p_W).norm() + cost_[k];
+    if ((!shortest || length < *shortest) && clearPath(p_W, nodes_[k], first_leg)) {
+      shortest = length;
+    }
+  }
+  return shortest;
+}
+
 std::size_t Roadmap::furthestInSight(const Vector2& p_W, std::size_t node, double required) const {
   // On at a node, or past it, the next node is in sight: head there rather than back to the
   // node (a few steps bound the cost).

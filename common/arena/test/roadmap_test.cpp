@@ -69,6 +69,9 @@ TEST(Roadmap, GoesRoundAnObstacleNearlyAsShortAsTheTrueShortestPath) {
   const double length = routeLength(roadmap, {-2, 0}, {2, 0});
   EXPECT_GE(length, shortest - 1e-9);
   EXPECT_LE(length, shortest * 1.01);
+  ASSERT_TRUE(roadmap.routeLength({-2, 0}).has_value());
+  EXPECT_NEAR(*roadmap.routeLength({-2, 0}), length, 1e-9);
+  EXPECT_NEAR(*roadmap.routeLength({-2, 3}), std::hypot(4.0, 3.0), 1e-12);  // in sight
   const double walked = follow(roadmap, map, {-2, 0}, {2, 0}, 0.01);
   EXPECT_GE(walked, shortest - 1e-6);
   EXPECT_LE(walked, shortest * 1.01);

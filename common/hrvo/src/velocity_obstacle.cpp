@@ -143,6 +143,14 @@ VelocityObstacle makeVelocityObstacle(const DiscState& a, const DiscState& b, Ob
     // RVO's (or VO's) pushed side.
     obstacle.apex = right_side.point;
   }
+  if (options.time_horizon > 0.0) {
+    // Truncated where the gap closes only after the horizon, the agent's share of it.
+    const double share = kind == ObstacleKind::kVo ? 1.0 : 0.5;
+    const double offset = kind == ObstacleKind::kVo ? vo_offset : rvo_offset;
+    obstacle.cut_normal = centre;
+    obstacle.cut_offset = centre.dot(base_apex) +
+                          share * (distance - combined_radius) / options.time_horizon - offset;
+  }
   return obstacle;
 }
 

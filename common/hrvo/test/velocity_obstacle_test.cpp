@@ -178,5 +178,27 @@ TEST(VelocityObstacle, DegenerateInputsGiveFiniteObstacles) {
   }
 }
 
+// Time horizon 10 s: B at distance 2 with combined radius 1, both at rest. The gap 1 closes in
+// 10 s at 0.1 m/s: the VO is cut at v_x > 0.1; each robot takes half of it in the RVO and HRVO:
+// v_x > 0.05 from the RVO apex (0, 0).
+TEST(VelocityObstacle, TimeHorizonCutsTheConeWhereTheGapClosesAfterIt) {
+  ObstacleOptions options;
+  options.time_horizon = 10.0;
+  const auto vo = makeVelocityObstacle(disc(0, 0, 0, 0), disc(2, 0, 0, 0), ObstacleKind::kVo,
+                                       options);
+  expectNear(vo.cut_normal, {1.0, 0.0});
+  EXPECT_NEAR(vo.cut_offset, 0.1, 1e-12);
+  EXPECT_TRUE(vo.contains({0.2, 0.0}));
+  EXPECT_FALSE(vo.contains({0.07, 0.0}));  // reaches B only after 1 / 0.07 = 14 s
+  const auto hrvo = makeVelocityObstacle(disc(0, 0, 0, 0), disc(2, 0, 0, 0),
+                                         ObstacleKind::kHrvo, options);
+  EXPECT_NEAR(hrvo.cut_offset, 0.05, 1e-12);
+  EXPECT_TRUE(hrvo.contains({0.07, 0.0}));
+  EXPECT_FALSE(hrvo.contains({0.04, 0.0}));
+  // Without a horizon nothing is cut: the slowest approach is inside.
+  EXPECT_TRUE(makeVelocityObstacle(disc(0, 0, 0, 0), disc(2, 0, 0, 0), ObstacleKind::kVo)
+                  .contains({0.01, 0.0}));
+}
+
 }  // namespace
 }  // namespace hrvo

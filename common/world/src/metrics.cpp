@@ -7,6 +7,8 @@
 #include <limits>
 #include <ostream>
 
+#include "hrvo/arena/roadmap.h"
+
 namespace hrvo::world {
 namespace {
 
@@ -31,8 +33,17 @@ std::int64_t gridIndex(double offset, double inverse_cell_size) {
   return static_cast<std::int64_t>(std::min(offset * inverse_cell_size, kMaxCell)) + 1;
 }
 
-}  // namespace
+// [m] The shortest way from the robot's start to its goal: straight, or round the static map for
+// its radius (the straight distance where the map leaves no route).
+double shortestRoute(const arena::StaticMap& map, const config::RobotSpec& spec) {
+  const double straight = (*spec.goal_W - spec.start_W).norm();
+  if (map.empty()) return straight;
+  arena::Roadmap roadmap(map, spec.radius);
+  roadmap.setGoal(*spec.goal_W);
+  return roadmap.routeLength(spec.start_W).value_or(straight);
+}
 
+}  // namespace
 
 void MetricsRecorder::observe(const World& world) {
   const auto& robots = world.robots();
@@ -69,6 +80,29 @@ void MetricsRecorder::observe(const World& world) {
   if (sample_motion) last_motion_time_ = world.time();
 
   observeClearance(robots);
+  observeWalls(world);
+}
+
+void MetricsRecorder::observeWalls(const World& world) {
+  const arena::StaticMap& map = world.map();
+  if (map.empty()) return;
+  const auto check = [&](const RobotTruth& robot, const arena::PolygonRef& polygon) {
+    const Vector2 p_W(robot.pose.x, robot.pose.y);
+    const double clearance = arena::signedClearance(map, polygon, p_W) - robot.spec.radius;
+    if (!min_clearance_ || clearance < *min_clearance_) min_clearance_ = clearance;
+    if (clearance < -kCollisionDepth) {
+      wall_collided_.insert({robot.spec.id, polygon.is_arena ? -1 : polygon.index});
+    }
+  };
+  for (const RobotTruth& robot : world.robots()) {
+    if (!robot.spec.goal_W || !std::isfinite(robot.pose.x) || !std::isfinite(robot.pose.y)) {
+      continue;
+    }
+    if (map.arena) check(robot, {true, 0});
+    for (std::size_t k = 0; k < map.obstacles.size(); ++k) {
+      check(robot, {false, static_cast<int>(k)});
+    }
+  }
 }
 
 // Every pair of centres within one cell size s lies in the same or in adjacent cells of a uniform
@@ -164,8 +198,12 @@ Metrics MetricsRecorder::finish(const World& world) const {
   Metrics metrics;
   const auto& robots = world.robots();
   metrics.all_reached = world.allArrived();
-  metrics.collisions = static_cast<int>(collided_.size());
   metrics.collision_pairs.assign(collided_.begin(), collided_.end());
+  metrics.wall_collisions = static_cast<int>(wall_collided_.size());
+  for (const auto& [id, polygon] : wall_collided_) {
+    metrics.wall_collision_pairs.emplace_back(id, arena::PolygonRef{polygon < 0, polygon}.name());
+  }
+  metrics.collisions = static_cast<int>(collided_.size()) + metrics.wall_collisions;
   metrics.min_clearance_m = min_clearance_.value_or(0.0);
   metrics.steps = steps_;
   metrics.sim_time_s = world.time();
@@ -179,7 +217,7 @@ Metrics MetricsRecorder::finish(const World& world) const {
     oscillations += tracks_.empty() ? 0 : tracks_[i].oscillations;
     if (!robot.arrival_time) continue;
     ++arrived;
-    const double straight = (*robot.spec.goal_W - robot.spec.start_W).norm();
+    const double straight = shortestRoute(world.map(), robot.spec);
     makespan = std::max(makespan, *robot.arrival_time);
     if (straight > 0.0) {
       time_ratio_sum += *robot.arrival_time / (straight / robot.spec.pref_speed);
@@ -212,6 +250,11 @@ nlohmann::ordered_json metricsJson(const Metrics& m) {
   json["collisions"] = m.collisions;
   json["collision_pairs"] = nlohmann::ordered_json::array();
   for (const auto& [a, b] : m.collision_pairs) json["collision_pairs"].push_back({a, b});
+  json["wall_collisions"] = m.wall_collisions;
+  json["wall_collision_pairs"] = nlohmann::ordered_json::array();
+  for (const auto& [id, polygon] : m.wall_collision_pairs) {
+    json["wall_collision_pairs"].push_back({id, polygon});
+  }
   json["min_clearance_m"] = number(m.min_clearance_m);
   json["makespan_s"] = number(m.makespan_s);
   json["mean_time_ratio"] = number(m.mean_time_ratio);

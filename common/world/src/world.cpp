@@ -12,7 +12,8 @@ constexpr double kHeadingSpeed = 1e-3;
 
 }  // namespace
 
-World::World(const config::Scenario& scenario) : kinematics_(scenario.kinematics) {
+World::World(const config::Scenario& scenario)
+    : kinematics_(scenario.kinematics), map_(scenario.map) {
   robots_.reserve(scenario.robots.size());
   for (const config::RobotSpec& spec : scenario.robots) {
     RobotTruth robot;

@@ -57,6 +57,34 @@ TEST(Metrics, HalfMillimetreOverlapIsNotACollision) {
   EXPECT_NEAR(metrics.min_clearance_m, -0.0005, 1e-12);
 }
 
+// Robot 1 (radius 0.17 at the origin) drives towards an obstacle whose edge is at x = 0.2 and
+// an arena whose wall is at y = -0.2: after 0.1 s at 0.3 m/s it is 0.2 - 0.03 = 0.17 from the
+// obstacle (touching, no collision) and 0.2 from the arena; after 0.2 s 0.14 from it, 3 cm in.
+TEST(Metrics, DrivingIntoAnObstacleIsAWallCollision) {
+  config::Scenario scenario = twoRobots(5.0);
+  scenario.map.obstacles.push_back({{0.2, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {0.2, 1.0}});
+  scenario.map.arena = arena::Polygon{{-3, -0.2}, {10, -0.2}, {10, 10}, {-3, 10}};
+  World world(scenario);
+  MetricsRecorder recorder;
+  recorder.observe(world);
+  world.setVelocity(0, {0.3, 0.0});
+  world.step(0.1);
+  recorder.observe(world);
+  EXPECT_EQ(recorder.finish(world).wall_collisions, 0);
+  EXPECT_NEAR(recorder.finish(world).min_clearance_m, 0.0, 1e-9);
+  world.step(0.1);
+  recorder.observe(world);
+  const Metrics metrics = recorder.finish(world);
+  EXPECT_EQ(metrics.wall_collisions, 1);
+  EXPECT_EQ(metrics.collisions, 1);  // no robot pair: robot 2 is 5 m away
+  ASSERT_EQ(metrics.wall_collision_pairs.size(), 1u);
+  EXPECT_EQ(metrics.wall_collision_pairs[0], std::make_pair(1, std::string("obstacles[0]")));
+  EXPECT_NEAR(metrics.min_clearance_m, -0.03, 1e-9);
+  const nlohmann::ordered_json json = metricsJson(metrics);
+  EXPECT_EQ(json["wall_collisions"], 1);
+  EXPECT_EQ(json["wall_collision_pairs"].dump(), R"([[1,"obstacles[0]"]])");
+}
+
 // A zigzag: headings 0, +0.38, -0.38, +0.38, -0.38, +0.38 rad: five turns of alternating sign.
 TEST(Metrics, OscillationsCountSignChangesOfTurning) {
   config::Scenario scenario = twoRobots(2.0);

@@ -5,11 +5,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
+#include "hrvo/arena/roadmap.h"
+#include "hrvo/arena/static_map.h"
 #include "hrvo/base/stamp_window.h"
 #include "hrvo/base/time.h"
 #include "hrvo/hrvo/planner.h"
@@ -65,10 +68,26 @@ struct WheelOutput {
   /// Within goal_radius of the goal: the preferred velocity is zero, the robot moves only to let
   /// others pass (and then returns).
   bool at_goal = false;
+  /// Backing away from a robot it was stuck against (AgentConfig::yield).
+  bool yielding = false;
   /// [m/s] The chosen velocity v_new in W, limited like the wheels (zero when stopped): what a
   /// holonomic robot would be commanded.
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
 };
+
+/// [s] The agents' default time horizon for robots (ObstacleOptions::time_horizon), used only
+/// while the robot is stuck (AgentConfig::Yield): then collisions within 10 s are avoided, so
+/// that a robot boxed in by neighbours at rest can still creep towards its goal instead of being
+/// held by cones of robots it would reach only after minutes. Moving, it avoids every collision
+/// ahead, as in the paper (a horizon for all let dense crowds touch: 18 pairs in crowd_1024).
+inline constexpr double kDefaultTimeHorizon = 10.0;
+
+/// The planner options an agent starts from: the paper's, with kDefaultTimeHorizon.
+inline PlannerOptions defaultPlannerOptions() {
+  PlannerOptions options;
+  options.obstacle.time_horizon = kDefaultTimeHorizon;
+  return options;
+}
 
 struct AgentConfig {
   int robot_id = 0;
@@ -79,7 +98,10 @@ struct AgentConfig {
   double goal_radius = 0.05;
   /// [s] At rest on its goal the robot moves only for a neighbour it would touch within this
   /// long at the current velocities (margins and sigmas included).
-  double rest_horizon = 10.0;
+  /// Longer than a neighbour that creeps closer at the slowest its cone allows takes to touch
+  /// (twice the time horizon: each robot takes half), so that a robot at rest in a narrow
+  /// passage steps aside for one that waits to pass.
+  double rest_horizon = 3.0 * kDefaultTimeHorizon;
   double neighbor_dist = 5.0;      ///< [m]
   int max_neighbors = 10;
   /// [s] Own state older than this (now - the capture time of the last frame that measured the
@@ -101,7 +123,33 @@ struct AgentConfig {
   /// kMaxTrackedRobots - lab_ids.size() places, so a flood of strange ids cannot take theirs.
   /// Empty: every id alike. At most kMaxTrackedRobots / 2 ids.
   std::vector<int> lab_ids;
-  PlannerOptions planner;             ///< mode, safety margin, fallback horizon (response time set per cycle)
+  /// Mode, safety margin, horizons (the response time is set per cycle).
+  PlannerOptions planner = defaultPlannerOptions();
+  /// The lab's walls and static obstacles, the same for every agent (shared, never changed);
+  /// null or empty: the open plane.
+  std::shared_ptr<const arena::StaticMap> map;
+  /// Breaking deadlocks where velocity obstacles alone leave robots facing each other at rest (a
+  /// door one robot wide, a queue through a gap): the nearest free velocity to each one's
+  /// preferred velocity is standing still, for ever. Without messages: each robot that is stuck
+  /// backs away after a delay staggered by its id, so that one of them goes first and makes room.
+  struct Yield {
+    /// [s] Not at the goal and no further than stall_speed * preferred speed * stalled_after
+    /// from where it stood stalled_after * (1 + s) ago, s in [0, 1) spread over the ids: stuck.
+    double stalled_after = 2.0;
+    double stall_speed = 0.2;
+    /// [m] Stuck with a cooperative robot ahead (towards where it wants to go) whose gap
+    /// (distance less both radii) is below this, the robot backs away from it at its preferred
+    /// speed...
+    double gap = 0.3;
+    /// [s] ...for this long (renewed while it stays stuck). 0 turns yielding off.
+    double duration = 3.0;
+    /// [s] On a map, held up this long by robots at rest close ahead (parked in the passage its
+    /// route takes), the robot routes round them as if they were obstacles...
+    double detour_after = 8.0;
+    /// [s] ...for this long.
+    double detour_for = 30.0;
+  };
+  Yield yield;
 };
 
 /// Input counters, published on the Health topic.
@@ -121,6 +169,12 @@ struct AgentCounters {
   /// Plans that avoided at least one neighbour not measured in the own state's frame.
   std::uint64_t unseen_neighbor_plans = 0;
   std::uint64_t neighbors_left_view = 0;  ///< neighbours forgotten because they left the view
+  /// Plans on a map that found no route from the robot to its goal (it headed straight for it).
+  std::uint64_t unrouted_plans = 0;
+  /// Times the robot began to back away from a robot it was stuck against (AgentConfig::yield).
+  std::uint64_t yields = 0;
+  /// Times it routed round robots at rest that held it up (AgentConfig::Yield::detour_after).
+  std::uint64_t detours = 0;
 };
 
 /// How old the data of the last command was, and what the agent did about it.
@@ -146,6 +200,10 @@ UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPo
 /// the frame stamps). It stops the robot while its own state is missing or stale, it has no goal,
 /// or the emergency stop is engaged, and resumes by itself when those clear. Late own data first
 /// lowers the speed limit (slow_after), then stops.
+///
+/// With a static map it avoids the walls within planner.wall_time_horizon (makeWallObstacle) and
+/// heads for the next corner of its shortest route round the obstacles (arena::Roadmap, built
+/// for its radius plus the safety margin) rather than straight at the goal.
 ///
 /// A robot at its goal keeps deciding, as every robot does in the paper: its preferred velocity
 /// is zero within goal_radius, so it stands still until a neighbour needs its place, steps aside
@@ -197,6 +255,8 @@ class AgentCore {
   std::optional<double> lastUntimelyOffset() const { return last_untimely_offset_; }
   /// The velocity the last plan chose (before the conversion to wheel speeds).
   const VelocityChoice& lastChoice() const { return last_choice_; }
+  /// Where the last plan headed: a corner of the route, or the goal (none before a plan).
+  [[nodiscard]] std::optional<Vector2> lastWaypoint() const { return last_waypoint_; }
 
  private:
   bool accept(const ObservedState& state, WallTime now);
@@ -213,6 +273,13 @@ class AgentCore {
   double ownAge(WallTime now) const;
   // Fraction of full speed allowed with own data `age` old (1 fresh, 0 stale).
   double speedScale(double age) const;
+  // [m/s] Towards the goal, or the next corner of the route to it, at `speed`.
+  Vector2 preferredVelocityFor(const ObservedState& own, double speed, double dt);
+  // Whether to give way this cycle (AgentConfig::yield), from the last choice and neighbours_;
+  // starts a detour when held up by robots at rest.
+  bool updateYield(const ObservedState& own, const Vector2& v_pref);
+  // A route round the map and the robots at rest close ahead, for Yield::detour_for.
+  void planDetour(const ObservedState& own, const Vector2& v_pref, WallTime t);
 
   AgentConfig config_;
   HrvoPlanner planner_;
@@ -239,6 +306,17 @@ class AgentCore {
   std::vector<Candidate> candidates_;
   std::vector<UnseenNeighbor> predicted_;  // this plan's view of each candidate
   std::vector<NeighborDisc> neighbors_;
+  std::vector<WallSegment> walls_;        // of config_.map, free side left
+  std::optional<arena::Roadmap> roadmap_;  // built on the first plan (needs the own radius)
+  bool route_stale_ = true;               // the goal changed since the roadmap's setGoal
+  std::optional<Vector2> last_waypoint_;
+  std::optional<WallTime> stalled_since_;  // since when it has stayed near stalled_at_
+  Vector2 stalled_at_ = Vector2::Zero();
+  bool stuck_ = false;  // by the last updateYield
+  std::optional<WallTime> yield_until_;
+  std::optional<arena::Roadmap> detour_;  // round robots at rest, until detour_until_
+  WallTime detour_until_;
+  Vector2 yield_away_ = Vector2::Zero();  // unit, away from the robot given way to
 };
 
 }  // namespace hrvo::agent

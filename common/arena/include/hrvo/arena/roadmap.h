@@ -51,6 +51,10 @@ class Roadmap {
   /// alternate.
   std::optional<Vector2> waypoint(const Vector2& p_W);
 
+  /// [m] Length of the shortest route from p_W to the goal (the straight distance when it sees
+  /// the goal); none where waypoint(p_W) has none. Does not change the kept waypoint.
+  [[nodiscard]] std::optional<double> routeLength(const Vector2& p_W) const;
+
   /// [m] How much longer a route through the previous waypoint may be and still be kept.
   static constexpr double kSwitchMargin = 0.1;
 

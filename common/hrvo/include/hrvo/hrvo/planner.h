@@ -64,6 +64,8 @@ class HrvoPlanner {
   /// Changes the response time of the next plans [s] (an agent measures its cycle from frame
   /// stamps).
   void setResponseTime(double seconds) { options_.response_time = seconds; }
+  /// Changes the robots' time horizon of the next plans [s] (ObstacleOptions::time_horizon).
+  void setTimeHorizon(double seconds) { options_.obstacle.time_horizon = seconds; }
 
   /// The obstacles built by the last plan() call, for inspection and tests.
   [[nodiscard]] std::span<const VelocityObstacle> lastObstacles() const { return obstacles_; }

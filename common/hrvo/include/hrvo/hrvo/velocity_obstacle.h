@@ -63,6 +63,10 @@ struct ObstacleOptions {
   /// [m] Added to the combined radius: room for what the model leaves out (the other robot not
   /// reciprocating exactly, a differential-drive robot not turning instantly, one cycle of delay).
   double safety_margin = 0.0;
+  /// [s] Collisions further ahead than this are not avoided (0: all, as in the paper): each cone
+  /// is truncated where the gap between the discs would close only after this long. See
+  /// makeVelocityObstacle.
+  double time_horizon = 0.0;
 };
 
 /// Builds the obstacle that neighbour b induces on agent a (Sections III and IV-C).
@@ -77,6 +81,15 @@ struct ObstacleOptions {
 ///
 /// Uncertainty (HRVO*, Section IV-C): the combined radius grows by sigma(P_A) + sigma(P_B); VO
 /// sides move outwards by sigma(V_B), RVO sides by (sigma(V_A) + sigma(V_B)) / 2.
+///
+/// Time horizon tau (options.time_horizon > 0): with n the unit direction from A to B, d the
+/// distance and r the combined radius, a relative velocity u with n . u <= (d - r) / tau keeps
+/// the discs apart for tau at least (the disc D(p_AB, r) lies in n . x >= d - r). The cone is
+/// cut there: for kVo at n . (v - v_B) > (d - r) / tau; for kRvo and kHrvo each robot takes half,
+/// n . (v - (v_A + v_B) / 2) > (d - r) / (2 tau), so that two robots that both keep out of their
+/// cuts close at most (d - r) / tau. The cut moves outwards by the same velocity offset as the
+/// sides. A robot standing in a crowd at rest can then still creep towards its goal instead of
+/// being boxed in by cones of neighbours it would reach only after minutes.
 ///
 /// Overlap: when |p_B - p_A| <= the combined radius the cone degenerates to the half-plane of
 /// velocities approaching b: {v : (v - apex) . n > -s}, n the unit direction to b, apex as above

@@ -23,13 +23,22 @@ struct Metrics {
   bool all_reached = false;
   int robots = 0;                    ///< robots with a goal
   int arrived = 0;                   ///< of those, within goal_radius at the end
-  int collisions = 0;                ///< pairs that overlapped by more than kCollisionDepth
+  /// Robot pairs that overlapped by more than kCollisionDepth, plus the wall collisions.
+  int collisions = 0;
   std::vector<std::pair<int, int>> collision_pairs;  ///< robot ids, first < second
-  /// [m] min over time and all counted pairs of distance - r_A - r_B (0 when no pair counts)
+  /// (robot, polygon) pairs where a robot with a goal went more than kCollisionDepth into an
+  /// obstacle or out of the arena.
+  int wall_collisions = 0;
+  /// Robot id and polygon ("arena", "obstacles[2]"), by id then polygon (the arena first).
+  std::vector<std::pair<int, std::string>> wall_collision_pairs;
+  /// [m] min over time of the clearance of every counted pair (distance - r_A - r_B) and of every
+  /// robot with a goal from every wall (distance to it - r); 0 when nothing counts.
   double min_clearance_m = 0.0;
   double makespan_s = 0.0;           ///< last arrival, or the elapsed time if not all arrived
-  double mean_time_ratio = 0.0;      ///< mean arrival time / (straight distance / pref_speed)
-  double mean_path_ratio = 0.0;      ///< mean path length / straight distance
+  /// Mean arrival time / (shortest distance / pref_speed): the straight distance, or on a static
+  /// map the shortest route round it for the robot's radius (arena::Roadmap).
+  double mean_time_ratio = 0.0;
+  double mean_path_ratio = 0.0;      ///< mean path length / the same shortest distance
   double oscillations_per_robot = 0.0;
   double solver_ns_per_agent_step = 0.0;
   int infeasible_agent_steps = 0;    ///< agent-steps where no free velocity existed
@@ -46,7 +55,8 @@ struct Metrics {
 inline constexpr double kCollisionDepth = 1e-3;
 
 /// Accumulates the metrics from ground-truth snapshots, one per step from t = 0.
-/// Pairs of two non-cooperative obstacles are not counted. Clearance and collisions are checked at
+/// Pairs of two non-cooperative obstacles are not counted; walls count for robots with a goal (a
+/// moving obstacle follows its script wherever it leads). Clearance and collisions are checked at
 /// every snapshot, exactly over all pairs however crowded (on a uniform grid); path length and
 /// oscillations are sampled every `motion_sample_period` [s] (0: every snapshot), so that a
 /// simulator integrating at a fine physics step still counts heading changes per sensing cycle, as
@@ -76,6 +86,7 @@ class MetricsRecorder {
   };
 
   void observeClearance(const std::vector<RobotTruth>& robots);
+  void observeWalls(const World& world);
   void checkPairsWithin(const std::vector<RobotTruth>& robots, double min_x, double min_y,
                         double cell_size);
 
@@ -83,6 +94,7 @@ class MetricsRecorder {
   double last_motion_time_ = -1e300;
   std::vector<Track> tracks_;
   std::set<std::pair<int, int>> collided_;
+  std::set<std::pair<int, int>> wall_collided_;  ///< robot id, polygon (-1: the arena)
   std::optional<double> min_clearance_;  ///< [m] absent until a counted pair is seen
   int steps_ = 0;
   std::vector<GridEntry> grid_;  ///< reused by every snapshot

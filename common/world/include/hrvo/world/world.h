@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "hrvo/arena/static_map.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/kinematics/differential_drive.h"
 
@@ -34,6 +35,9 @@ class World {
   [[nodiscard]] double time() const { return time_; }
   [[nodiscard]] const std::vector<RobotTruth>& robots() const { return robots_; }
   [[nodiscard]] config::Kinematics kinematics() const { return kinematics_; }
+  /// The scenario's walls and static obstacles (robots are not stopped by them: touching one is
+  /// a collision the metrics count).
+  [[nodiscard]] const arena::StaticMap& map() const { return map_; }
 
   /// Commands a differential-drive robot's wheels [m/s] (ignored for moving obstacles).
   void setWheelSpeeds(int index, const kinematics::WheelSpeeds& wheels);
@@ -54,6 +58,7 @@ class World {
   void markArrivals();
 
   config::Kinematics kinematics_;
+  arena::StaticMap map_;
   double time_ = 0.0;
   std::vector<RobotTruth> robots_;
 };
