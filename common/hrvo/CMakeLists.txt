@@ -22,7 +22,7 @@ if(HRVO_BUILD_TESTS)
             test/neighbor_index_test.cpp test/solver_property_test.cpp
             test/half_plane_program_test.cpp test/unseen_neighbor_test.cpp
             test/wall_obstacle_test.cpp
-    LIBS hrvo::hrvo)
+    LIBS hrvo::hrvo hrvo::arena)
 endif()
 
 if(HRVO_BUILD_BENCHMARKS)

@@ -7,6 +7,7 @@
 #include <random>
 #include <vector>
 
+#include "hrvo/arena/static_map.h"
 #include "hrvo/hrvo/planner.h"
 #include "hrvo/hrvo/velocity_obstacle.h"
 
@@ -27,24 +28,9 @@ void expectNear(const Vector2& actual, const Vector2& expected, double tolerance
   EXPECT_NEAR(actual.y(), expected.y(), tolerance) << "y of " << actual.transpose();
 }
 
-double pointSegmentDistance(const Vector2& p, const Vector2& a, const Vector2& b) {
-  const Vector2 along = b - a;
-  const double squared = along.squaredNorm();
-  const double t = squared > 0.0 ? std::clamp((p - a).dot(along) / squared, 0.0, 1.0) : 0.0;
-  return (a + t * along - p).norm();
-}
-
-// Distance between segments pq and ab: 0 when they cross, else the least of the four
-// endpoint-to-segment distances.
-double segmentDistance(const Vector2& p, const Vector2& q, const Vector2& a, const Vector2& b) {
-  const double d1 = det(q - p, a - p);
-  const double d2 = det(q - p, b - p);
-  const double d3 = det(b - a, p - a);
-  const double d4 = det(b - a, q - a);
-  if (d1 * d2 < 0.0 && d3 * d4 < 0.0) return 0.0;
-  return std::min({pointSegmentDistance(p, a, b), pointSegmentDistance(q, a, b),
-                   pointSegmentDistance(a, p, q), pointSegmentDistance(b, p, q)});
-}
+// Exact distances as an oracle: the arena library's, which does not build on the cones.
+using arena::pointSegmentDistance;
+using arena::segmentDistance;
 
 // A wall x = 2 for y in [-1, 1], free side towards the robot at the origin (radius 0.5, horizon
 // 2 s). Nearest point (2, 0) at d = 2: the cut is x > (2 - 0.5) / 2 = 0.75. The capsule's
