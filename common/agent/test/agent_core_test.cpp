@@ -573,7 +573,7 @@ TEST(AgentCore, LeavesAUTrapByItsRouteAndKeepsClearOfTheWalls) {
 // covers the way ahead): after stalled_after * (1 + s) without getting anywhere it backs away from
 // it, for Yield::duration; a neighbour at rest (parked) is not backed away from.
 TEST(AgentCore, BacksAwayWhenStuckAgainstARobotThatPresses) {
-  const auto run = [](Eigen::Vector2d neighbor_velocity) {
+  const auto run = [](const Eigen::Vector2d& neighbor_velocity) {
     AgentConfig config = configFor(1);
     AgentCore core(config);
     core.onGoal({1, {3.0, 0.0}, 0.25});

@@ -72,16 +72,15 @@ bool Roadmap::clearPath(const Vector2& from, const Vector2& to, double required)
   const double need = required * (1.0 - kSlack);
   const Vector2 low = from.cwiseMin(to).array() - need;
   const Vector2 high = from.cwiseMax(to).array() + need;
-  for (const WallSegment& wall : walls_) {
+  return std::ranges::all_of(walls_, [&](const WallSegment& wall) {
     // Boxes apart by more than the clearance: far enough without the exact distance.
     const Vector2 wall_low = wall.a.cwiseMin(wall.b);
     const Vector2 wall_high = wall.a.cwiseMax(wall.b);
     if ((wall_low.array() > high.array()).any() || (wall_high.array() < low.array()).any()) {
-      continue;
+      return true;
     }
-    if (segmentDistance(from, to, wall.a, wall.b) < need) return false;
-  }
-  return true;
+    return segmentDistance(from, to, wall.a, wall.b) >= need;
+  });
 }
 
 void Roadmap::setGoal(const Vector2& goal_W) {

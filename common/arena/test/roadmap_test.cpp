@@ -27,6 +27,7 @@ double routeLength(Roadmap& roadmap, const Vector2& p, const Vector2& goal) {
 
 // Walks a point from `start` towards successive waypoints in steps of `step` [m]; returns the
 // path length when it reaches the goal, -1 if not within max_steps. Asserts the clearance held.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): from the start to the goal, as a route.
 double follow(Roadmap& roadmap, const StaticMap& map, Vector2 p, const Vector2& goal, double step,
               int max_steps = 10000) {
   double length = 0.0;

@@ -18,7 +18,9 @@ arena::StaticMap parseMapFile(const std::string& yaml_text, const std::string& o
   const YAML::Node root = detail::parseDocument(yaml_text, origin);
   if (!root.IsDefined() || root.IsNull()) reader.fail(detail::kDocumentPath, "empty document");
   const std::vector<detail::Entry> top = reader.entries(
-      root, "", [&](const std::string& key, const std::string& key_path, const YAML::Node& value) {
+      root, "",
+      // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): NodeReader's KeyCheck signature.
+      [&](const std::string& key, const std::string& key_path, const YAML::Node& value) {
         if (std::ranges::find(kKeys, key) == kKeys.end()) {
           reader.fail(key_path, "unknown key (a map file has arena and obstacles)", value);
         }

@@ -50,15 +50,20 @@ VelocityObstacle makeOverlapHalfPlane(const Vector2& base_apex, const Vector2& d
   return obstacle;
 }
 
-// The directions from the origin tangent to the disc D(centre, radius), |centre| > radius: `left`
-// is the counter-clockwise one.
-void tangents(const Vector2& centre, double radius, Vector2& left, Vector2& right) {
+// The two directions from the origin tangent to a disc.
+struct Tangents {
+  Vector2 left;   // counter-clockwise
+  Vector2 right;
+};
+
+// Tangents to the disc D(centre, radius), |centre| > radius.
+Tangents tangentsTo(const Vector2& centre, double radius) {
   const double distance = centre.norm();
   const Vector2 along = centre / distance;
   const double sin_alpha = radius / distance;
   const double cos_alpha = std::sqrt(std::max(0.0, 1.0 - sin_alpha * sin_alpha));
-  left = cos_alpha * along + sin_alpha * perpLeft(along);
-  right = cos_alpha * along + sin_alpha * perpRight(along);
+  return {cos_alpha * along + sin_alpha * perpLeft(along),
+          cos_alpha * along + sin_alpha * perpRight(along)};
 }
 
 }  // namespace
@@ -199,15 +204,11 @@ VelocityObstacle makeWallObstacle(const DiscState& self, const WallSegment& wall
   }
 
   // Tangent to the capsule: the outer tangents of its two end discs.
-  Vector2 left_a;
-  Vector2 right_a;
-  Vector2 left_b;
-  Vector2 right_b;
-  tangents(a, reach, left_a, right_a);
-  tangents(b, reach, left_b, right_b);
+  const Tangents at_a = tangentsTo(a, reach);
+  const Tangents at_b = tangentsTo(b, reach);
   obstacle.apex = Vector2::Zero();
-  obstacle.left = det(left_a, left_b) > 0.0 ? left_b : left_a;
-  obstacle.right = det(right_a, right_b) < 0.0 ? right_b : right_a;
+  obstacle.left = det(at_a.left, at_b.left) > 0.0 ? at_b.left : at_a.left;
+  obstacle.right = det(at_a.right, at_b.right) < 0.0 ? at_b.right : at_a.right;
   // Truncated where the capsule's nearest point is reached at the horizon.
   obstacle.cut_normal = nearest / distance;
   obstacle.cut_offset = (distance - reach) / std::max(time_horizon, 1e-3);

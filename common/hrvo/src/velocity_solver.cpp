@@ -107,6 +107,7 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
   // Every side's stretch within max speed, by its distance from v_pref: no point of it is nearer.
   rays_.clear();
   // The stretch of o + t d (d unit, t >= t_from) within max speed, if any.
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the line, where it starts, whose it is.
   const auto add_ray = [&](const Vector2& o, const Vector2& d, double t_from, int obstacle) {
     const double b = o.dot(d);
     const double discriminant = b * b - (o.squaredNorm() - max_speed * max_speed);

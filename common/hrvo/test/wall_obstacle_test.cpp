@@ -14,6 +14,7 @@
 namespace hrvo {
 namespace {
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): position, then radius, as DiscState.
 DiscState at(double x, double y, double radius) {
   DiscState state;
   state.p_W = {x, y};
