@@ -20,8 +20,12 @@ constexpr double kMaxCycle = 1.0;
 constexpr double kRestWithin = 0.5;
 constexpr double kReturnBeyond = 0.8;
 
-// Square root of the larger eigenvalue of the symmetric 2x2 block [[a, b], [b, c]].
-double largestSigma(double a, double b, double c) {
+// Square root of the larger eigenvalue of the 2x2 covariance block S, symmetrized ([[a, b], [b, c]]
+// with b the mean of its off-diagonal entries).
+double largestSigma(const Eigen::Matrix2d& S) {
+  const double a = S(0, 0);
+  const double b = 0.5 * (S(0, 1) + S(1, 0));
+  const double c = S(1, 1);
   const double mean = 0.5 * (a + c);
   const double half_gap = 0.5 * (a - c);
   return std::sqrt(std::max(0.0, mean + std::sqrt(half_gap * half_gap + b * b)));
@@ -33,8 +37,8 @@ DiscState discOf(const ObservedState& state, const Eigen::Vector2d& p_W) {
   disc.v_W = state.v_W;
   disc.radius = state.radius;
   const Eigen::Matrix4d& P = state.covariance;
-  disc.position_sigma = largestSigma(P(0, 0), 0.5 * (P(0, 1) + P(1, 0)), P(1, 1));
-  disc.velocity_sigma = largestSigma(P(2, 2), 0.5 * (P(2, 3) + P(3, 2)), P(3, 3));
+  disc.position_sigma = largestSigma(P.block<2, 2>(0, 0));
+  disc.velocity_sigma = largestSigma(P.block<2, 2>(2, 2));
   return disc;
 }
 
@@ -265,7 +269,8 @@ void AgentCore::selectNeighbors(const ObservedState& own, std::span<const Observ
   // Nearest first, ties by id: the same choice whatever order the states came in.
   const std::size_t keep =
       std::min<std::size_t>(candidates_.size(), std::max(config_.max_neighbors, 0));
-  std::partial_sort(candidates_.begin(), candidates_.begin() + keep, candidates_.end(),
+  const auto kept_end = candidates_.begin() + static_cast<std::ptrdiff_t>(keep);
+  std::partial_sort(candidates_.begin(), kept_end, candidates_.end(),
                     [](const Candidate& a, const Candidate& b) {
                       return a.gap != b.gap ? a.gap < b.gap : a.robot_id < b.robot_id;
                     });

@@ -13,8 +13,9 @@ constexpr double kT0 = 1.7e9;  // [s] a wall-clock time, like DDS stamps
 
 WallTime at(double seconds_since_epoch) { return wallTimeAt(seconds_since_epoch); }
 
-ObservedState stateOf(int id, double t, Eigen::Vector2d p, double heading, Eigen::Vector2d v,
-                      bool cooperative = true) {
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a time, as ObservedState.
+ObservedState stateOf(int id, double t, const Eigen::Vector2d& p, double heading,
+                      const Eigen::Vector2d& v, bool cooperative = true) {
   ObservedState state;
   state.robot_id = id;
   state.capture_time = at(t);
@@ -100,7 +101,7 @@ TEST(AgentCore, HeadOnAgentsTurnTheSameWay) {
 // A neighbour crossing from the right: as a non-cooperative obstacle (VO, full responsibility) it
 // makes the agent turn harder than as a cooperative robot (HRVO, shared).
 TEST(AgentCore, NonCooperativeObstacleIsAvoidedWithFullResponsibility) {
-  auto turnFor = [](bool cooperative) {
+  auto turn_for = [](bool cooperative) {
     AgentCore core(configFor(1));
     core.onGoal({1, {3.0, 0.0}, 0.25});
     core.onState(stateOf(9, kT0, {1.0, -1.0}, std::numbers::pi / 2, {0.0, 0.25}, cooperative), at(kT0));
@@ -108,7 +109,7 @@ TEST(AgentCore, NonCooperativeObstacleIsAvoidedWithFullResponsibility) {
     EXPECT_TRUE(output);
     return std::abs(output->right - output->left);
   };
-  EXPECT_GT(turnFor(false), turnFor(true) + 1e-3);
+  EXPECT_GT(turn_for(false), turn_for(true) + 1e-3);
 }
 
 TEST(AgentCore, StaleOwnStateStopsAndAFreshOneResumes) {
@@ -204,7 +205,7 @@ TEST(AgentCore, AtRestTheEstimatesNoiseDoesNotMoveIt) {
   // Robots resting on their goals 0.6 m apart; the neighbour's velocity estimate has 4 mm/s of
   // noise towards this robot. At rest (v = 0) that is a collision 45 s ahead (0.18 m gap at
   // 4 mm/s), inside the infinite-horizon cone, but not within rest_horizon: it does not move.
-  const auto restingNextTo = [](double rest_horizon) {
+  const auto resting_next_to = [](double rest_horizon) {
     AgentConfig config = configFor(1);
     config.rest_horizon = rest_horizon;
     AgentCore core(config);
@@ -212,13 +213,13 @@ TEST(AgentCore, AtRestTheEstimatesNoiseDoesNotMoveIt) {
     core.onState(stateOf(2, kT0, {0.6, 0.0}, 0, {-0.004, 0.0}), at(kT0));
     return *core.onState(stateOf(1, kT0, {0.0, 0.0}, 0, {0.0, 0.0}), at(kT0));
   };
-  const WheelOutput out = restingNextTo(10.0);
+  const WheelOutput out = resting_next_to(10.0);
   EXPECT_TRUE(out.at_goal);
   EXPECT_EQ(out.left, 0.0);
   EXPECT_EQ(out.right, 0.0);
   EXPECT_EQ(out.velocity.norm(), 0.0);
   // The test can fail: reacting to every future contact, it creeps away.
-  EXPECT_GT(restingNextTo(INFINITY).velocity.norm(), 0.0);
+  EXPECT_GT(resting_next_to(INFINITY).velocity.norm(), 0.0);
 }
 
 TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
@@ -437,7 +438,7 @@ TEST(AgentCore, ASilentNeighbourIsStillAvoidedWithAGrowingMargin) {
 // it, so its reach grows for cooperative_stop_within (1 s: 0.5 m) and no further; a moving
 // obstacle lost alike keeps growing.
 TEST(AgentCore, ANeighbourTheCameraLostGrowsUntilItsAgentHasStoppedIt) {
-  const auto radiusAfter = [](bool cooperative, double age) {
+  const auto radius_after = [](bool cooperative, double age) {
     AgentConfig config = configFor(1);
     AgentCore core(config);
     core.onGoal({1, {20.0, 0.0}, 0.25});
@@ -450,10 +451,10 @@ TEST(AgentCore, ANeighbourTheCameraLostGrowsUntilItsAgentHasStoppedIt) {
     EXPECT_FALSE(core.lastNeighbors()[0].cooperative);
     return core.lastNeighbors()[0].state.position_sigma;  // the state's own is 1e-3
   };
-  EXPECT_NEAR(radiusAfter(true, 0.8), 0.4, 2e-3);
-  EXPECT_NEAR(radiusAfter(true, 2.0), 0.5, 2e-3);
-  EXPECT_NEAR(radiusAfter(true, 5.0), 0.5, 2e-3);
-  EXPECT_NEAR(radiusAfter(false, 5.0), 2.5, 2e-3);
+  EXPECT_NEAR(radius_after(true, 0.8), 0.4, 2e-3);
+  EXPECT_NEAR(radius_after(true, 2.0), 0.5, 2e-3);
+  EXPECT_NEAR(radius_after(true, 5.0), 0.5, 2e-3);
+  EXPECT_NEAR(radius_after(false, 5.0), 2.5, 2e-3);
 }
 
 TEST(AgentCore, ANeighbourThatLeftTheViewIsForgotten) {

@@ -180,23 +180,23 @@ class AgentCore {
 
   /// What to publish when no new own state arrived for a command period: a stop if any stop
   /// condition holds at `now`, otherwise the last wheel speeds.
-  WheelOutput hold(WallTime now) const;
+  [[nodiscard]] WheelOutput hold(WallTime now) const;
 
-  const AgentCounters& counters() const { return counters_; }
+  [[nodiscard]] const AgentCounters& counters() const { return counters_; }
   /// Other robots whose latest state is kept (at most kMaxTrackedRobots).
-  std::size_t trackedRobots() const { return others_.size(); }
+  [[nodiscard]] std::size_t trackedRobots() const { return others_.size(); }
   /// True once a state of this robot has been seen.
-  bool seenOwnState() const { return own_.has_value(); }
-  StopReason stopReason(WallTime now) const;
+  [[nodiscard]] bool seenOwnState() const { return own_.has_value(); }
+  [[nodiscard]] StopReason stopReason(WallTime now) const;
   /// The age of the data behind the command that hold(now) would send.
-  DataAge dataAge(WallTime now) const;
+  [[nodiscard]] DataAge dataAge(WallTime now) const;
   /// The neighbours of the last plan as avoided (predicted, grown), for inspection and tests.
-  std::span<const NeighborDisc> lastNeighbors() const { return neighbors_; }
-  const HrvoPlanner& planner() const { return planner_; }
+  [[nodiscard]] std::span<const NeighborDisc> lastNeighbors() const { return neighbors_; }
+  [[nodiscard]] const HrvoPlanner& planner() const { return planner_; }
   /// [s] capture time - now of the last state refused as untimely (positive: from the future).
-  std::optional<double> lastUntimelyOffset() const { return last_untimely_offset_; }
+  [[nodiscard]] std::optional<double> lastUntimelyOffset() const { return last_untimely_offset_; }
   /// The velocity the last plan chose (before the conversion to wheel speeds).
-  const VelocityChoice& lastChoice() const { return last_choice_; }
+  [[nodiscard]] const VelocityChoice& lastChoice() const { return last_choice_; }
 
  private:
   bool accept(const ObservedState& state, WallTime now);
@@ -205,14 +205,14 @@ class AgentCore {
                                      std::span<const ObservedState> others);
   WheelOutput plan(WallTime now, std::span<const ObservedState> others);
   // True if `self` would touch a neighbour of neighbors_ within `horizon` [s].
-  bool contactWithin(const DiscState& self, double horizon) const;
+  [[nodiscard]] bool contactWithin(const DiscState& self, double horizon) const;
   // Fills neighbors_ with the max_neighbors nearest of `others` as avoided at time t.
   void selectNeighbors(const ObservedState& own, std::span<const ObservedState> others, WallTime t);
-  double cycleTime() const;
+  [[nodiscard]] double cycleTime() const;
   // [s] now - the last measurement of the own robot (infinite without one).
-  double ownAge(WallTime now) const;
+  [[nodiscard]] double ownAge(WallTime now) const;
   // Fraction of full speed allowed with own data `age` old (1 fresh, 0 stale).
-  double speedScale(double age) const;
+  [[nodiscard]] double speedScale(double age) const;
 
   AgentConfig config_;
   HrvoPlanner planner_;
