@@ -30,7 +30,7 @@ class ConstantVelocityKalmanFilter {
 
   /// Starts the track at measured position p_W [m] at time t; velocity 0.
   void initialize(const Eigen::Vector2d& p_W, WallTime t);
-  bool initialized() const { return initialized_; }
+  [[nodiscard]] bool initialized() const { return initialized_; }
 
   /// Predicts the state to time t. t earlier than the filter's time is ignored (returns false).
   bool predict(WallTime t);
@@ -38,15 +38,15 @@ class ConstantVelocityKalmanFilter {
   /// nothing) if p_W is not finite or t is earlier than the filter's time.
   bool update(const Eigen::Vector2d& p_W, WallTime t);
 
-  WallTime time() const { return time_; }
-  const State& state() const { return x_; }
-  const Covariance& covariance() const { return P_; }
-  Eigen::Vector2d position() const { return x_.head<2>(); }
-  Eigen::Vector2d velocity() const { return x_.tail<2>(); }
+  [[nodiscard]] WallTime time() const { return time_; }
+  [[nodiscard]] const State& state() const { return x_; }
+  [[nodiscard]] const Covariance& covariance() const { return P_; }
+  [[nodiscard]] Eigen::Vector2d position() const { return x_.head<2>(); }
+  [[nodiscard]] Eigen::Vector2d velocity() const { return x_.tail<2>(); }
   /// [m] sqrt of the larger eigenvalue of the position covariance.
-  double positionSigma() const { return positionSigmaOf(P_); }
+  [[nodiscard]] double positionSigma() const { return positionSigmaOf(P_); }
   /// [m/s] sqrt of the larger eigenvalue of the velocity covariance.
-  double velocitySigma() const { return velocitySigmaOf(P_); }
+  [[nodiscard]] double velocitySigma() const { return velocitySigmaOf(P_); }
   /// The same for any covariance of this state (an extrapolated one, say).
   static double positionSigmaOf(const Covariance& P);
   static double velocitySigmaOf(const Covariance& P);
