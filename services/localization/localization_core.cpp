@@ -43,14 +43,14 @@ MarginVerdict judgeMargin(const DetectionRules& rules, double decision_margin,
 
 std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
                                         const std::array<Eigen::Vector2d, 4>& corners,
-                                        double height, double size) {
-  const std::array<Eigen::Vector3d, 4> local = vision::tagCornersLocal(size);
+                                        const TagSpec& tag) {
+  const std::array<Eigen::Vector3d, 4> local = vision::tagCornersLocal(tag.size);
   std::array<Eigen::Vector2d, 4> q_W;
   for (std::size_t i = 0; i < 4; ++i) {
     if (!finite(corners[i])) return std::nullopt;
     // floorPoint undistorts the pixel, then intersects its ray with the plane z = height: for a
     // plane this is the plane's homography, exact for every corner.
-    const std::optional<Eigen::Vector3d> p = camera.floorPoint(corners[i], height);
+    const std::optional<Eigen::Vector3d> p = camera.floorPoint(corners[i], tag.height);
     if (!p) return std::nullopt;
     q_W[i] = p->head<2>();
   }
@@ -111,7 +111,8 @@ LocalizationCore::LocalizationCore(const LocalizationConfig& config)
     largest = std::max(largest, outerSize(tag.size));
     highest = std::max(highest, tag.height);
   }
-  planner_ = std::make_unique<ScanPlanner>(camera_, config_.scan, largest, highest,
+  planner_ = std::make_unique<ScanPlanner>(camera_, config_.scan,
+                                           TagExtent{.outer_size = largest, .height = highest},
                                            ScanPlanner::alignmentFor(config_.detector));
 }
 
@@ -273,8 +274,7 @@ FrameResult LocalizationCore::advance(const std::vector<vision::TagDetection>& d
       continue;
     }
     const TagSpec& spec = tracks_[found->second].spec;
-    const std::optional<FloorPose> pose =
-        floorPoseOfTag(camera_, detection.corners, spec.height, spec.size);
+    const std::optional<FloorPose> pose = floorPoseOfTag(camera_, detection.corners, spec);
     if (!pose || pose->residual > config_.rules.max_fit_residual) {
       ++counters_.dropped_bad_pose;
       continue;

@@ -204,13 +204,13 @@ struct FrameResult {
   std::vector<TagSighting> sightings;  ///< the detections of known ids, in detection order
 };
 
-/// Floor pose of a tag of edge `size` from its corners (OpenCV pixels, TagDetection order), on the
-/// plane z = `height`: each corner undistorted and intersected with the plane, then the 2-D rigid
-/// transform that best maps the tag's local square onto them (least squares: Kabsch / Umeyama in
-/// 2-D without scale). nullopt if a ray misses the plane or the result is not finite.
+/// Floor pose of `tag` (of edge tag.size) from its corners (OpenCV pixels, TagDetection order), on
+/// the plane z = tag.height: each corner undistorted and intersected with the plane, then the 2-D
+/// rigid transform that best maps the tag's local square onto them (least squares: Kabsch /
+/// Umeyama in 2-D without scale). nullopt if a ray misses the plane or the result is not finite.
 std::optional<FloorPose> floorPoseOfTag(const vision::CameraModel& camera,
                                         const std::array<Eigen::Vector2d, 4>& corners,
-                                        double height, double size);
+                                        const TagSpec& tag);
 
 class LocalizationCore {
  public:

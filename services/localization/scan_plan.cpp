@@ -27,11 +27,11 @@ std::optional<cv::Rect> boxOf(const vision::CameraModel& camera, const Eigen::Ve
     }
   }
   // Far outside the image a box is only clipped away; keep the numbers in int range.
-  const auto clampPixel = [](double value) { return std::clamp(value, -1e6, 1e6); };
-  return cv::Rect(cv::Point(static_cast<int>(std::floor(clampPixel(u_min))),
-                            static_cast<int>(std::floor(clampPixel(v_min)))),
-                  cv::Point(static_cast<int>(std::ceil(clampPixel(u_max))) + 1,
-                            static_cast<int>(std::ceil(clampPixel(v_max))) + 1));
+  const auto clamp_pixel = [](double value) { return std::clamp(value, -1e6, 1e6); };
+  return cv::Rect(cv::Point(static_cast<int>(std::floor(clamp_pixel(u_min))),
+                            static_cast<int>(std::floor(clamp_pixel(v_min)))),
+                  cv::Point(static_cast<int>(std::ceil(clamp_pixel(u_max))) + 1,
+                            static_cast<int>(std::ceil(clamp_pixel(v_max))) + 1));
 }
 
 }  // namespace
@@ -42,7 +42,7 @@ int ScanPlanner::alignmentFor(const vision::TagDetectorParams& detector) {
 }
 
 ScanPlanner::ScanPlanner(const vision::CameraModel& camera, const ScanConfig& config,
-                         double tags_outer_size, double tags_height, int alignment)
+                         const TagExtent& tags, int alignment)
     : camera_(camera),
       config_(config),
       width_(camera.width()),
@@ -51,12 +51,12 @@ ScanPlanner::ScanPlanner(const vision::CameraModel& camera, const ScanConfig& co
   config_.bands = std::max(config_.bands, 1);
   // The tallest a tag can appear: its square turned 45 degrees (the diagonal), at the image's
   // corners and centre (where a tilted or wide-angle camera shows the floor largest).
-  const double diagonal = tags_outer_size * std::sqrt(2.0);
+  const double diagonal = tags.outer_size * std::sqrt(2.0);
   double tallest = 0.0;
   for (const double u : {0.0, 0.5, 1.0}) {
     for (const double v : {0.0, 0.5, 1.0}) {
-      const auto point = camera_.floorPoint(
-          Eigen::Vector2d(u * (width_ - 1), v * (height_ - 1)), tags_height);
+      const auto point =
+          camera_.floorPoint(Eigen::Vector2d(u * (width_ - 1), v * (height_ - 1)), tags.height);
       if (!point) continue;
       if (const auto box = boxOf(camera_, *point, 0.5 * diagonal)) {
         tallest = std::max(tallest, static_cast<double>(box->height));

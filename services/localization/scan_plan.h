@@ -35,14 +35,19 @@ struct PredictedTag {
   double outer_size = 0.1875;
 };
 
+/// The lab's tags as the bands must allow for them.
+struct TagExtent {
+  double outer_size = 0.0;  ///< [m] the largest whole printed square (white ring included), edge
+  double height = 0.0;      ///< [m] the highest tag plane above the floor
+};
+
 /// Pure geometry: image areas from predictions. Not thread-safe (it counts bands).
 class ScanPlanner {
  public:
-  /// `tags_outer_size` [m] and `tags_height` [m]: the largest whole printed square (with its
-  /// white ring) and the highest tag plane of the lab, for the overlap of the bands. Areas start
-  /// on multiples of `alignment` [px] (see alignmentFor()).
-  ScanPlanner(const vision::CameraModel& camera, const ScanConfig& config, double tags_outer_size,
-              double tags_height, int alignment = 1);
+  /// `tags`: the largest printed square and the highest tag plane of the lab, for the overlap of
+  /// the bands. Areas start on multiples of `alignment` [px] (see alignmentFor()).
+  ScanPlanner(const vision::CameraModel& camera, const ScanConfig& config, const TagExtent& tags,
+              int alignment = 1);
 
   /// The alignment that makes libapriltag decimate and threshold an area as it does the whole
   /// image (its threshold tiles are 4 decimated pixels): then a tag's corners come out the

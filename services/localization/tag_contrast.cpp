@@ -42,11 +42,12 @@ std::optional<double> sample(const cv::Mat& image, double u, double v) {
 
 // The homography H (h33 = 1) with pixel ~ H [x y 1] for the four correspondences, by the direct
 // linear transform (Hartley & Zisserman, Sec. 4.1: two rows per point); nullopt if degenerate.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): from, then to, as the mapping reads.
 std::optional<Eigen::Matrix3d> homography(const std::array<Eigen::Vector2d, 4>& from,
                                           const std::array<Eigen::Vector2d, 4>& to) {
   Eigen::Matrix<double, 8, 8> A;
   Eigen::Matrix<double, 8, 1> b;
-  for (int i = 0; i < 4; ++i) {
+  for (Eigen::Index i = 0; i < 4; ++i) {
     const double x = from[static_cast<std::size_t>(i)].x();
     const double y = from[static_cast<std::size_t>(i)].y();
     const double u = to[static_cast<std::size_t>(i)].x();

@@ -144,8 +144,9 @@ std::uint64_t accounted(const LocalizationCounters& c) {
 }
 
 Problem checkState(const RobotStateOut& s, WallTime capture_time) {
-  if (s.capture_time != capture_time)
+  if (s.capture_time != capture_time) {
     return problem("a state not at the frame's time", robot(s.robot_id));
+  }
   if (!(s.last_seen <= s.capture_time)) {
     return problem("a state last seen after its frame", robot(s.robot_id));
   }
@@ -160,8 +161,9 @@ Problem checkState(const RobotStateOut& s, WallTime capture_time) {
   if (!(s.heading > -std::numbers::pi && s.heading <= std::numbers::pi)) {
     return problem("a heading outside (-pi, pi]", robot(s.robot_id));
   }
-  if (!(s.heading_variance >= 0.0))
+  if (!(s.heading_variance >= 0.0)) {
     return problem("a negative heading variance", robot(s.robot_id));
+  }
   const double scale = std::max(P.cwiseAbs().maxCoeff(), 1e-300);
   if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-12 * scale) {
     return problem("a covariance that is not symmetric", robot(s.robot_id));
@@ -192,7 +194,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<Wal
     d.corners = corners(in, core.camera(), spec);
     if (measured) contrasts.push_back(contrastFor(in, d.decision_margin));
   }
-  const auto contrastOf = [&](std::size_t k) {
+  const auto contrast_of = [&](std::size_t k) {
     return measured ? contrasts[k] : std::optional<TagContrast>();
   };
   const WallTime stamp = captureTime(in, last_time.value_or(kT0));
@@ -240,7 +242,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<Wal
       return problem("a detection of a known tag without its sighting", robot(d.id));
     }
     const TagSighting& sighting = result.sightings[next++];
-    const bool enough = marginEnough(d.decision_margin, contrastOf(k), config.rules);
+    const bool enough = marginEnough(d.decision_margin, contrast_of(k), config.rules);
     if ((sighting.verdict == MarginVerdict::kAccepted) != enough) {
       return problem("a sighting whose margin verdict breaks the rule", robot(d.id));
     }
@@ -269,7 +271,7 @@ Problem detectionsEvent(FuzzInput& in, LocalizationCore& core, std::optional<Wal
       fused = k;
     }
     if (seen != 1) return problem("a duplicate or absent detection was fused", robot(s.robot_id));
-    if (invalid(detections[fused], contrastOf(fused), config.rules)) {
+    if (invalid(detections[fused], contrast_of(fused), config.rules)) {
       std::string detail = robot(s.robot_id);
       detail += ", hamming ";
       detail += std::to_string(detections[fused].hamming);
@@ -330,8 +332,8 @@ hrvo::fuzz::Problem checkLocalizationSamples(std::span<const std::uint8_t> input
   LocalizationCore core(shippedConfig());
   std::optional<WallTime> last_time;
   for (int event = 0; event < 300 && !in.empty(); ++event) {
-    const Problem p = in.index(8) == 0 ? badFrameEvent(in, core, last_time)
-                                       : detectionsEvent(in, core, last_time);
+    Problem p = in.index(8) == 0 ? badFrameEvent(in, core, last_time)
+                                 : detectionsEvent(in, core, last_time);
     if (p) return p;
   }
   return std::nullopt;

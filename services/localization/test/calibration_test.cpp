@@ -33,8 +33,9 @@ TEST(LocalizationCalibration, RecoversATiltedCameraFromFloorTags) {
   for (int i = 0; i < 20; ++i) {
     FloorTag tag;
     tag.tag_id = 100 + i;
+    const int row = i / 5;
     tag.x = -1.6 + 0.8 * (i % 5);
-    tag.y = -1.2 + 0.8 * (i / 5);
+    tag.y = -1.2 + 0.8 * row;
     tag.heading = 0.2 * i;
     tag.height = 0.0;
     tag.size = 0.15;

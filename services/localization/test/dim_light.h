@@ -137,6 +137,7 @@ inline LightTally tallyFrame(const FrameResult& result,
 
 /// The 16 robots of the test grid (seeded poses), spread `spread` times as far apart (a camera
 /// that sees a wider floor: smaller tags).
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a seed, then a scale factor.
 inline std::vector<vision::RobotAppearance> lightScene(std::uint32_t seed, double spread) {
   auto robots = gridScene(16, seed);
   for (auto& robot : robots) {
@@ -150,6 +151,7 @@ inline std::vector<vision::RobotAppearance> lightScene(std::uint32_t seed, doubl
 /// `spread`) in `light`, through `core` (processFrame: detection, contrast, margin rule, floor
 /// pose). `time` [s] is the capture time of the previous frame; advanced past lost_after per
 /// frame, so every frame starts fresh tracks.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a count, then a seed, as gridScene.
 inline LightTally tallyTrueTags(LocalizationCore& core, const LightCase& light, int frames,
                                 std::uint32_t seed, double& time, double spread = 1.0) {
   vision::FrameRenderer renderer(core.camera(), lightStyle(light, seed));
@@ -175,7 +177,7 @@ void repaintDataCells(const vision::CameraModel& camera, const vision::RobotAppe
   const Eigen::Isometry3d X_FloorTag =
       vision::TagRenderer::poseOnRobot(robot.x, robot.y, robot.heading, robot.height);
   // Pixel ~ H [col row 1] for cell-grid coordinates (col right, row down from the top-left).
-  const auto pixelOf = [&](double col, double row) {
+  const auto pixel_of = [&](double col, double row) {
     const double x = (col - 0.5 * total_width) * cell;
     const double y = (0.5 * total_width - row) * cell;
     return *camera.project(X_FloorTag * Eigen::Vector3d(x, y, 0.0));
@@ -186,9 +188,9 @@ void repaintDataCells(const vision::CameraModel& camera, const vision::RobotAppe
                                             Eigen::Vector2d(t, t), Eigen::Vector2d(0, t)};
   Eigen::Matrix<double, 8, 8> A;
   Eigen::Matrix<double, 8, 1> b;
-  for (int i = 0; i < 4; ++i) {
+  for (Eigen::Index i = 0; i < 4; ++i) {
     const Eigen::Vector2d& g = grid[static_cast<std::size_t>(i)];
-    const Eigen::Vector2d p = pixelOf(g.x(), g.y());
+    const Eigen::Vector2d p = pixel_of(g.x(), g.y());
     A.row(2 * i) << g.x(), g.y(), 1, 0, 0, 0, -p.x() * g.x(), -p.x() * g.y();
     A.row(2 * i + 1) << 0, 0, 0, g.x(), g.y(), 1, -p.y() * g.x(), -p.y() * g.y();
     b(2 * i) = p.x();
@@ -203,7 +205,7 @@ void repaintDataCells(const vision::CameraModel& camera, const vision::RobotAppe
   double u_min = 1e9, u_max = -1e9, v_min = 1e9, v_max = -1e9;
   for (const double c : {double(first), double(last + 1)}) {
     for (const double r : {double(first), double(last + 1)}) {
-      const Eigen::Vector2d p = pixelOf(c, r);
+      const Eigen::Vector2d p = pixel_of(c, r);
       u_min = std::min(u_min, p.x());
       u_max = std::max(u_max, p.x());
       v_min = std::min(v_min, p.y());
@@ -216,7 +218,7 @@ void repaintDataCells(const vision::CameraModel& camera, const vision::RobotAppe
       const int col = static_cast<int>(std::floor(g.x()));
       const int row = static_cast<int>(std::floor(g.y()));
       if (col < first || col > last || row < first || row > last) continue;
-      std::uint8_t& grey = frame.at<std::uint8_t>(v, u);
+      auto& grey = frame.at<std::uint8_t>(v, u);
       grey = cv::saturate_cast<std::uint8_t>(paint(col, row, grey));
     }
   }
@@ -228,6 +230,7 @@ void repaintDataCells(const vision::CameraModel& camera, const vision::RobotAppe
 /// (3) the 16 tags with their data cells random grey levels between black and white (a texture
 /// patch inside a tag-like border). Rendered at full exposure without noise, then repainted, then
 /// scaled by the gain and given seeded Gaussian noise, as the renderer does.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a fraction, then tallyTrueTags' order.
 inline LightTally tallyFakes(LocalizationCore& core, const LightCase& light, double fade,
                              int frames, std::uint32_t seed, double& time, double spread = 1.0) {
   const vision::CameraModel& camera = core.camera();
@@ -259,8 +262,10 @@ inline LightTally tallyFakes(LocalizationCore& core, const LightCase& light, dou
           std::vector<double> cells(static_cast<std::size_t>(total * total));
           for (double& c : cells) c = grey(rng);
           repaintDataCells(camera, robot, total, border, frame, [&](int col, int row, double g) {
-            return kind == 1 ? mid + fade * (g - mid)
-                             : cells[static_cast<std::size_t>(row * total + col)];
+            return kind == 1
+                       ? mid + fade * (g - mid)
+                       : cells[static_cast<std::size_t>(row) * static_cast<std::size_t>(total) +
+                               static_cast<std::size_t>(col)];
           });
         }
       }

@@ -39,14 +39,15 @@ vision::FrameStyle labStyle(std::uint64_t seed) {
 }
 
 // A detection whose corners are the exact projections of a tag on a robot (no detector).
+// A tag's height and size from `tag` (by default 0.08 m and 0.15 m).
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then a floor pose (x, y, heading).
 vision::TagDetection projectedDetection(const vision::CameraModel& camera, int id, double x,
-                                        double y, double heading, double height = 0.08,
-                                        double size = 0.15) {
+                                        double y, double heading, const TagSpec& tag = {}) {
   vision::TagDetection detection;
   detection.id = id;
   detection.decision_margin = 100.0;
-  const Eigen::Isometry3d X_FloorTag = vision::TagRenderer::poseOnRobot(x, y, heading, height);
-  const auto local = vision::tagCornersLocal(size);
+  const Eigen::Isometry3d X_FloorTag = vision::TagRenderer::poseOnRobot(x, y, heading, tag.height);
+  const auto local = vision::tagCornersLocal(tag.size);
   for (std::size_t i = 0; i < 4; ++i) detection.corners[i] = *camera.project(X_FloorTag * local[i]);
   detection.centre = *camera.project(X_FloorTag.translation());
   return detection;
@@ -56,7 +57,7 @@ TEST(LocalizationFloorPose, ExactCornersGiveTheExactPose) {
   const vision::CameraModel camera = simulatorCamera();
   for (const double heading : {0.0, 0.7, -2.0, std::numbers::pi}) {
     const auto detection = projectedDetection(camera, 1, 1.2, -0.7, heading);
-    const auto pose = floorPoseOfTag(camera, detection.corners, 0.08, 0.15);
+    const auto pose = floorPoseOfTag(camera, detection.corners, {.height = 0.08, .size = 0.15});
     ASSERT_TRUE(pose);
     EXPECT_NEAR(pose->p_W.x(), 1.2, 1e-9);
     EXPECT_NEAR(pose->p_W.y(), -0.7, 1e-9);
@@ -66,7 +67,7 @@ TEST(LocalizationFloorPose, ExactCornersGiveTheExactPose) {
   // The same corners mapped on the floor plane (z = 0) instead of the tag's 0.08 m: the pose
   // shrinks towards the camera axis by 0.08 / 3.5, ~27 mm at 1.4 m from it.
   const auto detection = projectedDetection(camera, 1, 1.2, -0.7, 0.3);
-  const auto wrong = floorPoseOfTag(camera, detection.corners, 0.0, 0.15);
+  const auto wrong = floorPoseOfTag(camera, detection.corners, {.height = 0.0, .size = 0.15});
   ASSERT_TRUE(wrong);
   EXPECT_GT((wrong->p_W - Eigen::Vector2d(1.2, -0.7)).norm(), 0.02);
 }
@@ -283,7 +284,7 @@ TEST(LocalizationBadInput, EmptyAndWrongSizedFramesAreCountedAndChangeNothing) {
   EXPECT_EQ(core.processFrame(short_view, at(3.0)).status, FrameStatus::kBadImage);
   FrameView bad_step = viewOf(right);
   bad_step.step = 1000;
-  bad_step.size = 1000 * 768;
+  bad_step.size = std::size_t{1000} * 768;
   EXPECT_EQ(core.processFrame(bad_step, at(4.0)).status, FrameStatus::kBadImage);
   EXPECT_EQ(core.counters().frames_bad_image, 4U);
   EXPECT_EQ(core.counters().frames_processed, 0U);
@@ -358,7 +359,7 @@ TEST(LocalizationBadInput, BadDetectionsAreDroppedAndCounted) {
   nan_corner.corners[2].x() = std::numeric_limits<double>::quiet_NaN();
   auto unknown = projectedDetection(camera, 42, 0.5, 0.5, 0.0);
   // A quad twice the configured size: the fitted square does not match it.
-  auto wrong_size = projectedDetection(camera, 2, -1.0, 0.5, 0.0, 0.08, 0.3);
+  auto wrong_size = projectedDetection(camera, 2, -1.0, 0.5, 0.0, {.height = 0.08, .size = 0.3});
   auto duplicate_a = projectedDetection(camera, 1, 1.0, 1.0, 0.0);
   auto duplicate_b = projectedDetection(camera, 1, -1.0, -1.0, 0.0);
   auto result = core.processDetections({hamming, margin, nan_corner, unknown}, at(1.0));

@@ -184,15 +184,12 @@ TEST(LocalizationLight, LabFramesAreAllAccepted) {
   EXPECT_GE(*std::min_element(tally.margins.begin(), tally.margins.end()), 150.0);
 }
 
-TagSighting sighting(int id, double margin, double dark, double light, MarginVerdict verdict) {
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): an id, then its margin, as TagSighting.
+TagSighting sighting(int id, double margin, const TagContrast& contrast, MarginVerdict verdict) {
   TagSighting s;
   s.tag_id = id;
   s.decision_margin = margin;
-  TagContrast c;
-  c.dark = dark;
-  c.light = light;
-  c.samples = 64;
-  s.contrast = c;
+  s.contrast = contrast;
   s.verdict = verdict;
   s.used = verdict == MarginVerdict::kAccepted;
   return s;
@@ -202,9 +199,11 @@ TEST(LocalizationLight, ReportLines) {
   LightingReport report{DetectionRules{}};
   EXPECT_TRUE(report.empty());
   for (const double margin : {65.0, 72.0, 80.0}) {
-    report.add({sighting(3, margin, 30.0, 210.0, MarginVerdict::kAccepted),
-                sighting(4, margin * 0.2, 4.0, 29.0, MarginVerdict::kAccepted),
-                sighting(6, margin * 0.4, 30.0, 210.0,
+    report.add({sighting(3, margin, {.dark = 30.0, .light = 210.0, .samples = 64},
+                         MarginVerdict::kAccepted),
+                sighting(4, margin * 0.2, {.dark = 4.0, .light = 29.0, .samples = 64},
+                         MarginVerdict::kAccepted),
+                sighting(6, margin * 0.4, {.dark = 30.0, .light = 210.0, .samples = 64},
                          margin < 70 ? MarginVerdict::kBelowRelative : MarginVerdict::kAccepted)});
   }
   std::vector<bool> warning;

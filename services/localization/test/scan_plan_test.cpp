@@ -37,7 +37,7 @@ TEST(ScanPlanner, BandsCoverTheImageAndOverlapByATagsHeight) {
   const vision::CameraModel camera = simulatorCamera();
   ScanConfig config;
   config.bands = 5;
-  ScanPlanner planner(camera, config, kOuter, kTagHeight);
+  ScanPlanner planner(camera, config, {.outer_size = kOuter, .height = kTagHeight});
   // A 0.1875 m square's diagonal seen from 3.42 m with f = 177 px/m... at least its pixels.
   const double pixels_per_metre = camera.intrinsics().fx / (3.5 - kTagHeight);
   EXPECT_GE(planner.bandOverlap(), std::ceil(std::sqrt(2.0) * kOuter * pixels_per_metre));
@@ -66,7 +66,7 @@ TEST(ScanPlanner, AreasHoldThePredictedTagsWithTheirMarginAndTheBandsTakeTurns) 
   ScanConfig config;
   config.bands = 3;
   config.window_margin = 0.1;
-  ScanPlanner planner(camera, config, kOuter, kTagHeight);
+  ScanPlanner planner(camera, config, {.outer_size = kOuter, .height = kTagHeight});
   const std::vector<PredictedTag> tags = {
       {Eigen::Vector2d(0.3, -0.4), kTagHeight, kOuter},
       {Eigen::Vector2d(-1.2, 1.0), kTagHeight, kOuter},
@@ -100,7 +100,7 @@ TEST(ScanPlanner, AreasHoldThePredictedTagsWithTheirMarginAndTheBandsTakeTurns) 
 
 TEST(ScanPlanner, AreasThatWouldCoverMostOfTheImageBecomeTheWholeImage) {
   const vision::CameraModel camera = simulatorCamera();
-  ScanPlanner planner(camera, ScanConfig{}, kOuter, kTagHeight);
+  ScanPlanner planner(camera, ScanConfig{}, {.outer_size = kOuter, .height = kTagHeight});
   std::vector<PredictedTag> crowd;
   for (double x = -2.0; x <= 2.0; x += 0.5) {
     for (double y = -2.0; y <= 2.0; y += 0.5) crowd.push_back({Eigen::Vector2d(x, y), kTagHeight, kOuter});
@@ -196,7 +196,7 @@ TEST(LocalizationScan, ARobotThatJumpedIsFoundByTheNextWholeFrame) {
   std::vector<vision::RobotAppearance> robots = movingScene(5);
   robots[3].x = 1.0;
   robots[3].y = 0.3;
-  ScanPlanner replica(camera, ScanConfig{}, kOuter, kTagHeight);
+  ScanPlanner replica(camera, ScanConfig{}, {.outer_size = kOuter, .height = kTagHeight});
   const cv::Rect band = replica.band(4);
   const double row = camera.project(Eigen::Vector3d(1.0, 0.3, kTagHeight))->y();
   ASSERT_TRUE(row + 30 < band.y || row - 30 > band.y + band.height) << "row " << row;

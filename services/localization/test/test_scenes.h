@@ -20,14 +20,15 @@
 
 namespace hrvo::localization::test {
 
-/// The q-quantile of `values` by nearest rank (q in [0, 1]); nothing for no values.
 /// The capture time `t` [s] after a test epoch (the core takes stamps at the epoch as unset).
 inline WallTime at(double t) { return wallTimeAt(1000.0 + t); }
 
+/// The q-quantile of `values` by nearest rank (q in [0, 1]); nothing for no values.
 inline std::optional<double> quantile(std::vector<double> values, double q) {
   if (values.empty()) return std::nullopt;
   std::sort(values.begin(), values.end());
-  const auto index = static_cast<std::size_t>(q * static_cast<double>(values.size() - 1) + 0.5);
+  const auto index =
+      static_cast<std::size_t>(std::lround(q * static_cast<double>(values.size() - 1)));
   return values[std::min(index, values.size() - 1)];
 }
 
@@ -62,6 +63,7 @@ inline LocalizationConfig configWithTags(int count, int first = 0) {
 
 /// `count` robots (tag id = index) on a grid filling the view, with seeded jitter and headings.
 /// count <= 64: pitch ~0.55 m; more: discs shrink (tags stay 0.15 m) to fit up to 200.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a count, then a seed, in every scene here.
 inline std::vector<vision::RobotAppearance> gridScene(int count, std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -77,10 +79,12 @@ inline std::vector<vision::RobotAppearance> gridScene(int count, std::uint32_t s
   const double jitter = std::max(0.0, 0.5 * std::min(pitch_x, pitch_y) - radius - 0.01);
   std::vector<vision::RobotAppearance> robots;
   for (int i = 0; i < count; ++i) {
+    const int column = i % columns;
+    const int row = i / columns;
     vision::RobotAppearance robot;
     robot.tag_id = i;
-    robot.x = -0.5 * width + pitch_x * (0.5 + i % columns) + jitter * unit(rng);
-    robot.y = -0.5 * height + pitch_y * (0.5 + i / columns) + jitter * unit(rng);
+    robot.x = -0.5 * width + pitch_x * (0.5 + column) + jitter * unit(rng);
+    robot.y = -0.5 * height + pitch_y * (0.5 + row) + jitter * unit(rng);
     robot.heading = heading_range * unit(rng);
     robot.radius = radius;
     robot.height = 0.08;
