@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 
 #include "hrvo/kinematics/differential_drive.h"
 
@@ -161,7 +162,8 @@ std::optional<double> BatchSimulation::sense() {
       estimate.heading = measurement.heading;
       ++delivered;
     }
-    estimate.pending.erase(estimate.pending.begin(), estimate.pending.begin() + delivered);
+    estimate.pending.erase(estimate.pending.begin(),
+                           estimate.pending.begin() + static_cast<std::ptrdiff_t>(delivered));
   }
   // Of the frames delivered in this step only the newest is published: the agents act once a step.
   std::optional<double> frame;
@@ -170,7 +172,8 @@ std::optional<double> BatchSimulation::sense() {
          captures_pending_[delivered] + sensing.latency <= now + 1e-9) {
     frame = captures_pending_[delivered++];
   }
-  captures_pending_.erase(captures_pending_.begin(), captures_pending_.begin() + delivered);
+  captures_pending_.erase(captures_pending_.begin(),
+                          captures_pending_.begin() + static_cast<std::ptrdiff_t>(delivered));
   return frame;
 }
 
@@ -318,7 +321,7 @@ world::Metrics BatchSimulation::metrics() const {
         [&](const ScriptedDropout& dropout) { return dropout.start <= world_.time(); }));
   }
   metrics.solver_ns_per_agent_step =
-      agent_steps_ > 0 ? decision_seconds_ * 1e9 / agent_steps_ : 0.0;
+      agent_steps_ > 0 ? decision_seconds_ * 1e9 / static_cast<double>(agent_steps_) : 0.0;
   return metrics;
 }
 

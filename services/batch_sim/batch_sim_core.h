@@ -85,14 +85,14 @@ class BatchSimulation {
   /// One sensing/acting cycle. Returns false once the run is over (all at their goals, or
   /// max_time).
   bool step();
-  bool finished() const;
+  [[nodiscard]] bool finished() const;
 
-  const world::World& world() const { return world_; }
+  [[nodiscard]] const world::World& world() const { return world_; }
   /// Metrics so far (final once finished()).
-  world::Metrics metrics() const;
+  [[nodiscard]] world::Metrics metrics() const;
 
   /// The states published for the last frame, one per robot measured at least once.
-  std::span<const agent::ObservedState> lastFrame() const { return frame_; }
+  [[nodiscard]] std::span<const agent::ObservedState> lastFrame() const { return frame_; }
   /// The agents' virtual wall clock at `mission_time` [s] (their stamps must lie after the epoch).
   static WallTime agentClock(double mission_time);
   /// The states of lastFrame() that robot `robot_index` plans against: a superset of those
@@ -100,7 +100,7 @@ class BatchSimulation {
   std::vector<agent::ObservedState> preselected(int robot_index);
   /// The agent of robot `robot_index`, or nullptr for a robot without one (no goal, or a
   /// non-cooperative obstacle).
-  const agent::AgentCore* agent(int robot_index) const;
+  [[nodiscard]] const agent::AgentCore* agent(int robot_index) const;
 
  private:
   struct Measurement {

@@ -89,7 +89,7 @@ int run(int argc, char** argv) {
     hrvo::world::writeTraceHeader(trace);
     hrvo::world::writeTraceRows(simulation.world(), trace);
   }
-  const bool show_progress = !args.quiet && isatty(STDERR_FILENO);
+  const bool show_progress = !args.quiet && isatty(STDERR_FILENO) != 0;
   double next_report = 0.1 * scenario.max_time;
   while (simulation.step()) {
     if (tracing) hrvo::world::writeTraceRows(simulation.world(), trace);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace hrvo::batch_sim {
@@ -28,7 +29,7 @@ world::Metrics run(const config::Scenario& scenario, const BatchOptions& options
   BatchSimulation simulation(scenario, options);
   std::ostringstream out;
   while (simulation.step()) world::writeTraceRows(simulation.world(), out);
-  if (trace) *trace = out.str();
+  if (trace != nullptr) *trace = out.str();
   return simulation.metrics();
 }
 
@@ -193,7 +194,8 @@ TEST(BatchSimulation, PreselectedNeighboursAreTheAgentsOwnChoice) {
   scenario.sensing->dropout_rate = 0.3;
   scenario.sensing->dropout_duration = 0.6;
   BatchSimulation simulation(scenario, {});
-  long compared = 0, unseen = 0;
+  long compared = 0;
+  std::uint64_t unseen = 0;
   while (simulation.step()) {
     const auto frame = simulation.lastFrame();
     const WallTime now = BatchSimulation::agentClock(simulation.world().time());
@@ -220,7 +222,7 @@ TEST(BatchSimulation, PreselectedNeighboursAreTheAgentsOwnChoice) {
     }
   }
   EXPECT_GT(compared, 500);
-  EXPECT_GT(unseen, 0);  // grown discs were among the choices
+  EXPECT_GT(unseen, 0U);  // grown discs were among the choices
 }
 
 TEST(BatchSimulation, ModeNamesRoundTrip) {
