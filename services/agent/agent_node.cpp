@@ -94,7 +94,7 @@ AgentNode::AgentNode(const AgentSettings& settings)
           // Only the newest sample per robot waits: a starved agent plans once, on fresh data,
           // instead of working through a queue of old frames.
           ObservedState state = toObservedState(sample);
-          if (!listed && states_.size() >= kMaxInboxRobots && states_.count(state.robot_id) == 0) {
+          if (!listed && states_.size() >= kMaxInboxRobots && !states_.contains(state.robot_id)) {
             ++inbox_refused_;  // the core tracks fewer than this anyway
             return;
           }

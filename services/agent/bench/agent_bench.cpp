@@ -33,7 +33,8 @@ void agentCycle(benchmark::State& state, bool with_dds) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   hrvo::WallTime t = hrvo::wallTimeAt(1.7e9);
-  auto stateOf = [](int id, hrvo::WallTime time, Eigen::Vector2d p, Eigen::Vector2d v) {
+  auto state_of = [](int id, hrvo::WallTime time, const Eigen::Vector2d& p,
+                     const Eigen::Vector2d& v) {
     hrvo::agent::ObservedState s;
     s.robot_id = id;
     s.capture_time = time;
@@ -51,7 +52,7 @@ void agentCycle(benchmark::State& state, bool with_dds) {
   for (int id = 1; id < robots; ++id) {
     Eigen::Vector2d p(3.0 * unit(rng), 3.0 * unit(rng));
     if (p.norm() < 0.5) p = p.normalized() * 0.5 + Eigen::Vector2d(0.01, 0.0);
-    others.push_back(stateOf(id, t, p, 0.25 * Eigen::Vector2d(unit(rng), unit(rng)).normalized()));
+    others.push_back(state_of(id, t, p, 0.25 * Eigen::Vector2d(unit(rng), unit(rng)).normalized()));
   }
   for (auto _ : state) {
     t += hrvo::fromSeconds(1.0 / 15.0);
@@ -59,7 +60,7 @@ void agentCycle(benchmark::State& state, bool with_dds) {
       other.capture_time = t;
       core.onState(other, t);
     }
-    const auto output = core.onState(stateOf(0, t, {0.0, 0.0}, {0.25, 0.0}), t);
+    const auto output = core.onState(state_of(0, t, {0.0, 0.0}, {0.25, 0.0}), t);
     if (with_dds && output) {
       hrvo_msgs::msg::WheelCommand command;
       command.robot_id(0);

@@ -21,6 +21,7 @@ using hrvo::fuzz::Problem;
 constexpr int kOwnId = 1;
 const WallTime kNow0 = wallTimeAt(1.7e9);  // wall clock, as the node passes it
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): what went wrong, then its detail.
 Problem problem(std::string_view what, std::string_view detail = {}) {
   std::string text(what);
   if (!detail.empty()) {

@@ -11,8 +11,9 @@
 namespace hrvo::agent {
 namespace {
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a name, then what the file holds.
 std::filesystem::path writeFile(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::path(::testing::TempDir()) / name;
+  auto path = std::filesystem::path(::testing::TempDir()) / name;
   std::ofstream(path) << text;
   return path;
 }
