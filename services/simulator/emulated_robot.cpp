@@ -28,12 +28,11 @@ std::int16_t clampMmS(std::int16_t value, std::uint64_t& clamped) {
 
 // True if `id` is in `ids`, directly or as a member of a group.
 bool containsPacket(std::span<const std::uint8_t> ids, std::uint8_t id) {
-  for (const std::uint8_t requested : ids) {
+  return std::ranges::any_of(ids, [id](std::uint8_t requested) {
     if (requested == id) return true;
     const auto members = oi::groupMembers(requested);
-    if (std::find(members.begin(), members.end(), id) != members.end()) return true;
-  }
-  return false;
+    return std::find(members.begin(), members.end(), id) != members.end();
+  });
 }
 
 std::int16_t wrapInt16(double value) {
@@ -173,16 +172,16 @@ bool EmulatedRobot::idsValid(std::span<const std::uint8_t> ids) const {
 
 void EmulatedRobot::enterPassive() {
   mode_ = oi::OiMode::kPassive;
-  drive(0, 0);
+  drive(oi::cmd::DriveDirect{});
   requested_velocity_mm_s_ = 0;
   requested_radius_mm_ = 0;
 }
 
-void EmulatedRobot::drive(std::int16_t right_mm_s, std::int16_t left_mm_s) {
-  requested_right_mm_s_ = right_mm_s;
-  requested_left_mm_s_ = left_mm_s;
-  wheels_.right = right_mm_s / kMmPerM;
-  wheels_.left = left_mm_s / kMmPerM;
+void EmulatedRobot::drive(const oi::cmd::DriveDirect& wheels) {
+  requested_right_mm_s_ = wheels.right_mm_s;
+  requested_left_mm_s_ = wheels.left_mm_s;
+  wheels_.right = wheels.right_mm_s / kMmPerM;
+  wheels_.left = wheels.left_mm_s / kMmPerM;
 }
 
 void EmulatedRobot::apply(const oi::Command& command, double t) {
@@ -214,8 +213,8 @@ void EmulatedRobot::apply(const oi::Command& command, double t) {
             ++stats_.ignored_commands;
             return;
           }
-          drive(clampMmS(c.right_mm_s, stats_.clamped_speeds),
-                clampMmS(c.left_mm_s, stats_.clamped_speeds));
+          drive({.right_mm_s = clampMmS(c.right_mm_s, stats_.clamped_speeds),
+                 .left_mm_s = clampMmS(c.left_mm_s, stats_.clamped_speeds)});
           requested_velocity_mm_s_ =
               static_cast<std::int16_t>((requested_right_mm_s_ + requested_left_mm_s_) / 2);
           requested_radius_mm_ = 0;
@@ -245,7 +244,7 @@ void EmulatedRobot::apply(const oi::Command& command, double t) {
             return static_cast<std::int16_t>(
                 std::lround(std::clamp<double>(mm_s, -oi::kMaxWheelSpeedMmS, oi::kMaxWheelSpeedMmS)));
           };
-          drive(clamp_wheel(right), clamp_wheel(left));
+          drive({.right_mm_s = clamp_wheel(right), .left_mm_s = clamp_wheel(left)});
           requested_velocity_mm_s_ = v;
           requested_radius_mm_ = c.radius_mm;
         } else if constexpr (std::is_same_v<T, oi::cmd::Sensors>) {
@@ -284,7 +283,7 @@ void EmulatedRobot::apply(const oi::Command& command, double t) {
           streaming_ = c.resume;
         } else if constexpr (std::is_same_v<T, oi::cmd::Stop>) {
           mode_ = oi::OiMode::kOff;
-          drive(0, 0);
+          drive(oi::cmd::DriveDirect{});
           streaming_ = false;
         } else {
           static_assert(std::is_same_v<T, oi::cmd::Other>);

@@ -9,6 +9,7 @@
 #include "delay_line.h"
 #include "hrvo/kinematics/differential_drive.h"
 #include "hrvo/oi/command_parser.h"
+#include "hrvo/oi/commands.h"
 #include "hrvo/oi/oi_mode.h"
 #include "hrvo/oi/packets.h"
 #include "hrvo/oi/sensor_data.h"
@@ -88,7 +89,8 @@ class EmulatedRobot {
 
  private:
   void apply(const oi::Command& command, double t);
-  void drive(std::int16_t right_mm_s, std::int16_t left_mm_s);
+  // Sets both wheels to `wheels` (speeds already clamped to the robot's range).
+  void drive(const oi::cmd::DriveDirect& wheels);
   void enterPassive();
   void send(std::span<const std::uint8_t> ids, bool stream, double t);
   void integrate(double dt);

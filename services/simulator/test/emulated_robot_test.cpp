@@ -220,7 +220,7 @@ TEST(SimulatorEmulatedRobot, ReceiveReturnsTheCommandsItCompletedObeyedOrNot) {
   const std::vector<oi::Command> rest =
       robot.receive(std::vector<std::uint8_t>(drive.begin() + 1, drive.end()), 0.01);
   ASSERT_EQ(rest.size(), 1U);
-  const auto* direct = std::get_if<oi::cmd::DriveDirect>(&rest[0]);
+  const auto* direct = std::get_if<oi::cmd::DriveDirect>(rest.data());
   ASSERT_NE(direct, nullptr);
   EXPECT_EQ(direct->right_mm_s, 100);
   EXPECT_EQ(direct->left_mm_s, -100);
