@@ -120,6 +120,7 @@ struct Echo {
 
 template <typename T>
 int echo(dds::Participant& participant, std::optional<long> count, const Timing& timing,
+         // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): stdout, then stderr.
          std::ostream& out, std::ostream& err, dds::ReaderOptions options) {
   Echo state;
   state.out = &out;
@@ -232,6 +233,7 @@ int showStatus(dds::Participant& participant, milliseconds listen, bool watch,
 
 std::vector<std::string> echoTopics() {
   std::vector<std::string> names;
+  names.reserve(kEchoTopics.size());
   for (const EchoableTopic& entry : kEchoTopics) names.emplace_back(entry.name);
   return names;
 }
