@@ -129,6 +129,7 @@ class Agent {
     if (thread_.joinable()) thread_.join();
     return last_publish_;
   }
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): left, then right, as WheelCommand.
   void publish(double left, double right) {
     msg::WheelCommand c;
     c.robot_id(id_);
@@ -143,7 +144,7 @@ class Agent {
   }
   /// The longest pause between two commands since start(): on a loaded machine this thread can be
   /// descheduled for longer than the bridge's deadline, and then an early stop is right.
-  Clock::duration longestGap() const { return longest_gap_; }
+  [[nodiscard]] Clock::duration longestGap() const { return longest_gap_; }
 
  private:
   dds::Writer<msg::WheelCommand>& writer_;
@@ -213,6 +214,7 @@ class BridgeFixture : public ::testing::Test {
   }
 
   /// Waits until robot `index` is in Safe mode per telemetry.
+  // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a slot of robots_, then its robot id.
   void waitUntilSafe(std::size_t index, int robot_id) {
     ASSERT_TRUE(telemetry_.waitFor(robot_id, [](const msg::RobotTelemetry& t) {
       return t.oi_mode() == msg::RobotTelemetry_Constants::OI_MODE_SAFE &&
@@ -253,7 +255,7 @@ inline std::vector<Clock::time_point> driveTimes(
   std::vector<Clock::time_point> times;
   for (const auto& r : received) {
     const auto* d = std::get_if<oi::cmd::DriveDirect>(&r.command);
-    if (d && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) {
+    if (d != nullptr && r.time >= since && d->right_mm_s == right && d->left_mm_s == left) {
       times.push_back(r.time);
     }
   }
