@@ -15,8 +15,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <utility>
 
-extern char** environ;
+// POSIX has the program declare it; glibc's <unistd.h> also does, but only with _GNU_SOURCE.
+extern char** environ;  // NOLINT(readability-redundant-declaration)
 
 namespace hrvo::sys {
 namespace {
@@ -32,7 +34,7 @@ std::string resolveExecutable(const std::string& name) {
   std::size_t begin = 0;
   while (begin <= dirs.size()) {
     const std::size_t end = std::min(dirs.find(':', begin), dirs.size());
-    const std::string candidate = dirs.substr(begin, end - begin) + "/" + name;
+    std::string candidate = dirs.substr(begin, end - begin) + "/" + name;
     if (::access(candidate.c_str(), X_OK) == 0) return candidate;
     begin = end + 1;
   }
@@ -62,6 +64,7 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
   if (spec.argv.empty()) throw std::runtime_error(name + ": nothing to run");
   const std::string executable = resolveExecutable(spec.argv.front());
   std::vector<char*> argv;
+  argv.reserve(spec.argv.size() + 1);
   for (const std::string& arg : spec.argv) argv.push_back(const_cast<char*>(arg.c_str()));
   argv.push_back(nullptr);
   std::vector<std::string> env_strings;
@@ -72,8 +75,14 @@ ChildProcess ChildProcess::start(const ProcessSpec& spec) {
     for (const auto& [variable, value] : spec.environment) overridden = overridden || variable == key;
     if (!overridden) env_strings.push_back(entry);
   }
-  for (const auto& [variable, value] : spec.environment) env_strings.push_back(variable + "=" + value);
+  for (const auto& [variable, value] : spec.environment) {
+    std::string entry = variable;
+    entry += '=';
+    entry += value;
+    env_strings.push_back(std::move(entry));
+  }
   std::vector<char*> envp;
+  envp.reserve(env_strings.size() + 1);
   for (std::string& entry : env_strings) envp.push_back(entry.data());
   envp.push_back(nullptr);
 
