@@ -120,6 +120,7 @@ sys::UniqueFd claimDomain(int domain) {
   return fd;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): this binary's folder, then the fallback.
 fs::path defaultLabConfig(const fs::path& self_dir, const fs::path& build_default) {
   const std::optional<fs::path> installed = sys::installedConfigDir(self_dir);
   return installed ? *installed / "lab" / "lab.yaml" : build_default;

@@ -23,10 +23,7 @@ std::vector<ChildProcess*> ProcessGroup::reap() {
 }
 
 bool ProcessGroup::anyRunning() const {
-  for (const ChildProcess& child : children_) {
-    if (child.running()) return true;
-  }
-  return false;
+  return std::ranges::any_of(children_, [](const ChildProcess& child) { return child.running(); });
 }
 
 ChildProcess* ProcessGroup::find(const std::string& name) {
