@@ -14,6 +14,7 @@ constexpr double kSpeedTolerance = 1e-9;
 
 // The open stretch (begin, end) of the line o + t * d inside the open cone, empty when begin >= end.
 // Each side bounds the line to one half-line: f0 + f1 * t > 0.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the line's o, then d, as o + t * d.
 void stretchInside(const VelocityObstacle& cone, const Vector2& o, const Vector2& d,
                    double& begin, double& end) {
   begin = -kInfinity;
@@ -35,6 +36,7 @@ void stretchInside(const VelocityObstacle& cone, const Vector2& o, const Vector2
 }  // namespace
 
 bool VelocitySolver::isFree(const Vector2& v, std::span<const VelocityObstacle> obstacles,
+                            // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): m/s, an index.
                             double max_speed, int skip) {
   if (v.squaredNorm() > (max_speed + kSpeedTolerance) * (max_speed + kSpeedTolerance)) {
     return false;
