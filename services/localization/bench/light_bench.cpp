@@ -23,6 +23,7 @@ double quantile(std::vector<double> values, double q) {
   return test::quantile(std::move(values), q).value_or(0.0);
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a scale, then a blur [px], as printed.
 void table(const char* name, const hrvo::vision::CameraModel& camera, double spread, double blur,
            float decimate, int frames, double fade) {
   LocalizationConfig relative_config = test::everyIdConfig(DetectionRules{}, camera);

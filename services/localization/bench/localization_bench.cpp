@@ -41,6 +41,7 @@ hrvo::vision::CameraModel benchCamera(int width) {
 }
 
 // Pre-rendered frames of `count` robots moving a little from frame to frame.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): robots, frames, then pixels, as named.
 std::vector<cv::Mat> renderFrames(int count, int frames, int width = 1024) {
   hrvo::vision::FrameStyle style;
   style.noise_sigma = 2.0;
