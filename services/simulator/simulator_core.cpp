@@ -23,6 +23,14 @@ vision::FrameStyle frameStyle(const CameraConfig& camera) {
   return style;
 }
 
+// The scenario's static map as the camera sees it: flat on the floor.
+vision::FloorPlan floorPlan(const arena::StaticMap& map) {
+  vision::FloorPlan plan;
+  plan.arena_W = map.arena;
+  plan.obstacles_W = map.obstacles;
+  return plan;
+}
+
 }  // namespace
 
 vision::CameraModel makeCamera(const config::Scenario& scenario, const CameraConfig& camera) {
@@ -92,7 +100,8 @@ SimulatorCore::SimulatorCore(const config::Scenario& scenario, const SimulatorCo
       world_(scenario),
       // Oscillations and path length per sensing cycle, as in the batch simulator.
       recorder_(scenario.time_step),
-      renderer_(makeCamera(scenario, config.camera), frameStyle(config.camera)),
+      renderer_(makeCamera(scenario, config.camera), frameStyle(config.camera),
+                floorPlan(scenario.map)),
       frame_period_(1.0 / config.camera.frame_rate),
       mission_started_(start == Start::kNow),
       trace_period_(config.trace_period > 0.0 ? config.trace_period : scenario.time_step) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "hrvo/vision/frame_renderer.h"
 
+#include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include <algorithm>
@@ -22,6 +23,51 @@ constexpr int kNoiseBankFrames = 2;
 // Floor texture: random values on a grid this many pixels apart, smoothly interpolated.
 constexpr int kTextureCell = 24;
 
+// [m] Longest piece of a floor-plan edge drawn as one straight segment: through a distorting lens
+// a straight wall is curved in the image.
+constexpr double kEdgePiece = 0.02;
+constexpr int kMaxPiecesPerEdge = 1024;
+// [px] Outlines reaching further out than this are left out (fixed point must not overflow).
+constexpr double kMaxOutlinePixel = 1e6;
+
+// The outline of a floor polygon in the image, in kShiftBits fixed point; empty if a point of it
+// does not project.
+std::vector<cv::Point> imageOutline(const CameraModel& camera,
+                                    const std::vector<Eigen::Vector2d>& polygon_W) {
+  std::vector<cv::Point> outline;
+  const double scale = 1 << kShiftBits;
+  const bool straight = camera.distortion().isZero();
+  for (std::size_t i = 0; i < polygon_W.size(); ++i) {
+    const Eigen::Vector2d& a = polygon_W[i];
+    const Eigen::Vector2d& b = polygon_W[(i + 1) % polygon_W.size()];
+    const int pieces = straight
+                           ? 1
+                           : std::clamp(static_cast<int>(std::ceil((b - a).norm() / kEdgePiece)), 1,
+                                        kMaxPiecesPerEdge);
+    for (int k = 0; k < pieces; ++k) {
+      const Eigen::Vector2d p_W = a + (b - a) * (static_cast<double>(k) / pieces);
+      const auto pixel = camera.project(Eigen::Vector3d(p_W.x(), p_W.y(), 0.0));
+      if (!pixel || !pixel->allFinite() || pixel->cwiseAbs().maxCoeff() > kMaxOutlinePixel) {
+        return {};
+      }
+      outline.emplace_back(static_cast<int>(std::lround(pixel->x() * scale)),
+                           static_cast<int>(std::lround(pixel->y() * scale)));
+    }
+  }
+  return outline;
+}
+
+// Blends `grey` into `image` by `alpha` (255: all grey), pixel by pixel.
+void blendGrey(cv::Mat& image, const cv::Mat& alpha, std::uint8_t grey) {
+  for (int r = 0; r < image.rows; ++r) {
+    std::uint8_t* row = image.ptr<std::uint8_t>(r);
+    const std::uint8_t* a = alpha.ptr<std::uint8_t>(r);
+    for (int c = 0; c < image.cols; ++c) {
+      row[c] = static_cast<std::uint8_t>((row[c] * (255 - a[c]) + grey * a[c] + 127) / 255);
+    }
+  }
+}
+
 // splitmix64: cheap, seeded, good enough to pick offsets into the noise bank.
 std::uint64_t nextRandom(std::uint64_t& state) {
   std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
@@ -32,7 +78,8 @@ std::uint64_t nextRandom(std::uint64_t& state) {
 
 }  // namespace
 
-FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
+FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style,
+                             const FloorPlan& plan)
     : camera_(camera), style_(style), tags_(TagFamily::tag36h11(), style.tag),
       noise_state_(style.seed) {
   HRVO_CHECK(style.blur_sigma >= 0.0 && style.noise_sigma >= 0.0 &&
@@ -57,6 +104,7 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
     cv::resize(coarse, smooth, cv::Size(width, height), 0, 0, cv::INTER_CUBIC);
     smooth.convertTo(floor_, CV_8UC1, style.floor_texture, style.floor_grey);
   }
+  paintPlan(plan);
 
   floor_.copyTo(canvas_);
   if (blur_kernel_ > 0) {
@@ -70,6 +118,28 @@ FrameRenderer::FrameRenderer(const CameraModel& camera, const FrameStyle& style)
     for (std::int8_t& sample : noise_bank_) {
       sample = static_cast<std::int8_t>(std::clamp(std::lround(normal(random)), -127L, 127L));
     }
+  }
+}
+
+void FrameRenderer::paintPlan(const FloorPlan& plan) {
+  if (plan.empty()) return;
+  cv::Mat alpha(floor_.size(), CV_8UC1);
+  // Fills the polygon into alpha (anti-aliased); false if it is left out.
+  const auto coverage = [&](const std::vector<Eigen::Vector2d>& polygon_W) {
+    alpha.setTo(cv::Scalar(0));
+    const std::vector<cv::Point> outline = imageOutline(camera_, polygon_W);
+    if (outline.size() < 3) return false;
+    cv::fillPoly(alpha, std::vector<std::vector<cv::Point>>{outline}, cv::Scalar(255), cv::LINE_AA,
+                 kShiftBits);
+    return true;
+  };
+  if (plan.arena_W && coverage(*plan.arena_W)) {
+    // Beyond the walls: everything the arena does not cover.
+    cv::bitwise_not(alpha, alpha);
+    blendGrey(floor_, alpha, style_.outside_grey);
+  }
+  for (const std::vector<Eigen::Vector2d>& obstacle_W : plan.obstacles_W) {
+    if (coverage(obstacle_W)) blendGrey(floor_, alpha, style_.obstacle_grey);
   }
 }
 

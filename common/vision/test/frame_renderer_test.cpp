@@ -3,6 +3,8 @@
 // drawn frame, whatever the robots did in earlier frames.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -121,6 +123,73 @@ TEST(FrameRenderer, GainScalesTheSceneButNotTheNoise) {
   cv::Scalar sigma;
   cv::meanStdDev(difference, mean, sigma);
   EXPECT_NEAR(sigma[0], 4.0, 0.2);
+}
+
+// A 3 m x 3 m room with a 1 m x 0.6 m table in the middle.
+FloorPlan room() {
+  FloorPlan plan;
+  plan.arena_W = std::vector<Eigen::Vector2d>{{-1.5, -1.5}, {1.5, -1.5}, {1.5, 1.5}, {-1.5, 1.5}};
+  plan.obstacles_W.push_back({{-0.5, -0.3}, {0.5, -0.3}, {0.5, 0.3}, {-0.5, 0.3}});
+  return plan;
+}
+
+std::uint8_t greyAt(const CameraModel& camera, const cv::Mat& frame, double x, double y) {
+  const auto pixel = camera.project(Eigen::Vector3d(x, y, 0.0));
+  EXPECT_TRUE(pixel);
+  return frame.at<std::uint8_t>(static_cast<int>(std::lround(pixel->y())),
+                                static_cast<int>(std::lround(pixel->x())));
+}
+
+TEST(FrameRenderer, PaintsTheObstaclesAndTheFloorBeyondTheWalls) {
+  FrameStyle s;
+  s.blur_sigma = 0.0;
+  s.noise_sigma = 0.0;
+  FrameRenderer renderer(camera(), s, room());
+  cv::Mat frame;
+  renderer.render({}, frame);
+  EXPECT_EQ(greyAt(camera(), frame, 0.0, 0.0), 60);     // on the table
+  EXPECT_EQ(greyAt(camera(), frame, 0.45, -0.25), 60);  // near its corner
+  EXPECT_EQ(greyAt(camera(), frame, 1.0, 1.0), 150);    // the room's floor
+  EXPECT_EQ(greyAt(camera(), frame, 0.0, 0.4), 150);    // just off the table
+  EXPECT_EQ(greyAt(camera(), frame, 1.8, 0.0), 120);    // beyond the walls
+  EXPECT_EQ(greyAt(camera(), frame, -1.6, -1.7), 120);
+}
+
+TEST(FrameRenderer, RobotsThatMovedOffAnObstacleLeaveItWhole) {
+  FrameStyle s = style(0.8);
+  FrameRenderer renderer(camera(), s, room());
+  RobotAppearance robot;
+  robot.tag_id = 5;
+  cv::Mat frame;
+  renderer.render(std::vector<RobotAppearance>{robot}, frame);
+  EXPECT_NE(greyAt(camera(), frame, 0.0, 0.0), 60);  // the robot covers the table's middle
+  renderer.render({}, frame);
+  FrameRenderer fresh(camera(), s, room());
+  cv::Mat expected;
+  fresh.render({}, expected);
+  EXPECT_EQ(cv::norm(frame, expected, cv::NORM_INF), 0.0);
+}
+
+TEST(FrameRenderer, AFloorPlanThroughADistortingLensFollowsTheProjection) {
+  Intrinsics k;
+  k.fx = k.fy = 500.0;
+  k.cx = 319.5;
+  k.cy = 239.5;
+  Distortion d;
+  d.k1 = -0.2;
+  d.k2 = 0.05;
+  const CameraModel lens(640, 480, k, d, CameraModel::lookingDown({0.0, 0.0, 3.5}));
+  FrameStyle s;
+  s.blur_sigma = 0.0;
+  s.noise_sigma = 0.0;
+  FrameRenderer renderer(lens, s, room());
+  cv::Mat frame;
+  renderer.render({}, frame);
+  // Points 2 cm inside and outside the walls, along a whole wall: barrel distortion bends it.
+  for (double t = -1.4; t <= 1.4; t += 0.2) {
+    EXPECT_EQ(greyAt(lens, frame, t, 1.5 - 0.03), 150) << t;
+    EXPECT_EQ(greyAt(lens, frame, t, 1.5 + 0.03), 120) << t;
+  }
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <vector>
 #include <gtest/gtest.h>
 
 #include "hrvo/oi/commands.h"
@@ -42,6 +44,62 @@ TEST(SimulatorCore, DefaultCameraSeesEveryRobotsTagAtItsPose) {
   EXPECT_EQ(detections[4].id, 40);
   const auto centre = core.camera().project(Eigen::Vector3d(-1.5, -1.5, 0.08));
   EXPECT_LT((detections[0].centre - *centre).norm(), 0.5);
+}
+
+// config/scenarios/lab_room.yaml: a 4 m x 4 m room with a table, six robots.
+const char* const kLabRoom = R"(
+name: lab_room
+time_step: 0.0666667
+max_time: 120.0
+kinematics: differential_drive
+arena: [[-2, -2], [2, -2], [2, 2], [-2, 2]]
+obstacles:
+  - [[-0.6, -0.4], [0.6, -0.4], [0.6, 0.4], [-0.6, 0.4]]
+defaults: {radius: 0.17, pref_speed: 0.25, max_speed: 0.5, wheel_base: 0.26, goal_radius: 0.05}
+robots:
+  - {id: 1, start: [-1.08, 0.55, -0.181468], goal: [1.1, 0.15]}
+  - {id: 2, start: [-0.56, -1.03, 1.753907], goal: [-1.01, 1.4]}
+  - {id: 3, start: [0.59, 0.98, -1.337272], goal: [1.08, -1.08]}
+  - {id: 4, start: [1.24, 1.51, -2.156781], goal: [-0.28, -0.78]}
+  - {id: 5, start: [-1.68, 1.62, -1.357501], goal: [-1.21, -0.55]}
+  - {id: 6, start: [1.44, -1.21, 1.814670], goal: [0.91, 0.92]}
+)";
+
+TEST(SimulatorCore, TheCameraSeesTheTableAndWallsAndNoTagButTheRobots) {
+  const config::Scenario scenario = config::parseScenario(kLabRoom, "lab_room.yaml");
+  SimulatorConfig config;
+  config.appearance.tag_ids[3] = 300;
+  // Robot 1 stands on the table's edge: its disc and tag are drawn over the table (the view,
+  // fitted to the starts and goals, stays the same).
+  config::Scenario on_table = scenario;
+  on_table.robots[0].start_W = Eigen::Vector2d(-0.6, 0.2);
+  for (const config::Scenario& scene : {scenario, on_table}) {
+    SimulatorCore core(scene, config);
+    ASSERT_TRUE(core.frameDue());
+    cv::Mat frame;
+    core.renderFrame(frame);
+    // The table and the floor beyond the walls are in view (noise ~2 grey levels, blur 0.8 px).
+    const auto grey = [&](double x, double y) {
+      const auto pixel = core.camera().project(Eigen::Vector3d(x, y, 0.0));
+      const bool in_view = pixel && pixel->x() >= 0.0 && pixel->y() >= 0.0 &&
+                           pixel->x() <= frame.cols - 1.0 && pixel->y() <= frame.rows - 1.0;
+      EXPECT_TRUE(in_view) << x << ", " << y;
+      if (!in_view) return -1;
+      return static_cast<int>(frame.at<std::uint8_t>(static_cast<int>(std::lround(pixel->y())),
+                                                     static_cast<int>(std::lround(pixel->x()))));
+    };
+    EXPECT_NEAR(grey(0.3, -0.2), 60, 10);
+    EXPECT_NEAR(grey(-2.2, 0.0), 120, 10);
+    EXPECT_NEAR(grey(0.0, 2.2), 120, 10);
+    EXPECT_NEAR(grey(1.0, -0.3), 150, 10);
+
+    vision::TagDetector detector;
+    std::vector<int> ids;
+    for (const vision::TagDetection& detection : detector.detect(frame)) {
+      ids.push_back(detection.id);
+    }
+    EXPECT_EQ(ids, (std::vector<int>{1, 2, 4, 5, 6, 300}));
+  }
 }
 
 TEST(SimulatorCore, FramesAtTheFrameRateAndStallsLeaveSequenceGaps) {

@@ -4,6 +4,7 @@
 #include <opencv2/core/mat.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -24,9 +25,22 @@ struct RobotAppearance {
   double tag_size = 0.15;  ///< [m] edge of the detected (black-bordered) square, > 0; printed 0.1875
 };
 
+/// The static part of the scene, painted flat on the floor (z = 0) under the robots. Polygons
+/// in the floor frame W [m], vertices in order (either orientation), not repeated at the end.
+struct FloorPlan {
+  /// The room: the floor beyond its walls is FrameStyle::outside_grey; absent: floor everywhere.
+  std::optional<std::vector<Eigen::Vector2d>> arena_W;
+  /// Tables, pillars, wall pieces: filled FrameStyle::obstacle_grey.
+  std::vector<std::vector<Eigen::Vector2d>> obstacles_W;
+
+  [[nodiscard]] bool empty() const { return !arena_W && obstacles_W.empty(); }
+};
+
 /// What the frame looks like.
 struct FrameStyle {
   std::uint8_t floor_grey = 150;  ///< [grey] mean floor level
+  std::uint8_t outside_grey = 120;  ///< [grey] the floor beyond the arena's walls (FloorPlan)
+  std::uint8_t obstacle_grey = 60;  ///< [grey] the obstacles of the FloorPlan
   /// [grey] amplitude of a smooth seeded floor texture (0: uniform floor).
   double floor_texture = 0.0;
   std::uint8_t disc_grey = 70;    ///< [grey] robot bodies (darker than the floor)
@@ -39,10 +53,10 @@ struct FrameStyle {
   std::uint64_t seed = 1;    ///< seeds the floor texture and the noise bank
 };
 
-/// Renders simulated camera frames: floor, robot discs, their tags (anti-aliased), then blur, the
-/// exposure gain and sensor noise. The noise comes from a bank of Gaussian samples generated once (seeded), read
-/// at a random offset per frame, so a frame costs no random number generation. Deterministic for
-/// a given seed and sequence of calls.
+/// Renders simulated camera frames: floor (with the floor plan's walls and obstacles), robot discs,
+/// their tags (anti-aliased), then blur, the exposure gain and sensor noise. The noise comes from a
+/// bank of Gaussian samples generated once (seeded), read at a random offset per frame, so a frame
+/// costs no random number generation. Deterministic for a given seed and sequence of calls.
 ///
 /// Only what the robots cover is drawn and blurred per frame: the floor and the blurred floor
 /// are made once, the robots drawn into a copy of the floor (the previous frame's robots wiped
@@ -51,7 +65,10 @@ struct FrameStyle {
 /// rounds a sub-image's blur differently at some pixels.
 class FrameRenderer {
  public:
-  FrameRenderer(const CameraModel& camera, const FrameStyle& style = {});
+  /// The floor plan is painted once, anti-aliased; a polygon with a vertex the camera cannot
+  /// project (behind it) is left out.
+  FrameRenderer(const CameraModel& camera, const FrameStyle& style = {},
+                const FloorPlan& plan = {});
 
   /// Renders into `frame` (made camera.height() x camera.width() CV_8UC1 if it is not).
   /// Robots are drawn in the given order (later ones on top). Aborts for a tag id out of range.
@@ -67,6 +84,8 @@ class FrameRenderer {
   // Returns the pixels it may have changed (inside the frame; empty if none).
   cv::Rect drawDisc(const RobotAppearance& robot, cv::Mat& frame) const;
   void addNoise(cv::Mat& frame);
+  // Paints the floor plan into floor_.
+  void paintPlan(const FloorPlan& plan);
   // Blurs `area` of `source` into the same area of `target` (as blurring the whole image).
   void blur(const cv::Mat& source, cv::Mat& target, const cv::Rect& area) const;
 
