@@ -38,6 +38,11 @@ const cv::Scalar kGridColour(225, 225, 225);
 const cv::Scalar kFrameColour(140, 140, 140);
 const cv::Scalar kTextColour(40, 40, 40);
 const cv::Scalar kObstacleColour(120, 120, 120);
+// The static map: the floor beyond the arena's walls, the walls, the obstacles and their edges.
+const cv::Scalar kOutsideColour(236, 236, 236);
+const cv::Scalar kWallColour(70, 70, 70);
+const cv::Scalar kMapObstacleColour(170, 170, 170);
+const cv::Scalar kMapEdgeColour(110, 110, 110);
 const int kFont = cv::FONT_HERSHEY_SIMPLEX;
 
 struct Track {
@@ -81,7 +86,8 @@ std::vector<Track> tracksOf(const config::Scenario& scenario, const std::vector<
   return tracks;
 }
 
-FigureLayout layoutOf(const std::vector<Track>& tracks, const FigureOptions& options) {
+FigureLayout layoutOf(const std::vector<Track>& tracks, const arena::StaticMap& map,
+                      const FigureOptions& options) {
   checkOptions(options);
   Eigen::Vector2d low = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector2d high = -low;
@@ -95,6 +101,13 @@ FigureLayout layoutOf(const std::vector<Track>& tracks, const FigureOptions& opt
     include(track.spec->start_W);
     if (track.spec->goal_W) include(*track.spec->goal_W);
     for (const TraceRow& row : track.rows) include({row.x, row.y});
+  }
+  // The whole static map in view, its walls too.
+  if (map.arena) {
+    for (const Eigen::Vector2d& vertex : *map.arena) include(vertex);
+  }
+  for (const arena::Polygon& obstacle : map.obstacles) {
+    for (const Eigen::Vector2d& vertex : obstacle) include(vertex);
   }
   if (!(low.x() <= high.x())) low = high = Eigen::Vector2d::Zero();  // nothing to draw
   const Eigen::Vector2d centre = 0.5 * (low + high);
@@ -151,6 +164,51 @@ void drawDisc(cv::Mat& image, const cv::Point2d& centre, double radius_px, const
   const double alpha = 0.3 + 0.55 * shade;
   cv::addWeighted(layer, alpha, under, 1.0 - alpha, 0.0, under);
   cv::circle(image, *fixed, radius, scaled(colour, 0.8 - 0.4 * shade), 1, cv::LINE_AA, kShift);
+}
+
+// The polygon's outline in fixed point; nullopt if a vertex would overflow.
+std::optional<std::vector<cv::Point>> outlineOf(const FigureLayout& layout,
+                                                const arena::Polygon& polygon) {
+  std::vector<cv::Point> outline;
+  for (const Eigen::Vector2d& vertex : polygon) {
+    const std::optional<cv::Point> fixed = fixedPoint(layout.toPixel(vertex));
+    if (!fixed) return std::nullopt;
+    outline.push_back(*fixed);
+  }
+  return outline;
+}
+
+// The floor beyond the arena's walls, shaded inside the plot area (before the grid).
+void drawOutside(cv::Mat& image, const FigureLayout& layout, const arena::StaticMap& map) {
+  if (!map.arena) return;
+  const std::optional<std::vector<cv::Point>> arena = outlineOf(layout, *map.arena);
+  if (!arena) return;
+  const cv::Rect plot(kLeftPx, kTopPx, layout.width_px - kLeftPx - kRightPx,
+                      layout.height_px - kTopPx - kBottomPx);
+  cv::Mat mask(image.size(), CV_8UC1, cv::Scalar(255));
+  cv::fillPoly(mask, std::vector<std::vector<cv::Point>>{*arena}, cv::Scalar(0), cv::LINE_8,
+               kShift);
+  cv::Mat outside(image.size(), CV_8UC1, cv::Scalar(0));
+  mask(plot).copyTo(outside(plot));
+  image.setTo(kOutsideColour, outside);
+}
+
+// The obstacles filled and the arena's walls, over the grid and under the traces.
+void drawMap(cv::Mat& image, const FigureLayout& layout, const arena::StaticMap& map) {
+  for (const arena::Polygon& obstacle : map.obstacles) {
+    const std::optional<std::vector<cv::Point>> outline = outlineOf(layout, obstacle);
+    if (!outline) continue;
+    const std::vector<std::vector<cv::Point>> polygons{*outline};
+    cv::fillPoly(image, polygons, kMapObstacleColour, cv::LINE_AA, kShift);
+    cv::polylines(image, polygons, true, kMapEdgeColour, 1, cv::LINE_AA, kShift);
+  }
+  if (map.arena) {
+    const std::optional<std::vector<cv::Point>> arena = outlineOf(layout, *map.arena);
+    if (arena) {
+      cv::polylines(image, std::vector<std::vector<cv::Point>>{*arena}, true, kWallColour, 2,
+                    cv::LINE_AA, kShift);
+    }
+  }
 }
 
 void drawCross(cv::Mat& image, const cv::Point2d& centre, double half_px,
@@ -255,15 +313,17 @@ cv::Scalar robotColour(std::size_t k) {
 
 FigureLayout layoutTraceFigure(const config::Scenario& scenario, const std::vector<TraceRow>& rows,
                                const FigureOptions& options) {
-  return layoutOf(tracksOf(scenario, rows), options);
+  return layoutOf(tracksOf(scenario, rows), scenario.map, options);
 }
 
 cv::Mat drawTraceFigure(const config::Scenario& scenario, const std::vector<TraceRow>& rows,
                         const FigureOptions& options) {
   const std::vector<Track> tracks = tracksOf(scenario, rows);
-  const FigureLayout layout = layoutOf(tracks, options);
+  const FigureLayout layout = layoutOf(tracks, scenario.map, options);
   cv::Mat image(layout.height_px, layout.width_px, CV_8UC3, kWhite);
+  drawOutside(image, layout, scenario.map);
   drawGrid(image, layout);
+  drawMap(image, layout, scenario.map);
 
   for (const Track& track : tracks) {
     const std::optional<cv::Point> start = fixedPoint(layout.toPixel(track.spec->start_W));

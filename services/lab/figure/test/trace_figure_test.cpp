@@ -179,6 +179,36 @@ TEST(TraceFigure, ObstaclesAreGrey) {
   EXPECT_LT(brightness(last), 400);
 }
 
+TEST(TraceFigure, DrawsTheStaticMapUnderTheTraces) {
+  SyntheticRun run = twoRobotRun();
+  // A room wider than the robots' runs (its walls must widen the view) and a table at (2, 1.5).
+  run.scenario.map.arena = arena::Polygon{{-1.5, -1.0}, {6.5, -1.0}, {6.5, 7.0}, {-1.5, 7.0}};
+  run.scenario.map.obstacles.push_back({{1.6, 1.2}, {2.4, 1.2}, {2.4, 1.8}, {1.6, 1.8}});
+  const cv::Mat image = drawTraceFigure(run.scenario, run.rows);
+  const FigureLayout layout = layoutTraceFigure(run.scenario, run.rows);
+  EXPECT_LE(layout.min_W.x(), -1.5);
+  EXPECT_GE(layout.max_W.x(), 6.5);
+  EXPECT_LE(layout.min_W.y(), -1.0);
+  EXPECT_GE(layout.max_W.y(), 7.0);
+  // Inside the table: grey, darker than the floor, no robot's colour.
+  const cv::Vec3b table = pixelAt(image, layout.toPixel({2.1, 1.35}));
+  EXPECT_EQ(table, cv::Vec3b(170, 170, 170));
+  // The floor in the room is white; beyond the walls, light grey; on a wall, dark.
+  EXPECT_EQ(pixelAt(image, layout.toPixel({5.7, 0.5})), cv::Vec3b(255, 255, 255));
+  EXPECT_EQ(pixelAt(image, layout.toPixel({layout.max_W.x() - 0.05, 3.3})),
+            cv::Vec3b(236, 236, 236));
+  const cv::Vec3b below = pixelAt(image, layout.toPixel({3.3, -1.25}));
+  EXPECT_EQ(below, cv::Vec3b(236, 236, 236));
+  EXPECT_LT(brightness(pixelAt(image, layout.toPixel({3.3, -1.0}))), 3 * 150);
+  EXPECT_LT(brightness(pixelAt(image, layout.toPixel({-1.5, 3.3}))), 3 * 150);
+
+  // Without a map, the same point of the table is background.
+  const SyntheticRun bare = twoRobotRun();
+  const cv::Mat plain = drawTraceFigure(bare.scenario, bare.rows);
+  const FigureLayout plain_layout = layoutTraceFigure(bare.scenario, bare.rows);
+  EXPECT_GT(brightness(pixelAt(plain, plain_layout.toPixel({2.1, 1.35}))), 3 * 220);
+}
+
 TEST(TraceFigure, WorldXGoesRightAndYGoesUp) {
   // One robot driving +x +y; read from the pixels alone where its early (light) and late (dark)
   // discs are.

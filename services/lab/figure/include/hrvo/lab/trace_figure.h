@@ -48,19 +48,21 @@ class TraceFigureError : public std::runtime_error {
 [[nodiscard]] cv::Scalar robotColour(std::size_t k);
 
 /// The layout drawTraceFigure uses: the bounding box of the trace points of scenario robots, their
-/// starts and goals, grown by the largest radius plus options.margin_m, scaled to
-/// options.width_px; the height follows the aspect, clamped to [150 px of plot, 2 * width_px].
-/// Aborts (HRVO_CHECK) on options out of range.
+/// starts and goals and the vertices of the static map (scenario.map), grown by the largest radius
+/// plus options.margin_m, scaled to options.width_px; the height follows the aspect, clamped to
+/// [150 px of plot, 2 * width_px]. Aborts (HRVO_CHECK) on options out of range.
 [[nodiscard]] FigureLayout layoutTraceFigure(const config::Scenario& scenario,
                                              const std::vector<TraceRow>& rows,
                                              const FigureOptions& options = {});
 
 /// Draws the run: per robot, its disc at the row nearest to each multiple of
 /// options.disc_period and at its last row, later discs darker (shade by time over the whole
-/// run); a cross at each goal; starts outlined (so robots without rows still show); obstacles
-/// grey; a 1 m grid (coarser when 1 m would be under 30 px) labelled in metres; the scenario name
-/// as title; white background. Rows whose id is not in the scenario are skipped (see
-/// countUnknownRows). Returns an 8UC3 BGR image of layoutTraceFigure's size.
+/// run); a cross at each goal; starts outlined (so robots without rows still show); moving
+/// obstacles grey; under them the static map: the floor beyond the arena's walls shaded light
+/// grey, the walls a dark grey line, the obstacles filled grey; a 1 m grid (coarser when 1 m would
+/// be under 30 px) labelled in metres; the scenario name as title; white background. Rows whose id
+/// is not in the scenario are skipped (see countUnknownRows). Returns an 8UC3 BGR image of
+/// layoutTraceFigure's size.
 [[nodiscard]] cv::Mat drawTraceFigure(const config::Scenario& scenario,
                                       const std::vector<TraceRow>& rows,
                                       const FigureOptions& options = {});
