@@ -396,8 +396,30 @@ std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
   // Own state older than three periods stops the robot, but never sooner than the template says.
   const double stale_after = timing["stale_after"] ? timing["stale_after"].as<double>() : 0.0;
   timing["stale_after"] = std::max(stale_after, 3.0 * period);
+  if (!plan.map_file.empty()) node["map"] = plan.map_file.string();
   return emit(node, "hrvo-agent settings written by hrvo-lab for robot " +
                         std::to_string(robot.id) + " of " + plan.scenario.name);
+}
+
+std::string mapFileText(const arena::StaticMap& map, const std::string& scenario_name) {
+  const auto polygon = [](const arena::Polygon& vertices) {
+    YAML::Node node(YAML::NodeType::Sequence);
+    for (const Eigen::Vector2d& vertex : vertices) {
+      YAML::Node point(YAML::NodeType::Sequence);
+      point.push_back(vertex.x());
+      point.push_back(vertex.y());
+      point.SetStyle(YAML::EmitterStyle::Flow);
+      node.push_back(point);
+    }
+    node.SetStyle(YAML::EmitterStyle::Flow);
+    return node;
+  };
+  YAML::Node node(YAML::NodeType::Map);
+  if (map.arena) node["arena"] = polygon(*map.arena);
+  YAML::Node obstacles(YAML::NodeType::Sequence);
+  for (const arena::Polygon& obstacle : map.obstacles) obstacles.push_back(polygon(obstacle));
+  node["obstacles"] = obstacles;
+  return emit(node, "hrvo-agent map written by hrvo-lab for " + scenario_name);
 }
 
 std::string agentIdentity(int robot_id) {

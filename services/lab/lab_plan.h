@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hrvo/arena/static_map.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
 #include "lab_config.h"
@@ -27,7 +28,16 @@ struct RunPlan {
   std::filesystem::path scenario_file;
   std::filesystem::path run_dir;  ///< the simulator's ports and start-up files
   dds::ParticipantConfig dds;
+  /// The agents' map file (kMapFile beside their settings, mapFileText()); empty: no map.
+  std::filesystem::path map_file;
 };
+
+/// The map file a run writes in its config directory when its agents have a static map.
+inline constexpr const char* kMapFile = "map.yaml";
+
+/// A map file (config::loadMapFile reads it back exactly): the `arena` (if any) and `obstacles`
+/// of `map`, a comment naming the scenario it is for.
+std::string mapFileText(const arena::StaticMap& map, const std::string& scenario_name);
 
 /// [s] the scenario periods (time_step) the lab's services can run at.
 inline constexpr double kMinLabPeriod = 0.01;
@@ -94,7 +104,7 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
                            const std::string& link_model);
 
 /// The agent of `robot`: its wheel base, top speed, goal radius and neighbourhood from the
-/// scenario; timing from the scenario's period.
+/// scenario; timing from the scenario's period; `map: <plan.map_file>` when the plan has one.
 std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot);
 

@@ -21,7 +21,6 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "process_group.h"
 #include "fastdds_shm.h"
 #include "hrvo/cli/command_line.h"
 #include "hrvo/config/scenario.h"
@@ -37,6 +36,7 @@
 #include "lab_report.h"
 #include "lab_staging.h"
 #include "mission_loop.h"
+#include "process_group.h"
 
 namespace hrvo::lab {
 namespace {
@@ -182,13 +182,16 @@ class LabRun {
   [[nodiscard]] std::vector<std::string> wrapped(const std::string& service,
                                                  const std::string& name, const std::string& id,
                                                  std::vector<std::string> argv) const;
-  [[nodiscard]] RunPlan plan() const { return {scenario_, scenario_file_, run_dir_, lab_.dds}; }
+  [[nodiscard]] RunPlan plan() const {
+    return {scenario_, scenario_file_, run_dir_, lab_.dds, map_file_};
+  }
 
   LabOptions options_;
   LabConfig lab_;
   config::Scenario scenario_;
   fs::path out_, run_dir_, config_dir_, log_dir_;
   fs::path scenario_file_;
+  fs::path map_file_;              // the agents' map, relative to their settings; empty: none
   YAML::Node simulator_template_;  // read once: its settings and its camera id and link model
   std::unique_ptr<SignalFd> signals_;
   ProcessGroup processes_;
@@ -307,6 +310,9 @@ void LabRun::prepare() {
   simulator_template_ = loadYaml(lab_.simulator_template);
   writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
   writeFile(config_dir_ / "ctl.yaml", ctlSettings(plan()));
+  // The simulator reads the static map from the scenario (its copy above); the agents read it
+  // from one file beside their settings.
+  map_file_ = stageAgentMap(config_dir_, scenario_.map, scenario_.name);
   for (const std::string& file : fastddsShmFiles()) shm_groups_before_.insert(shmGroupOf(file));
 }
 

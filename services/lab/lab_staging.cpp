@@ -15,6 +15,7 @@
 #include "hrvo/sys/free_space.h"
 #include "hrvo/sys/install_layout.h"
 #include "hrvo/sys/output_file.h"
+#include "lab_plan.h"
 
 namespace hrvo::lab {
 
@@ -160,6 +161,17 @@ std::vector<std::string> wrapCommand(const std::vector<std::string>* prefix, con
   }
   command.insert(command.end(), argv.begin(), argv.end());
   return command;
+}
+
+fs::path stageAgentMap(const fs::path& config_dir, const arena::StaticMap& map,
+                       const std::string& scenario_name) {
+  if (map.empty()) {
+    std::error_code ignored;
+    fs::remove(config_dir / kMapFile, ignored);
+    return {};
+  }
+  writeFile(config_dir / kMapFile, mapFileText(map, scenario_name));
+  return kMapFile;
 }
 
 std::vector<fs::path> earlierOutputs(const fs::path& out, const fs::path& run_dir) {

@@ -75,6 +75,13 @@ std::vector<std::string> wrapCommand(const std::vector<std::string>* prefix, con
                                      const std::string& name, const std::filesystem::path& out,
                                      std::vector<std::string> argv);
 
+/// The agents' static map, staged: when `map` is not empty, written to config_dir/kMapFile
+/// (mapFileText) and its name relative to config_dir returned (RunPlan::map_file, as the
+/// agents' settings beside it name it); an empty map: an empty path, and any earlier run's map
+/// file removed. @throws std::runtime_error "<path>: cannot write file"
+std::filesystem::path stageAgentMap(const std::filesystem::path& config_dir,
+                                    const arena::StaticMap& map, const std::string& scenario_name);
+
 /// The files an earlier run in `out` may have left whose presence would pass for this run's.
 std::vector<std::filesystem::path> earlierOutputs(const std::filesystem::path& out,
                                                   const std::filesystem::path& run_dir);

@@ -15,6 +15,7 @@
 #include "hrvo/dds/error.h"
 #include "lab_config.h"
 #include "lab_plan.h"
+#include "lab_staging.h"
 #include "simulator_config.h"
 
 namespace hrvo::lab::fuzz {
@@ -93,7 +94,9 @@ Problem checkLabScenarioText(std::span<const std::uint8_t> input) {
   }
   if (!scenario) return std::nullopt;
   const ShippedLab& shipped = shippedLab();
-  const RunPlan plan{*scenario, origin, "/tmp/hrvo-lab-fuzz", shipped.lab.dds};
+  // The agents' map beside their settings, as a run stages it (the agent reads it back).
+  const RunPlan plan{*scenario, origin, "/tmp/hrvo-lab-fuzz", shipped.lab.dds,
+                     stageAgentMap(scratch.file().parent_path(), scenario->map, scenario->name)};
 
   std::string simulator;
   if (Problem p = hrvo::fuzz::checkLoad<config::ConfigError>(

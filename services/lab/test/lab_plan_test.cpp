@@ -28,8 +28,11 @@ class LabPlanTest : public ::testing::Test {
  protected:
   LabPlanTest()
       : scenario_(config::parseScenario(kScenario, "two.yaml")),
-        plan_{scenario_, "/lab/scenarios/two.yaml", "/lab/out/run",
-              dds::ParticipantConfig{"/lab/qos.xml", "hrvo_default", 7}} {}
+        plan_{scenario_,
+              "/lab/scenarios/two.yaml",
+              "/lab/out/run",
+              dds::ParticipantConfig{"/lab/qos.xml", "hrvo_default", 7},
+              {}} {}
   config::Scenario scenario_;
   RunPlan plan_;
 };

@@ -9,7 +9,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include <yaml-cpp/yaml.h>
+
+#include "hrvo/config/map_file.h"
 #include "hrvo/config/scenario.h"
+#include "lab_plan.h"
 
 namespace hrvo::lab {
 namespace {
@@ -122,6 +126,60 @@ TEST_F(StagingTest, FilesAreCopiedBesideTheRunAndEarlierOutputsNamed) {
   for (const char* name : {"trace.csv", "metrics.json", "trace.png", "soak.json"}) {
     EXPECT_NE(std::find(outputs.begin(), outputs.end(), dir_ / name), outputs.end()) << name;
   }
+}
+
+const char* const kRoom = R"(
+name: room
+time_step: 0.1
+max_time: 30
+kinematics: differential_drive
+arena: [[-2, -2], [2, -2], [2, 2], [-2, 2]]
+obstacles:
+  - [[-0.6, -0.4], [0.6, -0.4], [0.6, 0.4], [-0.6, 0.4]]
+  - [[1.1, 1.2], [1.5, 1.25], [1.3, 1.7]]
+robots:
+  - {id: 1, start: [-1.5, 0, 0], goal: [1.5, 0]}
+  - {id: 2, start: [1.5, -1, 0], goal: [-1.5, 1]}
+)";
+
+TEST_F(StagingTest, TheAgentsGetTheScenariosMapInOneFileBesideTheirSettings) {
+  const config::Scenario scenario = config::parseScenario(kRoom, "room.yaml");
+  const RunPlan plan{scenario, dir_ / "scenario.yaml", dir_ / "run",
+                     dds::ParticipantConfig{"/lab/qos.xml", "hrvo_default", 7},
+                     stageAgentMap(dir_, scenario.map, scenario.name)};
+  EXPECT_EQ(plan.map_file, "map.yaml");
+  // Read back as the agent reads it: relative to its settings file, with the strict loader.
+  for (const config::RobotSpec& robot : scenario.robots) {
+    const fs::path settings = dir_ / ("agent_" + std::to_string(robot.id) + ".yaml");
+    writeFile(settings, agentSettings(plan, YAML::Load("{}"), robot));
+    const YAML::Node agent = loadYaml(settings);
+    ASSERT_TRUE(agent["map"]) << robot.id;
+    const arena::StaticMap map =
+        config::loadMapFile(settings.parent_path() / agent["map"].as<std::string>());
+    ASSERT_TRUE(map.arena);
+    EXPECT_EQ(*map.arena, *scenario.map.arena);
+    EXPECT_EQ(map.obstacles, scenario.map.obstacles);  // 0.6, 1.1, ... exactly
+  }
+}
+
+TEST_F(StagingTest, AScenarioWithoutAMapGivesTheAgentsNone) {
+  config::Scenario scenario = config::parseScenario(kRoom, "room.yaml");
+  EXPECT_EQ(stageAgentMap(dir_, scenario.map, scenario.name), "map.yaml");
+  // Obstacles only: the map file has no arena, and the agents' room is the open plane.
+  config::Scenario obstacles_only = scenario;
+  obstacles_only.map.arena.reset();
+  ASSERT_EQ(stageAgentMap(dir_, obstacles_only.map, scenario.name), "map.yaml");
+  const arena::StaticMap read = config::loadMapFile(dir_ / "map.yaml");
+  EXPECT_FALSE(read.arena);
+  EXPECT_EQ(read.obstacles.size(), 2U);
+  // No map: no file (an earlier run's is gone) and no `map` in the agents' settings.
+  scenario.map = {};
+  const RunPlan plan{scenario, dir_ / "scenario.yaml", dir_ / "run",
+                     dds::ParticipantConfig{"/lab/qos.xml", "hrvo_default", 7},
+                     stageAgentMap(dir_, scenario.map, scenario.name)};
+  EXPECT_TRUE(plan.map_file.empty());
+  EXPECT_FALSE(fs::exists(dir_ / "map.yaml"));
+  EXPECT_FALSE(YAML::Load(agentSettings(plan, YAML::Load("{}"), scenario.robots[0]))["map"]);
 }
 
 }  // namespace
