@@ -319,6 +319,87 @@ void requireLabScene(const config::Scenario& scenario, const std::filesystem::pa
   }
 }
 
+std::optional<arena::Polygon> viewFootprint(const vision::CameraModel& camera,
+                                            double plane_height) {
+  // Through a distorting lens the image's edges are curved on the floor: points along them.
+  const int points_per_edge = camera.distortion().isZero() ? 1 : 8;
+  const double right = camera.width() - 0.5;
+  const double bottom = camera.height() - 0.5;
+  const std::array<Eigen::Vector2d, 4> corners = {
+      Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(right, -0.5), Eigen::Vector2d(right, bottom),
+      Eigen::Vector2d(-0.5, bottom)};
+  arena::Polygon footprint;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    const Eigen::Vector2d& from = corners[i];
+    const Eigen::Vector2d& to = corners[(i + 1) % corners.size()];
+    for (int k = 0; k < points_per_edge; ++k) {
+      const Eigen::Vector2d pixel = from + (to - from) * (static_cast<double>(k) / points_per_edge);
+      const std::optional<Eigen::Vector3d> p_W = camera.floorPoint(pixel, plane_height);
+      if (!p_W || !p_W->allFinite()) return std::nullopt;
+      footprint.push_back(p_W->head<2>());
+    }
+  }
+  // The image's corners in order go clockwise on the floor of an unmirrored downward camera.
+  if (arena::signedArea(footprint) < 0.0) std::reverse(footprint.begin(), footprint.end());
+  if (arena::polygonProblem(footprint)) return std::nullopt;
+  return footprint;
+}
+
+namespace {
+
+// The polygon with every edge moved `distance` [m] inwards (each vertex where its two edges'
+// moved lines cross); nullopt if that is no longer a simple counter-clockwise polygon.
+std::optional<arena::Polygon> shrunk(const arena::Polygon& polygon, double distance) {
+  const std::size_t n = polygon.size();
+  arena::Polygon inner;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& before = polygon[(i + n - 1) % n];
+    const Eigen::Vector2d& at = polygon[i];
+    const Eigen::Vector2d& after = polygon[(i + 1) % n];
+    const Eigen::Vector2d d0 = (at - before).normalized();
+    const Eigen::Vector2d d1 = (after - at).normalized();
+    // Inwards of a counter-clockwise polygon is to the left of each edge.
+    const Eigen::Vector2d n0(-d0.y(), d0.x());
+    const Eigen::Vector2d n1(-d1.y(), d1.x());
+    const double cross = d0.x() * d1.y() - d0.y() * d1.x();
+    if (std::abs(cross) < 1e-9) {
+      // Collinear edges: the vertex moves straight inwards.
+      inner.push_back(at + distance * n0);
+      continue;
+    }
+    // at + distance * n0 + s * d0 lies on the line at + distance * n1 + t * d1.
+    const Eigen::Vector2d gap = distance * (n1 - n0);
+    const double s = (gap.x() * d1.y() - gap.y() * d1.x()) / cross;
+    inner.push_back(at + distance * n0 + s * d0);
+  }
+  if (arena::polygonProblem(inner)) return std::nullopt;
+  return inner;
+}
+
+}  // namespace
+
+arena::StaticMap agentMap(const config::Scenario& scenario, const vision::CameraModel& camera,
+                          double tag_height) {
+  arena::StaticMap map = scenario.map;
+  if (map.arena) return map;
+  const std::optional<arena::Polygon> view = viewFootprint(camera, tag_height);
+  if (!view) return map;
+  double radius = 0.0;
+  for (const config::RobotSpec& robot : scenario.robots) radius = std::max(radius, robot.radius);
+  std::optional<arena::Polygon> inside = shrunk(*view, radius);
+  if (!inside) return map;
+  const arena::StaticMap walls{inside, {}};
+  for (const config::RobotSpec& robot : scenario.robots) {
+    if (!robot.goal_W) continue;
+    if (arena::clearance(walls, robot.start_W) < robot.radius ||
+        arena::clearance(walls, *robot.goal_W) < robot.radius) {
+      return map;
+    }
+  }
+  map.arena = std::move(inside);
+  return map;
+}
+
 std::string simulatorSettings(const RunPlan& plan, const YAML::Node& simulator_template) {
   requireLabScenario(plan.scenario, plan.scenario_file);
   YAML::Node node = YAML::Clone(simulator_template);

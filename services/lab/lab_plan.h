@@ -3,12 +3,14 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "hrvo/arena/static_map.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
+#include "hrvo/vision/camera_model.h"
 #include "lab_config.h"
 #include "simulator_config.h"
 
@@ -88,6 +90,20 @@ simulator::FaultSpec parseLabFault(const std::string& spec);
 /// "--fault: <problem> (got '<spec>')"
 void requireLabScene(const config::Scenario& scenario, const std::filesystem::path& file,
                      const LabScene& scene, const std::vector<std::string>& faults);
+
+/// The floor a camera sees on the horizontal plane z = plane_height [m]: the image's border (its
+/// corners, the outer edges of the corner pixels; with lens distortion 8 points along each edge)
+/// seen on the plane, a counter-clockwise polygon in W; nullopt if part of the image does not see
+/// the plane.
+std::optional<arena::Polygon> viewFootprint(const vision::CameraModel& camera, double plane_height);
+
+/// The static map the agents of a run get: the scenario's, and when the scenario gives no
+/// arena, the camera's view of the tags' plane (viewFootprint at `tag_height`) shrunk by the
+/// largest robot radius as the arena, so that no robot drives out of view. No default arena
+/// when the view does not see the whole plane or when a start or goal of a robot with a goal
+/// is closer to its edge than that robot's radius (the agent would start against a wall).
+arena::StaticMap agentMap(const config::Scenario& scenario, const vision::CameraModel& camera,
+                          double tag_height);
 
 /// The scenario's period drives every rate: camera frame rate 1 / time_step, the agents'
 /// command period time_step, the bridge's staleness 3 x time_step.

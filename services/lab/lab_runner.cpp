@@ -37,6 +37,7 @@
 #include "lab_staging.h"
 #include "mission_loop.h"
 #include "process_group.h"
+#include "simulator_core.h"
 
 namespace hrvo::lab {
 namespace {
@@ -191,7 +192,8 @@ class LabRun {
   config::Scenario scenario_;
   fs::path out_, run_dir_, config_dir_, log_dir_;
   fs::path scenario_file_;
-  fs::path map_file_;              // the agents' map, relative to their settings; empty: none
+  arena::StaticMap agent_map_;     // agentMap(): what the agents avoid
+  fs::path map_file_;              // agent_map_'s file, relative to their settings; empty: none
   YAML::Node simulator_template_;  // read once: its settings and its camera id and link model
   std::unique_ptr<SignalFd> signals_;
   ProcessGroup processes_;
@@ -267,6 +269,8 @@ void LabRun::prepare() {
   }
   const LabScene scene = loadLabScene(lab_);
   requireLabScene(scenario_, scenario_file_, scene, options_.simulator_faults);
+  agent_map_ = agentMap(scenario_, simulator::makeCamera(scenario_, scene.simulator.camera),
+                        scene.simulator.appearance.robot_height);
   requireSharedMemory(lab_.dds, scene.simulator.camera, options_.prefixes,
                       static_cast<int>(std::count_if(
                           scenario_.robots.begin(), scenario_.robots.end(),
@@ -310,9 +314,10 @@ void LabRun::prepare() {
   simulator_template_ = loadYaml(lab_.simulator_template);
   writeFile(config_dir_ / "simulator.yaml", simulatorSettings(plan(), simulator_template_));
   writeFile(config_dir_ / "ctl.yaml", ctlSettings(plan()));
-  // The simulator reads the static map from the scenario (its copy above); the agents read it
-  // from one file beside their settings.
-  map_file_ = stageAgentMap(config_dir_, scenario_.map, scenario_.name);
+  // The simulator reads the static map from the scenario (its copy above); the agents read
+  // theirs (the scenario's, or the camera's view as the arena) from one file beside their
+  // settings.
+  map_file_ = stageAgentMap(config_dir_, agent_map_, scenario_.name);
   for (const std::string& file : fastddsShmFiles()) shm_groups_before_.insert(shmGroupOf(file));
 }
 

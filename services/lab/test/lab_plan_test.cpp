@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <optional>
 
 #include "hrvo/config/yaml_map.h"
 #include "lab_config.h"
+#include "simulator_core.h"
 
 namespace hrvo::lab {
 namespace {
@@ -259,7 +263,99 @@ TEST(LabScene, ShippedLabScenariosFitTheCameraTheyRunWith) {
     const config::Scenario scenario = config::loadScenario(file);
     EXPECT_NO_THROW(requireLabScenario(scenario, file)) << name;
     EXPECT_NO_THROW(requireLabScene(scenario, file, *lab_scene, {})) << name;
+    // None has an arena: the agents get the camera's view, and every start and goal is in it.
+    EXPECT_TRUE(agentMap(scenario, simulator::makeCamera(scenario, lab_scene->simulator.camera),
+                         lab_scene->simulator.appearance.robot_height)
+                    .arena)
+        << name;
   }
+}
+
+// A camera 4 m above the origin seeing exactly x in [-2, 2], y in [-1, 1] of the floor:
+// f = min(1000 / 4, 500 / 2) * 4 = 1000 px, the image's outer edges at u = -0.5, 999.5 are
+// (u - 499.5) / 1000 * 4 = -+2 m, v = -0.5, 499.5 are y = +-1 m.
+vision::CameraModel wideCamera() {
+  return vision::CameraModel::overhead(1000, 500, Eigen::Vector2d(-2.0, -1.0),
+                                       Eigen::Vector2d(2.0, 1.0), 4.0);
+}
+
+void expectPolygon(const arena::Polygon& actual, const arena::Polygon& expected) {
+  ASSERT_EQ(actual.size(), expected.size());
+  // Same vertices counter-clockwise, from any start.
+  const auto first = std::find_if(actual.begin(), actual.end(), [&](const Eigen::Vector2d& p) {
+    return (p - expected[0]).norm() < 1e-9;
+  });
+  ASSERT_NE(first, actual.end());
+  const std::size_t offset = static_cast<std::size_t>(first - actual.begin());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_LT((actual[(i + offset) % actual.size()] - expected[i]).norm(), 1e-9) << i;
+  }
+}
+
+TEST(LabView, TheFootprintIsTheImageCornersSeenOnThePlane) {
+  const std::optional<arena::Polygon> floor = viewFootprint(wideCamera(), 0.0);
+  ASSERT_TRUE(floor);
+  expectPolygon(*floor, {{-2.0, -1.0}, {2.0, -1.0}, {2.0, 1.0}, {-2.0, 1.0}});
+  // 0.08 m up the view is 3.92 / 4 of the floor's.
+  const std::optional<arena::Polygon> tags = viewFootprint(wideCamera(), 0.08);
+  ASSERT_TRUE(tags);
+  expectPolygon(*tags, {{-1.96, -0.98}, {1.96, -0.98}, {1.96, 0.98}, {-1.96, 0.98}});
+  // A plane above the camera is not seen.
+  EXPECT_FALSE(viewFootprint(wideCamera(), 5.0));
+}
+
+TEST(LabView, ThroughADistortingLensTheFootprintFollowsTheImageEdges) {
+  const vision::CameraModel straight = wideCamera();
+  vision::Distortion barrel;
+  barrel.k1 = -0.1;
+  const vision::CameraModel lens(straight.width(), straight.height(), straight.intrinsics(), barrel,
+                                 straight.X_FloorCamera());
+  const std::optional<arena::Polygon> floor = viewFootprint(lens, 0.0);
+  ASSERT_TRUE(floor);
+  EXPECT_EQ(floor->size(), 32U);
+  EXPECT_GT(arena::signedArea(*floor), 0.0);
+  for (const Eigen::Vector2d& p_W : *floor) {
+    const std::optional<Eigen::Vector2d> pixel = lens.project({p_W.x(), p_W.y(), 0.0});
+    ASSERT_TRUE(pixel);
+    // On the image's border.
+    const bool on_border = std::abs(pixel->x() + 0.5) < 1e-6 ||
+                           std::abs(pixel->x() - 999.5) < 1e-6 ||
+                           std::abs(pixel->y() + 0.5) < 1e-6 || std::abs(pixel->y() - 499.5) < 1e-6;
+    EXPECT_TRUE(on_border) << pixel->transpose();
+  }
+}
+
+const char* const kOpenFloor = R"(
+name: open
+time_step: 0.1
+max_time: 30
+kinematics: differential_drive
+robots:
+  - {id: 1, start: [-1, 0, 0], goal: [1, 0], radius: 0.2}
+  - {id: 2, start: [0, 0.3, 0], goal: [0, -0.3], radius: 0.17}
+obstacles:
+  - [[0.5, 0.5], [0.7, 0.5], [0.7, 0.7]]
+)";
+
+TEST(LabView, WithoutAnArenaTheAgentsStayInTheCamerasView) {
+  const config::Scenario scenario = config::parseScenario(kOpenFloor, "open.yaml");
+  const arena::StaticMap map = agentMap(scenario, wideCamera(), 0.08);
+  // The tags' view (x +-1.96, y +-0.98) shrunk by the largest radius, 0.2; the obstacle kept.
+  ASSERT_TRUE(map.arena);
+  expectPolygon(*map.arena, {{-1.76, -0.78}, {1.76, -0.78}, {1.76, 0.78}, {-1.76, 0.78}});
+  EXPECT_EQ(map.obstacles, scenario.map.obstacles);
+
+  // The scenario's own arena is kept.
+  config::Scenario walled = scenario;
+  walled.map.arena = arena::Polygon{{-1.5, -0.6}, {1.5, -0.6}, {1.5, 0.6}, {-1.5, 0.6}};
+  EXPECT_EQ(*agentMap(walled, wideCamera(), 0.08).arena, *walled.map.arena);
+
+  // A goal within its radius of the view's edge: no default arena (the agent would start or
+  // end against a wall); so too a camera that does not see the plane.
+  config::Scenario edge = scenario;
+  edge.robots[0].goal_W = Eigen::Vector2d(1.6, 0.0);  // 0.16 m from x = 1.76
+  EXPECT_FALSE(agentMap(edge, wideCamera(), 0.08).arena);
+  EXPECT_FALSE(agentMap(scenario, wideCamera(), 5.0).arena);
 }
 
 TEST(LabScene, ARobotTooSmallForItsTagIsRefused) {
