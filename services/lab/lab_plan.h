@@ -3,11 +3,14 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hrvo/arena/static_map.h"
 #include "hrvo/config/scenario.h"
 #include "hrvo/dds/participant_config.h"
+#include "hrvo/vision/camera_model.h"
 #include "lab_config.h"
 #include "simulator_config.h"
 
@@ -27,7 +30,16 @@ struct RunPlan {
   std::filesystem::path scenario_file;
   std::filesystem::path run_dir;  ///< the simulator's ports and start-up files
   dds::ParticipantConfig dds;
+  /// The agents' map file (kMapFile beside their settings, mapFileText()); empty: no map.
+  std::filesystem::path map_file;
 };
+
+/// The map file a run writes in its config directory when its agents have a static map.
+inline constexpr const char* kMapFile = "map.yaml";
+
+/// A map file (config::loadMapFile reads it back exactly): the `arena` (if any) and `obstacles`
+/// of `map`, a comment naming the scenario it is for.
+std::string mapFileText(const arena::StaticMap& map, const std::string& scenario_name);
 
 /// [s] the scenario periods (time_step) the lab's services can run at.
 inline constexpr double kMinLabPeriod = 0.01;
@@ -79,6 +91,20 @@ simulator::FaultSpec parseLabFault(const std::string& spec);
 void requireLabScene(const config::Scenario& scenario, const std::filesystem::path& file,
                      const LabScene& scene, const std::vector<std::string>& faults);
 
+/// The floor a camera sees on the horizontal plane z = plane_height [m]: the image's border (its
+/// corners, the outer edges of the corner pixels; with lens distortion 8 points along each edge)
+/// seen on the plane, a counter-clockwise polygon in W; nullopt if part of the image does not see
+/// the plane.
+std::optional<arena::Polygon> viewFootprint(const vision::CameraModel& camera, double plane_height);
+
+/// The static map the agents of a run get: the scenario's, and when the scenario gives no
+/// arena, the camera's view of the tags' plane (viewFootprint at `tag_height`) shrunk by the
+/// largest robot radius as the arena, so that no robot drives out of view. No default arena
+/// when the view does not see the whole plane or when a start or goal of a robot with a goal
+/// is closer to its edge than that robot's radius (the agent would start against a wall).
+arena::StaticMap agentMap(const config::Scenario& scenario, const vision::CameraModel& camera,
+                          double tag_height);
+
 /// The scenario's period drives every rate: camera frame rate 1 / time_step, the agents'
 /// command period time_step, the bridge's staleness 3 x time_step.
 /// @throws config::ConfigError if the scenario cannot run in the lab (holonomic robots).
@@ -94,7 +120,7 @@ std::string bridgeSettings(const RunPlan& plan, const YAML::Node& bridge_templat
                            const std::string& link_model);
 
 /// The agent of `robot`: its wheel base, top speed, goal radius and neighbourhood from the
-/// scenario; timing from the scenario's period.
+/// scenario; timing from the scenario's period; `map: <plan.map_file>` when the plan has one.
 std::string agentSettings(const RunPlan& plan, const YAML::Node& agent_template,
                           const config::RobotSpec& robot);
 
