@@ -38,8 +38,16 @@ arena::StaticMap readStaticMap(const NodeReader& reader, const std::vector<Entry
       reader.fail("obstacles", "at most " + std::to_string(kMaxObstacles) + " obstacles",
                   std::to_string(node->size()) + " obstacles");
     }
+    std::size_t vertices = map.arena ? map.arena->size() : 0;
     for (std::size_t k = 0; k < node->size(); ++k) {
       map.obstacles.push_back(readPolygon(reader, (*node)[k], indexPath("obstacles", k)));
+      vertices += map.obstacles.back().size();
+      if (vertices > kMaxMapVertices) {
+        reader.fail(indexPath("obstacles", k),
+                    "the map has more than " + std::to_string(kMaxMapVertices) +
+                        " vertices (arena and obstacles together)",
+                    std::to_string(vertices) + " vertices so far");
+      }
     }
   }
   return map;

@@ -35,6 +35,18 @@ TEST(MapFile, BadInputNamesFileKeyAndValue) {
   EXPECT_EQ(errorOf(""), "lab_map.yaml: (document): empty document");
 }
 
+// 334 triangles (1002 vertices) are more than a roadmap is built for at start-up.
+TEST(MapFile, AMapOfMoreThanAThousandVerticesIsRefused) {
+  std::string yaml = "obstacles:\n";
+  for (int k = 0; k < 334; ++k) {
+    const std::string x = std::to_string(2 * k);
+    yaml += "  - [[" + x + ", 0], [" + x + ".5, 0], [" + x + ", 0.5]]\n";
+  }
+  EXPECT_EQ(errorOf(yaml),
+            "lab_map.yaml: obstacles[333]: the map has more than 1000 vertices (arena and obstacles "
+            "together) (got '1002 vertices so far')");
+}
+
 TEST(MapFile, MissingFileIsAnError) {
   EXPECT_THROW(loadMapFile("no_such_dir/lab_map.yaml"), ConfigError);
 }

@@ -124,6 +124,7 @@ class LabRunTest : public ::testing::Test {
       // NOLINTNEXTLINE(bugprone-easily-swappable-parameters): arguments after, wrapper before.
       const std::vector<std::string>& extra = {}, const std::vector<std::string>& prefix = {},
       double timeout = 220.0) {
+    domain_ = domain;
     std::vector<std::string> argv = prefix;
     argv.insert(argv.end(), {HRVO_LAB_PATH, command, scenario.string(), "--out", out_.string(),
                              "--domain", std::to_string(domain)});
@@ -164,9 +165,12 @@ class LabRunTest : public ::testing::Test {
     EXPECT_EQ(newZombieShmFiles(), std::set<std::string>{});
   }
 
+  // Ports of other domains belong to labs that other tests run beside this one (ctest -j): one
+  // that is shutting down has ports nobody holds for a moment.
   [[nodiscard]] std::set<std::string> newZombieShmFiles() const {
     return zombieShmFiles("/dev/shm", [this](const std::string& group) {
-      return !shm_groups_before_.contains(group);
+      const std::optional<int> port_domain = shmPortDomain(group);
+      return !shm_groups_before_.contains(group) && (!port_domain || *port_domain == domain_);
     });
   }
 
@@ -174,6 +178,7 @@ class LabRunTest : public ::testing::Test {
   std::string log_;
   sigset_t old_mask_{};
   std::set<std::string> shm_groups_before_;
+  int domain_ = -1;  // of the last launch
 };
 
 double speedOf(const TraceRow& row) { return std::hypot(row.vx, row.vy); }

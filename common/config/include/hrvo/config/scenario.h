@@ -82,7 +82,8 @@ class ScenarioError : public ConfigError {
 /// and robot 1 cannot both arrive: goals 0 m apart, radii sum to 0.34 m, goal radii to 0.1 m
 /// (got '[1, 1]')".
 /// The static map: `arena` and each of `obstacles` must be simple counter-clockwise polygons of
-/// at least 3 vertices (arena::polygonProblem names what is wrong); a robot must start clear of
+/// at least 3 vertices (arena::polygonProblem names what is wrong), at most 1000 vertices in all;
+/// a robot must start clear of
 /// every wall (its disc inside the arena, outside each obstacle) and have a goal it can reach
 /// within its goal_radius without touching one, e.g. "room.yaml: robots[0].goal: robot 1 cannot
 /// arrive: goal inside obstacles[0] (got '[0, 0]')".
