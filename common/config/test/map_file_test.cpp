@@ -40,7 +40,8 @@ TEST(MapFile, AMapOfMoreThanAThousandVerticesIsRefused) {
   std::string yaml = "obstacles:\n";
   for (int k = 0; k < 334; ++k) {
     const std::string x = std::to_string(2 * k);
-    yaml += "  - [[" + x + ", 0], [" + x + ".5, 0], [" + x + ", 0.5]]\n";
+    yaml.append("  - [[").append(x).append(", 0], [").append(x).append(".5, 0], [");
+    yaml.append(x).append(", 0.5]]\n");
   }
   EXPECT_EQ(errorOf(yaml),
             "lab_map.yaml: obstacles[333]: the map has more than 1000 vertices (arena and obstacles "

@@ -60,8 +60,8 @@ std::vector<cv::Point> imageOutline(const CameraModel& camera,
 // Blends `grey` into `image` by `alpha` (255: all grey), pixel by pixel.
 void blendGrey(cv::Mat& image, const cv::Mat& alpha, std::uint8_t grey) {
   for (int r = 0; r < image.rows; ++r) {
-    std::uint8_t* row = image.ptr<std::uint8_t>(r);
-    const std::uint8_t* a = alpha.ptr<std::uint8_t>(r);
+    auto* row = image.ptr<std::uint8_t>(r);
+    const auto* a = alpha.ptr<std::uint8_t>(r);
     for (int c = 0; c < image.cols; ++c) {
       row[c] = static_cast<std::uint8_t>((row[c] * (255 - a[c]) + grey * a[c] + 127) / 255);
     }
