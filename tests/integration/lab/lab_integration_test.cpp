@@ -206,6 +206,7 @@ TEST_P(LabScenarioTest, AllArriveWithoutCollisionThroughTheWholePipeline) {
   const YAML::Node m = metrics();
   EXPECT_TRUE(m["all_reached"].as<bool>());
   EXPECT_EQ(m["collisions"].as<int>(), 0);
+  EXPECT_EQ(m["wall_collisions"].as<int>(), 0);  // nor a wall, where the scenario has some
   EXPECT_GT(m["min_clearance_m"].as<double>(), 0.0);
   // Smooth, direct paths (the paper's result): few heading reversals, little detour.
   EXPECT_LT(m["oscillations_per_robot"].as<double>(), GetParam().max_oscillations);
@@ -242,7 +243,13 @@ INSTANTIATE_TEST_SUITE_P(Scenarios, LabScenarioTest,
                                            LabCase{"four_corners_5hz", 2},
                                            LabCase{"circle_8", 3, HRVO_LAB_CONFIG, 30.0},
                                            // More than Fast DDS's default 10 instances per topic.
-                                           LabCase{"circle_16", 9, HRVO_LAB_HD_CONFIG, 80.0, 1.3}),
+                                           LabCase{"circle_16", 9, HRVO_LAB_HD_CONFIG, 80.0, 1.3},
+                                           // Walls and a table; eight robots queue at a door one
+                                           // robot wide. Measured on 2 loaded cores (5 runs each):
+                                           // lab_room 4.7-31 reversals, path ratio 1.07-1.92;
+                                           // doorway 53-73, 1.34-1.60 (domains 195, 196).
+                                           LabCase{"lab_room", 45, HRVO_LAB_CONFIG, 60.0, 2.5},
+                                           LabCase{"doorway", 46, HRVO_LAB_CONFIG, 120.0, 2.2}),
                          [](const auto& test) { return std::string(test.param.scenario); });
 
 // The lab starved of CPU: hrvo-lab and every process it starts at nice 10 beside busy loops at
