@@ -47,7 +47,12 @@ AgentSettings loadAgentSettings(const std::filesystem::path& file, int robot_id)
     // The lab's static map: one file for every agent (and the simulator).
     std::filesystem::path map_file = root.string("map");
     if (map_file.is_relative()) map_file = root.baseDirectory() / map_file;
-    core.map = std::make_shared<const arena::StaticMap>(config::loadMapFile(map_file));
+    try {
+      core.map = std::make_shared<const arena::StaticMap>(config::loadMapFile(map_file));
+    } catch (const config::ConfigError& e) {
+      // Named from the settings that point at it: the map file's own message follows.
+      root.fail("map", std::string("bad map file: ") + e.what());
+    }
   }
   if (const auto timing = root.optionalMap("timing")) {
     settings.command_period = timing->positive("command_period", settings.command_period);

@@ -76,5 +76,25 @@ TEST(AgentConfig, BadValuesNameFileKeyAndValue) {
       config::ConfigError);
 }
 
+// The map file is read relative to the settings; a missing or bad one is named from the
+// settings' `map` key, with the map file's own message after it.
+TEST(AgentConfig, MapIsLoadedBesideTheSettingsAndABadOneNamesTheKey) {
+  writeFile("agent_map_room.yaml", "arena: [[-2, -2], [2, -2], [2, 2], [-2, 2]]\n");
+  const AgentSettings settings =
+      loadAgentSettings(writeFile("agent_map.yaml", kDds + "map: agent_map_room.yaml\n"), 1);
+  ASSERT_NE(settings.core.map, nullptr);
+  ASSERT_TRUE(settings.core.map->arena.has_value());
+  EXPECT_EQ(settings.core.map->arena->size(), 4U);
+  const auto missing = writeFile("agent_map_missing.yaml", kDds + "map: no_such_map.yaml\n");
+  try {
+    loadAgentSettings(missing, 1);
+    ADD_FAILURE() << "no error for a missing map";
+  } catch (const config::ConfigError& error) {
+    const std::string expected_start = missing.string() + ": map: bad map file: ";
+    EXPECT_EQ(std::string(error.what()).substr(0, expected_start.size()), expected_start)
+        << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace hrvo::agent
