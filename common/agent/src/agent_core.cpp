@@ -312,6 +312,13 @@ Vector2 AgentCore::preferredVelocityFor(const ObservedState& own, double speed, 
   return distance > 0.0 ? Vector2(to_corner * (speed / distance)) : Vector2::Zero();
 }
 
+bool AgentCore::closeAhead(const ObservedState& own, const NeighborDisc& neighbor,
+                           const Vector2& v_pref) const {
+  const Vector2 to_other = neighbor.state.p_W - own.p_W;
+  const double gap = to_other.norm() - neighbor.state.radius - own.radius;
+  return gap < config_.yield.gap && to_other.dot(v_pref) > 0.0;
+}
+
 bool AgentCore::updateYield(const ObservedState& own, const Vector2& v_pref) {
   const AgentConfig::Yield& rule = config_.yield;
   const WallTime t = own.capture_time;
@@ -323,22 +330,19 @@ bool AgentCore::updateYield(const ObservedState& own, const Vector2& v_pref) {
     stalled_since_ = t;
     stalled_at_ = own.p_W;
   }
+  const double stalled_for = seconds(t - *stalled_since_);
   // Staggered by id (the fractional parts of id times the golden ratio spread evenly): of robots
   // stuck against each other one gives way first, and the others then get going.
   const double stagger = std::fmod(kGoldenFraction * config_.robot_id, 1.0);
-  const bool stuck = stalled_since_ &&
-                     seconds(t - *stalled_since_) >= rule.stalled_after * (1.0 + stagger);
-  stuck_ = stuck;
-  if (stuck && v_pref.squaredNorm() > 0.0) {
+  stuck_ = stalled_for >= rule.stalled_after * (1.0 + stagger);
+  if (stuck_ && v_pref.squaredNorm() > 0.0) {
     // Blocked by a robot close ahead: back away from it for a while.
     for (const NeighborDisc& neighbor : neighbors_) {
-      if (!neighbor.cooperative) continue;
+      if (!neighbor.cooperative || !closeAhead(own, neighbor, v_pref)) continue;
       const Vector2 to_other = neighbor.state.p_W - own.p_W;
-      const double gap = to_other.norm() - neighbor.state.radius - own.radius;
       // Pressing towards this robot as it presses towards the other: a deadlock. One at rest
       // (parked on its goal) steps aside by itself once this robot creeps up to it.
-      const bool pressing = neighbor.state.v_W.dot(to_other) < 0.0;
-      if (gap < rule.gap && pressing && to_other.dot(v_pref) > 0.0) {
+      if (neighbor.state.v_W.dot(to_other) < 0.0) {
         if (!yield_until_ || t >= *yield_until_) ++counters_.yields;
         yield_away_ = -to_other.normalized();
         yield_until_ = t + fromSeconds(rule.duration);
@@ -348,7 +352,7 @@ bool AgentCore::updateYield(const ObservedState& own, const Vector2& v_pref) {
   }
   // Held up by robots at rest for long on a map (parked in a passage the route takes, where
   // there may be no room to pass them): route round them for a while.
-  const bool held = stalled_since_ && seconds(t - *stalled_since_) >= rule.detour_after;
+  const bool held = stalled_for >= rule.detour_after;
   if (held && config_.map && !detour_ && v_pref.squaredNorm() > 0.0) {
     planDetour(own, v_pref, t);
   }
@@ -359,11 +363,9 @@ bool AgentCore::updateYield(const ObservedState& own, const Vector2& v_pref) {
 void AgentCore::planDetour(const ObservedState& own, const Vector2& v_pref, WallTime t) {
   arena::StaticMap map = *config_.map;
   for (const NeighborDisc& neighbor : neighbors_) {
-    const Vector2 to_other = neighbor.state.p_W - own.p_W;
-    const double gap = to_other.norm() - neighbor.state.radius - own.radius;
     const bool at_rest =
         neighbor.state.v_W.norm() < config_.yield.stall_speed * goal_->preferred_speed;
-    if (gap >= config_.yield.gap || !at_rest || !(to_other.dot(v_pref) > 0.0)) continue;
+    if (!at_rest || !closeAhead(own, neighbor, v_pref)) continue;
     // An octagon round its disc (the roadmap grows it by this robot's radius and margin).
     const double corner = neighbor.state.radius / std::cos(std::numbers::pi / 8.0);
     arena::Polygon octagon;

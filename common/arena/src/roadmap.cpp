@@ -115,12 +115,18 @@ void Roadmap::setGoal(const Vector2& goal_W) {
   }
 }
 
-std::optional<Vector2> Roadmap::waypoint(const Vector2& p_W) {
-  if (!goal_) return std::nullopt;
+std::optional<double> Roadmap::firstLeg(const Vector2& p_W) const {
+  if (!goal_ || !(goal_clearance_ > 0.0)) return std::nullopt;
   const double here = arena::clearance(map_, p_W);
-  if (!(here > 0.0) || !(goal_clearance_ > 0.0)) return std::nullopt;
+  if (!(here > 0.0)) return std::nullopt;
   // A robot squeezed nearer a wall than the clearance leaves with what it has.
-  const double first_leg = std::min(clearance_, here);
+  return std::min(clearance_, here);
+}
+
+std::optional<Vector2> Roadmap::waypoint(const Vector2& p_W) {
+  const std::optional<double> leg = firstLeg(p_W);
+  if (!leg) return std::nullopt;
+  const double first_leg = *leg;
   if (clearPath(p_W, *goal_, std::min(first_leg, goal_clearance_))) {
     last_node_.reset();
     return *goal_;
@@ -147,10 +153,9 @@ std::optional<Vector2> Roadmap::waypoint(const Vector2& p_W) {
 }
 
 std::optional<double> Roadmap::routeLength(const Vector2& p_W) const {
-  if (!goal_) return std::nullopt;
-  const double here = arena::clearance(map_, p_W);
-  if (!(here > 0.0) || !(goal_clearance_ > 0.0)) return std::nullopt;
-  const double first_leg = std::min(clearance_, here);
+  const std::optional<double> leg = firstLeg(p_W);
+  if (!leg) return std::nullopt;
+  const double first_leg = *leg;
   if (clearPath(p_W, *goal_, std::min(first_leg, goal_clearance_))) return (*goal_ - p_W).norm();
   std::optional<double> shortest;
   for (std::size_t k = 0; k < nodes_.size(); ++k) {

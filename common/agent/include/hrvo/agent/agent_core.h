@@ -278,6 +278,9 @@ class AgentCore {
   // Whether to give way this cycle (AgentConfig::yield), from the last choice and neighbours_;
   // starts a detour when held up by robots at rest.
   bool updateYield(const ObservedState& own, const Vector2& v_pref);
+  // Whether `neighbor` is within Yield::gap of the own disc, towards v_pref.
+  [[nodiscard]] bool closeAhead(const ObservedState& own, const NeighborDisc& neighbor,
+                                const Vector2& v_pref) const;
   // A route round the map and the robots at rest close ahead, for Yield::detour_for.
   void planDetour(const ObservedState& own, const Vector2& v_pref, WallTime t);
 

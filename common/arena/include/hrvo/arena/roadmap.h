@@ -69,6 +69,9 @@ class Roadmap {
     std::size_t to;
     double length;
   };
+  // [m] The clearance the leg that leaves p_W must keep; none without a goal in free space or
+  // with p_W outside it (then no route starts there).
+  [[nodiscard]] std::optional<double> firstLeg(const Vector2& p_W) const;
   // True when the segment from -> to keeps `required` [m] from every wall.
   [[nodiscard]] bool clearPath(const Vector2& from, const Vector2& to, double required) const;
   void addCornerNodes(const Polygon& chain);
