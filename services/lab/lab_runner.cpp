@@ -271,6 +271,11 @@ void LabRun::prepare() {
   requireLabScene(scenario_, scenario_file_, scene, options_.simulator_faults);
   agent_map_ = agentMap(scenario_, simulator::makeCamera(scenario_, scene.simulator.camera),
                         scene.simulator.appearance.robot_height);
+  if (!agent_map_.arena) {
+    progress("no arena: " + scenario_file_.string() +
+             " names none, and the camera's view shrunk by the robot radius does not hold every "
+             "start and goal; nothing keeps a robot that swerves inside the view");
+  }
   requireSharedMemory(lab_.dds, scene.simulator.camera, options_.prefixes,
                       static_cast<int>(std::count_if(
                           scenario_.robots.begin(), scenario_.robots.end(),
