@@ -292,7 +292,8 @@ LabScene loadLabScene(const LabConfig& lab) {
 }
 
 double minTagPixels(double quad_decimate) {
-  return vision::TagFamily::tag36h11().widthAtBorder() * std::max(1.0, quad_decimate);
+  return kTagPixelsPerCell * vision::TagFamily::tag36h11().widthAtBorder() *
+         std::max(1.0, quad_decimate);
 }
 
 simulator::FaultSpec parseLabFault(const std::string& spec) {

@@ -69,9 +69,16 @@ struct LabScene {
 /// The scene of the lab file's templates. @throws config::ConfigError naming a template
 LabScene loadLabScene(const LabConfig& lab);
 
-/// [px] The smallest tag the localization finds: the detected square of tag36h11 (8 cells)
-/// one pixel per cell in the image it looks for quads in, which is decimated by `quad_decimate`
-/// (16 px at the lab's 2).
+/// Pixels per tag cell, in the decimated image the detector looks for quads in, below which tags
+/// are missed: one is the least a quad can be found at, but on AprilTag's test photos the tags it
+/// missed at the lab's decimation of 2 were those under ~20 px (1.25 per cell), and in the lab
+/// circle_16 under the default 1024x768 camera (16 px tags) never saw 9 of its 16 robots, while
+/// 24 px tags (circle_8, doorway) are always found.
+inline constexpr double kTagPixelsPerCell = 1.25;
+
+/// [px] The smallest tag the localization finds reliably: the detected square of tag36h11
+/// (8 cells) at kTagPixelsPerCell in the image decimated by `quad_decimate` (20 px at the lab's
+/// 2).
 double minTagPixels(double quad_decimate);
 
 /// A --fault spec as the simulator reads it (simulator::parseFault).

@@ -66,7 +66,7 @@ expect only_obstacle "hrvo-lab: $dir/only_obstacle.yaml: robots: the lab needs a
 scenario far_away '  - {id: 1, start: [10000, 0, 0], goal: [1.5, 1.5]}
   - {id: 2, start: [1.5, -1.5, 2.356], goal: [-1.5, 1.5]}
   - {id: 3, start: [-1.5, -1.5, 0.785], goal: [1.5, -1.5]}'
-expect far_away "hrvo-lab: $dir/far_away.yaml: robots[0].start: the lab's camera (1024x768 px, $config/simulator/four_corners.yaml: camera), fitted to every start and goal, covers x in [-2.17, 10000.67] m, y in [-3751.07, 3751.07] m of floor, and a 0.15 m tag here is 0.0157 px across; the localization needs 16 px, which this camera gives on at most 9.82 x 7.37 m of floor (got '[10000, 0, 0]')" \
+expect far_away "hrvo-lab: $dir/far_away.yaml: robots[0].start: the lab's camera (1024x768 px, $config/simulator/four_corners.yaml: camera), fitted to every start and goal, covers x in [-2.17, 10000.67] m, y in [-3751.07, 3751.07] m of floor, and a 0.15 m tag here is 0.0157 px across; the localization needs 20 px, which this camera gives on at most 7.86 x 5.89 m of floor (got '[10000, 0, 0]')" \
   "$dir/far_away.yaml"
 # A camera fixed over four_corners (the localization's four_corners.yaml) and a goal beyond it.
 sed "s#\.\./#$config/#g; s#^camera:.*#&\n  position: [0.0, 0.0, 3.5]\n  intrinsics: {fx: 619.3548387096774, fy: 619.3548387096774, cx: 511.5, cy: 383.5}#" \

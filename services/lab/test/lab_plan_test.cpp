@@ -214,9 +214,9 @@ TEST_F(LabPlanTest, AScenarioWithoutARobotToNavigateIsRefused) {
 }
 
 TEST(LabScene, TheSmallestTagIsEightCellsAtTheDecimatedResolution) {
-  // tag36h11's detected square is 8 cells: one decimated pixel per cell.
-  EXPECT_DOUBLE_EQ(minTagPixels(2.0), 16.0);
-  EXPECT_DOUBLE_EQ(minTagPixels(1.0), 8.0);
+  // tag36h11's detected square is 8 cells, at 1.25 decimated pixels per cell.
+  EXPECT_DOUBLE_EQ(minTagPixels(2.0), 20.0);
+  EXPECT_DOUBLE_EQ(minTagPixels(1.0), 10.0);
   EXPECT_DOUBLE_EQ(loadLabScene(loadLabConfig(HRVO_LAB_CONFIG)).quad_decimate, 2.0);
 }
 
