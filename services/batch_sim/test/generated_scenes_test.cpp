@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: Apache-2.0
+// Scenes nobody tuned for: antipodal circles with their starts and goals jittered by a few
+// centimetres (the exact circle is symmetric, so its outcome hangs on rounding), and rooms with
+// starts and goals drawn at random, many robots, both kinematics, both shipped time steps.
+#include "batch_sim_core.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace hrvo::batch_sim {
+namespace {
+
+struct Endpoints {
+  Vector2 start;
+  Vector2 goal;
+};
+
+config::Scenario scenarioOf(const std::string& name, const std::vector<Endpoints>& robots,
+                            double time_step) {
+  std::ostringstream text;
+  text << "name: " << name << "\ntime_step: " << time_step << "\nmax_time: 150.0\n"
+       << "kinematics: differential_drive\n"
+       << "defaults: {radius: 0.17, pref_speed: 0.25, max_speed: 0.5, wheel_base: 0.26, "
+          "goal_radius: 0.05, neighbor_dist: 5.0, max_neighbors: 10}\nrobots:\n";
+  text.precision(10);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const Vector2 to_goal = robots[i].goal - robots[i].start;
+    text << "  - {id: " << i + 1 << ", start: [" << robots[i].start.x() << ", "
+         << robots[i].start.y() << ", " << std::atan2(to_goal.y(), to_goal.x()) << "], goal: ["
+         << robots[i].goal.x() << ", " << robots[i].goal.y() << "]}\n";
+  }
+  return config::parseScenario(text.str(), name);
+}
+
+// Alternating the lab's 15 Hz and the batch scenes' 10 Hz.
+double timeStepFor(int seed) { return seed % 2 == 0 ? 0.1 : 1.0 / 15.0; }
+
+struct Circle {
+  int count = 0;
+  double radius = 0.0;  // [m]
+};
+
+// circle.count robots evenly on the circle, each to the antipode, both ends moved by up to 3 cm
+// in x and y.
+config::Scenario jitteredCircle(const Circle& circle, int seed) {
+  const int count = circle.count;
+  const double radius = circle.radius;
+  std::mt19937 random(static_cast<unsigned>(100 * count + seed));
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  std::vector<Endpoints> robots;
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / count;
+    const Vector2 start(radius * std::cos(angle) + jitter(random),
+                        radius * std::sin(angle) + jitter(random));
+    robots.push_back({start, Vector2(-start.x() + jitter(random), -start.y() + jitter(random))});
+  }
+  return scenarioOf("circle_" + std::to_string(count) + "_" + std::to_string(seed), robots,
+                    timeStepFor(seed));
+}
+
+// `count` robots in a 6 m room: starts and goals uniform in [-2.7, 2.7]^2, each set at least
+// 0.6 m apart among itself (so many goals lie on others' ways).
+config::Scenario randomRoom(int count, int seed) {
+  std::mt19937 random(static_cast<unsigned>(1000 * count + seed));
+  std::uniform_real_distribution<double> coordinate(-2.7, 2.7);
+  const auto draw = [&](std::vector<Vector2>& points) {
+    for (;;) {
+      const Vector2 p(coordinate(random), coordinate(random));
+      bool clear = true;
+      for (const Vector2& q : points) clear = clear && (p - q).norm() >= 0.6;
+      if (clear) return points.push_back(p);
+    }
+  };
+  std::vector<Vector2> starts;
+  std::vector<Vector2> goals;
+  for (int k = 0; k < count; ++k) draw(starts);
+  for (int k = 0; k < count; ++k) draw(goals);
+  std::vector<Endpoints> robots;
+  robots.reserve(count);
+  for (int k = 0; k < count; ++k) robots.push_back({starts[k], goals[k]});
+  return scenarioOf("room_" + std::to_string(count) + "_" + std::to_string(seed), robots,
+                    timeStepFor(seed));
+}
+
+struct Tally {
+  int robots = 0;
+  int arrived = 0;
+  double oscillations = 0.0;  // summed over robots
+};
+
+Tally runAll(const std::vector<config::Scenario>& scenes, config::Kinematics kinematics,
+             AvoidanceMode mode) {
+  Tally tally;
+  for (const config::Scenario& scene : scenes) {
+    BatchOptions options;
+    options.kinematics = kinematics;
+    options.mode = mode;
+    BatchSimulation simulation(scene, options);
+    while (simulation.step()) {
+    }
+    const world::Metrics metrics = simulation.metrics();
+    if (metrics.arrived < metrics.robots) {
+      std::printf("  %s: %d of %d arrived by %.0f s\n", scene.name.c_str(), metrics.arrived,
+                  metrics.robots, scene.max_time);
+    }
+    if (mode == AvoidanceMode::kHrvo) {
+      EXPECT_EQ(metrics.collisions, 0) << scene.name;
+      EXPECT_GE(metrics.arrived, metrics.robots - 1) << scene.name;
+    }
+    tally.robots += metrics.robots;
+    tally.arrived += metrics.arrived;
+    tally.oscillations += metrics.oscillations_per_robot * metrics.robots;
+  }
+  std::printf("%s, %s: %d of %d robots arrived, %.2f heading reversals per robot\n",
+              std::string(avoidanceModeName(mode)).c_str(), kinematics == config::Kinematics::kHolonomic ? "holonomic" : "differential drive",
+              tally.arrived, tally.robots, tally.oscillations / std::max(tally.robots, 1));
+  return tally;
+}
+
+constexpr config::Kinematics kKinematics[] = {config::Kinematics::kDifferentialDrive,
+                                             config::Kinematics::kHolonomic};
+
+// Without collision, nearly all arrive (at most 1 % of the 528 robots per kinematics short of
+// their goals, no scene more than one), and the hybrid obstacle dances clearly less than the
+// reciprocal one, as the paper claims: at main all arrive, with 29.0 (differential drive) and
+// 14.8 (holonomic) heading reversals per robot against 47.5 and 26.3 for rvo.
+TEST(GeneratedScenes, JitteredCirclesArriveWithoutCollisionAndHrvoIsCalmerThanRvo) {
+  std::vector<config::Scenario> scenes;
+  for (const Circle& circle : {Circle{8, 2.5}, Circle{12, 3.0}, Circle{16, 3.0}, Circle{20, 3.5},
+                               Circle{32, 4.5}}) {
+    for (int seed = 0; seed < 6; ++seed) scenes.push_back(jitteredCircle(circle, seed));
+  }
+  for (const config::Kinematics kinematics : kKinematics) {
+    const Tally hrvo = runAll(scenes, kinematics, AvoidanceMode::kHrvo);
+    const Tally rvo = runAll(scenes, kinematics, AvoidanceMode::kRvo);
+    EXPECT_GE(hrvo.arrived, 0.99 * hrvo.robots);
+    EXPECT_LT(hrvo.oscillations / hrvo.robots, 0.8 * rvo.oscillations / rvo.robots)
+        << "hrvo " << hrvo.oscillations / hrvo.robots << ", rvo "
+        << rvo.oscillations / rvo.robots << " reversals per robot";
+  }
+}
+
+// At main: 492 of 492 robots arrive (differential drive), 490 of 492 (holonomic: in two scenes of
+// 32 robots one robot each is short of its goal at 150 s).
+TEST(GeneratedScenes, RandomRoomsArriveWithoutCollision) {
+  std::vector<config::Scenario> scenes;
+  for (const int count : {10, 16, 24, 32}) {
+    for (int seed = 0; seed < 6; ++seed) scenes.push_back(randomRoom(count, seed));
+  }
+  for (const config::Kinematics kinematics : kKinematics) {
+    const Tally hrvo = runAll(scenes, kinematics, AvoidanceMode::kHrvo);
+    EXPECT_GE(hrvo.arrived, 0.99 * hrvo.robots);
+  }
+}
+
+}  // namespace
+}  // namespace hrvo::batch_sim
