@@ -13,6 +13,7 @@ install(TARGETS hrvo-sim COMPONENT hrvo_sim)
 
 if(HRVO_BUILD_TESTS)
   hrvo_add_test(batch_sim_test SOURCES test/batch_sim_test.cpp LIBS hrvo::batch_sim_core)
+  target_compile_definitions(batch_sim_test PRIVATE HRVO_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
   # Random rooms and jittered circles, ~300 runs: seconds, so with the shipped scenarios.
   hrvo_add_test(generated_scenes_test SOURCES test/generated_scenes_test.cpp
                 LIBS hrvo::batch_sim_core LABEL scenario)

@@ -287,9 +287,10 @@ void AgentCore::selectNeighbors(const ObservedState& own, std::span<const Observ
   }
 }
 
-Vector2 AgentCore::preferredVelocityFor(const ObservedState& own, double speed, double dt) {
+Vector2 AgentCore::preferredVelocityFor(const ObservedState& own, double speed,
+                                        double approach_time) {
   last_waypoint_ = goal_->goal_W;
-  if (walls_.empty()) return preferredVelocity(own.p_W, goal_->goal_W, speed, dt);
+  if (walls_.empty()) return preferredVelocity(own.p_W, goal_->goal_W, speed, approach_time);
   const double clearance = own.radius + std::max(config_.planner.obstacle.safety_margin, 0.0);
   if (!roadmap_ || roadmap_->clearance() != clearance) {
     roadmap_.emplace(*config_.map, clearance);
@@ -303,7 +304,7 @@ Vector2 AgentCore::preferredVelocityFor(const ObservedState& own, double speed, 
   if (!waypoint) waypoint = roadmap_->waypoint(own.p_W);
   if (!waypoint) ++counters_.unrouted_plans;
   if (!waypoint || *waypoint == goal_->goal_W) {
-    return preferredVelocity(own.p_W, goal_->goal_W, speed, dt);
+    return preferredVelocity(own.p_W, goal_->goal_W, speed, approach_time);
   }
   last_waypoint_ = *waypoint;
   // Round a corner at full speed: only the goal itself is slowed for.
@@ -431,9 +432,13 @@ WheelOutput AgentCore::plan(WallTime now, std::span<const ObservedState> others)
     last_choice_ = VelocityChoice{};
     return output;
   }
+  // Slowed to reach the goal over tau rather than one cycle: a robot that reaches its new velocity
+  // only over tau and still has to turn towards the goal would otherwise circle it (at 5 Hz,
+  // 0.4 m/s, with 1 mm of noise in the estimates the four corners' robots orbited their goals for
+  // a minute); over tau its turning radius shrinks with its distance to the goal.
   Vector2 v_pref =
       output.at_goal ? Vector2::Zero()
-                     : preferredVelocityFor(own, goal_->preferred_speed * last_speed_scale_, dt);
+                     : preferredVelocityFor(own, goal_->preferred_speed * last_speed_scale_, tau);
   output.yielding = !output.at_goal && updateYield(own, v_pref);
   // Only a robot that is stuck looks no further than the horizon (ObstacleOptions): moving, it
   // avoids every collision ahead, as in the paper.

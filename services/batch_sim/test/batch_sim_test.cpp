@@ -75,6 +75,23 @@ TEST(BatchSimulation, NoisyDelayedSensingStillAvoids) {
   }
 }
 
+// The paper's robustness run (5 Hz, 0.4 m/s) through a camera with 1 mm of noise and 50 ms of
+// latency: each robot arrives instead of circling its goal (slowing for the goal over one cycle,
+// a differential drive still turning towards it orbited it for a minute in 4 of these 5 seeds).
+TEST(BatchSimulation, AtFiveHertzWithNoisyEstimatesTheRobotsStopAtTheirGoals) {
+  config::Scenario scenario =
+      config::loadScenario(HRVO_CONFIG_DIR "/scenarios/four_corners_5hz.yaml");
+  scenario.sensing = config::SensingSpec{0.001, 0.0, 0.05, 5.0};
+  for (const std::uint64_t seed : {1, 2, 3, 4, 5}) {
+    BatchOptions options;
+    options.seed = seed;
+    const auto metrics = run(scenario, options);
+    EXPECT_TRUE(metrics.all_reached) << seed;
+    EXPECT_EQ(metrics.collisions, 0) << seed;
+    EXPECT_LT(metrics.makespan_s, 20.0) << seed;  // exact sensing: 10.8 s
+  }
+}
+
 /// headOn() seen through a near-perfect camera: 1 mm noise, 50 ms latency, 15 Hz.
 config::Scenario headOnSensed() {
   config::Scenario scenario = headOn();

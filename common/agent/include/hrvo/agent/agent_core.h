@@ -273,8 +273,9 @@ class AgentCore {
   [[nodiscard]] double ownAge(WallTime now) const;
   // Fraction of full speed allowed with own data `age` old (1 fresh, 0 stale).
   [[nodiscard]] double speedScale(double age) const;
-  // [m/s] Towards the goal, or the next corner of the route to it, at `speed`.
-  Vector2 preferredVelocityFor(const ObservedState& own, double speed, double dt);
+  // [m/s] Towards the goal, or the next corner of the route to it, at `speed`; slower near the
+  // goal, so as to reach it in no less than `approach_time` [s].
+  Vector2 preferredVelocityFor(const ObservedState& own, double speed, double approach_time);
   // Whether to give way this cycle (AgentConfig::yield), from the last choice and neighbours_;
   // starts a detour when held up by robots at rest.
   bool updateYield(const ObservedState& own, const Vector2& v_pref);
