@@ -272,9 +272,12 @@ void LabRun::prepare() {
   agent_map_ = agentMap(scenario_, simulator::makeCamera(scenario_, scene.simulator.camera),
                         scene.simulator.appearance.robot_height);
   if (!agent_map_.arena) {
+    // agentMap's two reasons: the view does not see the whole floor plane, or shrunk by the
+    // radius it leaves a start or goal against its edge.
     progress("no arena: " + scenario_file_.string() +
-             " names none, and the camera's view shrunk by the robot radius does not hold every "
-             "start and goal; nothing keeps a robot that swerves inside the view");
+             " names none, and the camera's view gives none (it does not see the whole floor, or "
+             "shrunk by the robot radius it does not hold every start and goal); nothing keeps a "
+             "robot that swerves inside the view");
   }
   requireSharedMemory(lab_.dds, scene.simulator.camera, options_.prefixes,
                       static_cast<int>(std::count_if(

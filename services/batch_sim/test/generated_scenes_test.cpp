@@ -51,8 +51,7 @@ struct Circle {
 // circle.count robots evenly on the circle, each to the antipode, both ends moved by up to 3 cm
 // in x and y.
 config::Scenario jitteredCircle(const Circle& circle, int seed) {
-  const int count = circle.count;
-  const double radius = circle.radius;
+  const auto [count, radius] = circle;
   std::mt19937 random(static_cast<unsigned>(100 * count + seed));
   std::uniform_real_distribution<double> jitter(-0.03, 0.03);
   std::vector<Endpoints> robots;
@@ -119,9 +118,11 @@ Tally runAll(const std::vector<config::Scenario>& scenes, config::Kinematics kin
     tally.arrived += metrics.arrived;
     tally.oscillations += metrics.oscillations_per_robot * metrics.robots;
   }
+  const char* kinematics_name =
+      kinematics == config::Kinematics::kHolonomic ? "holonomic" : "differential drive";
   std::printf("%s, %s: %d of %d robots arrived, %.2f heading reversals per robot\n",
-              std::string(avoidanceModeName(mode)).c_str(), kinematics == config::Kinematics::kHolonomic ? "holonomic" : "differential drive",
-              tally.arrived, tally.robots, tally.oscillations / std::max(tally.robots, 1));
+              std::string(avoidanceModeName(mode)).c_str(), kinematics_name, tally.arrived,
+              tally.robots, tally.oscillations / std::max(tally.robots, 1));
   return tally;
 }
 
