@@ -84,6 +84,7 @@ BatchSimulation::BatchSimulation(const config::Scenario& scenario, const BatchOp
     agents_[i]->onGoal({spec.id, *spec.goal_W, spec.pref_speed});
   }
   slot_of_robot_.assign(count, -1);
+  // Every agent's neighborPolicy(): agentConfigFor gives them all the same.
   frame_policy_ = unseenPolicyFor(scenario_, options_);
   frame_policy_.frame_allowance = framePeriod(scenario_);
   if (scenario_.sensing) {
@@ -182,6 +183,7 @@ std::optional<double> BatchSimulation::sense() {
 void BatchSimulation::publish(double capture_time) {
   const auto& robots = world_.robots();
   frame_.clear();
+  frame_predicted_.clear();
   frame_robot_.clear();
   reach_centres_.clear();
   reach_sigmas_.clear();
@@ -216,16 +218,17 @@ void BatchSimulation::publish(double capture_time) {
     slot_of_robot_[i] = static_cast<int>(frame_.size());
     frame_.push_back(state);
     frame_robot_.push_back(i);
-    // Where its disc reaches as any agent of this frame would avoid it.
-    const UnseenNeighbor reach = agent::neighborAt(state, frame_time_, frame_policy_);
-    reach_centres_.push_back(reach.disc.p_W);
-    reach_sigmas_.push_back(reach.disc.position_sigma);
-    max_reach_sigma_ = std::max(max_reach_sigma_, reach.disc.position_sigma);
+    // As every agent of this frame sees it, and where its disc reaches.
+    frame_predicted_.push_back(agent::predictNeighbor(state, frame_time_, frame_policy_));
+    const DiscState& reach = frame_predicted_.back().neighbor.disc;
+    reach_centres_.push_back(reach.p_W);
+    reach_sigmas_.push_back(reach.position_sigma);
+    max_reach_sigma_ = std::max(max_reach_sigma_, reach.position_sigma);
   }
   index_.build(reach_centres_);
 }
 
-void BatchSimulation::preselect(int slot, std::vector<agent::ObservedState>& out) {
+void BatchSimulation::preselect(int slot, std::vector<agent::PredictedNeighbor>& out) {
   out.clear();
   const config::RobotSpec& spec = world_.robots()[frame_robot_[slot]].spec;
   const int wanted = std::max(spec.max_neighbors, 0);
@@ -251,11 +254,11 @@ void BatchSimulation::preselect(int slot, std::vector<agent::ObservedState>& out
     }
     if (std::sqrt(found_.back().squared_distance) - max_reach_sigma_ > ranked_gap) break;
   }
-  for (const Neighbor& neighbor : found_) out.push_back(frame_[neighbor.index]);
+  for (const Neighbor& neighbor : found_) out.push_back(frame_predicted_[neighbor.index]);
 }
 
-std::vector<agent::ObservedState> BatchSimulation::preselected(int robot_index) {
-  std::vector<agent::ObservedState> out;
+std::vector<agent::PredictedNeighbor> BatchSimulation::preselected(int robot_index) {
+  std::vector<agent::PredictedNeighbor> out;
   const int slot = slot_of_robot_.at(robot_index);
   if (slot >= 0) preselect(slot, out);
   return out;

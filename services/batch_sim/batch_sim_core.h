@@ -99,9 +99,10 @@ class BatchSimulation {
   [[nodiscard]] std::span<const agent::ObservedState> lastFrame() const { return frame_; }
   /// The agents' virtual wall clock at `mission_time` [s] (their stamps must lie after the epoch).
   static WallTime agentClock(double mission_time);
-  /// The states of lastFrame() that robot `robot_index` plans against: a superset of those
-  /// among its max_neighbors nearest. Empty when it is not in the frame.
-  std::vector<agent::ObservedState> preselected(int robot_index);
+  /// The robots of lastFrame() that robot `robot_index` plans against, as its agent sees them
+  /// (agent::predictNeighbor): a superset of those among its max_neighbors nearest. Empty when
+  /// it is not in the frame.
+  std::vector<agent::PredictedNeighbor> preselected(int robot_index);
   /// The agent of robot `robot_index`, or nullptr for a robot without one (no goal, or a
   /// non-cooperative obstacle).
   [[nodiscard]] const agent::AgentCore* agent(int robot_index) const;
@@ -125,7 +126,7 @@ class BatchSimulation {
   std::optional<double> sense();
   bool inDropout(int index, double capture_time);
   void publish(double capture_time);
-  void preselect(int slot, std::vector<agent::ObservedState>& out);
+  void preselect(int slot, std::vector<agent::PredictedNeighbor>& out);
 
   config::Scenario scenario_;
   BatchOptions options_;
@@ -136,8 +137,10 @@ class BatchSimulation {
   std::vector<Estimate> estimates_;
   std::vector<double> captures_pending_;  // [s] frames captured, not yet delivered
   double next_capture_time_ = 0.0;
-  // The last published frame, its robots, and where each grown disc is (for the index).
+  // The last published frame, its robots as the agents see them, and where each grown disc is
+  // (for the index).
   std::vector<agent::ObservedState> frame_;
+  std::vector<agent::PredictedNeighbor> frame_predicted_;
   std::vector<int> frame_robot_;    // robot index of each frame_ entry
   std::vector<int> slot_of_robot_;  // frame_ slot per robot, -1 if absent
   std::vector<Vector2> reach_centres_;
@@ -148,7 +151,7 @@ class BatchSimulation {
   NeighborIndex index_;
   std::vector<Neighbor> found_;
   std::vector<double> gaps_;
-  std::vector<agent::ObservedState> candidates_;
+  std::vector<agent::PredictedNeighbor> candidates_;
   std::mt19937_64 rng_;
   double decision_seconds_ = 0.0;
   long agent_steps_ = 0;

@@ -66,8 +66,6 @@ WallTime lastSeen(const ObservedState& state) {
   return state.last_seen_time.value_or(state.capture_time);
 }
 
-}  // namespace
-
 UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPolicy& policy) {
   const double ahead = seconds(t - other.capture_time);  // [s] from its state to t
   const UnseenTime unseen{seconds(other.capture_time - lastSeen(other)), ahead};
@@ -78,6 +76,20 @@ UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPo
     neighbor.disc.p_W += ahead * other.v_W;
   }
   return neighbor;
+}
+
+}  // namespace
+
+PredictedNeighbor predictNeighbor(const ObservedState& other, WallTime t,
+                                  const UnseenPolicy& policy) {
+  PredictedNeighbor predicted;
+  predicted.robot_id = other.robot_id;
+  predicted.at = t;
+  predicted.neighbor = neighborAt(other, t, policy);
+  predicted.unseen = seconds(t - lastSeen(other));
+  predicted.late = other.status != TrackStatus::kMeasured ||
+                   seconds(t - other.capture_time) > policy.frame_allowance;
+  return predicted;
 }
 
 const char* toString(StopReason reason) {
@@ -96,7 +108,9 @@ const char* toString(StopReason reason) {
   return "unknown";
 }
 
-AgentCore::AgentCore(const AgentConfig& config) : config_(config), planner_(config.planner) {
+AgentCore::AgentCore(const AgentConfig& config)
+    : config_(config), neighbor_policy_(config.unseen), planner_(config.planner) {
+  neighbor_policy_.frame_allowance = config_.default_cycle;
   std::sort(config_.lab_ids.begin(), config_.lab_ids.end());
   config_.lab_ids.erase(std::unique(config_.lab_ids.begin(), config_.lab_ids.end()),
                         config_.lab_ids.end());
@@ -126,7 +140,7 @@ bool AgentCore::accept(const ObservedState& state, WallTime now) {
 }
 
 std::optional<WheelOutput> AgentCore::planOwn(const ObservedState& state, WallTime now,
-                                              std::span<const ObservedState> others) {
+                                              std::span<const PredictedNeighbor> others) {
   if (own_ && state.capture_time <= own_->capture_time) {
     ++counters_.dropped_stale;
     return std::nullopt;
@@ -139,16 +153,30 @@ std::optional<WheelOutput> AgentCore::planOwn(const ObservedState& state, WallTi
 }
 
 std::optional<WheelOutput> AgentCore::onOwnState(const ObservedState& state, WallTime now,
-                                                 std::span<const ObservedState> others) {
+                                                 std::span<const PredictedNeighbor> others) {
   ++counters_.states_received;
   if (state.robot_id != config_.robot_id || !accept(state, now)) return std::nullopt;
+  HRVO_CHECK(std::ranges::all_of(others,
+                                 [&](const PredictedNeighbor& other) {
+                                   return other.at == state.capture_time;
+                                 }),
+             "neighbours predicted to another time than the own state's");
   return planOwn(state, now, others);
 }
 
 std::optional<WheelOutput> AgentCore::onState(const ObservedState& state, WallTime now) {
   ++counters_.states_received;
   if (!accept(state, now)) return std::nullopt;
-  if (state.robot_id == config_.robot_id) return planOwn(state, now, others_);
+  if (state.robot_id == config_.robot_id) {
+    // Each other robot's latest state, which is its estimate at its last measurement when the
+    // camera has not seen it since, predicted to this frame's capture time and grown by how far
+    // it could have gone meanwhile (none are dropped for their age).
+    predicted_.clear();
+    for (const ObservedState& other : others_) {
+      predicted_.push_back(predictNeighbor(other, state.capture_time, neighbor_policy_));
+    }
+    return planOwn(state, now, predicted_);
+  }
 
   const auto known = std::find_if(others_.begin(), others_.end(), [&](const ObservedState& other) {
     return other.robot_id == state.robot_id;
@@ -250,39 +278,34 @@ double AgentCore::cycleTime() const {
   return std::clamp(seconds(own_->capture_time - *previous_own_capture_), kMinCycle, kMaxCycle);
 }
 
-void AgentCore::selectNeighbors(const ObservedState& own, std::span<const ObservedState> others,
-                                WallTime t) {
-  // Each other robot's latest state, which is its estimate at its last measurement when the
-  // camera has not seen it since, predicted to this frame's capture time and grown by how far it
-  // could have gone meanwhile (none are dropped for their age).
-  UnseenPolicy unseen_policy = config_.unseen;
-  unseen_policy.frame_allowance = config_.default_cycle;
+void AgentCore::selectNeighbors(const ObservedState& own,
+                                std::span<const PredictedNeighbor> others) {
   candidates_.clear();
-  predicted_.clear();
-  for (const ObservedState& other : others) {
+  for (const PredictedNeighbor& other : others) {
     if (other.robot_id == config_.robot_id) continue;
-    const UnseenNeighbor neighbor = neighborAt(other, t, unseen_policy);
     // Surface distance: a grown disc counts from its edge.
-    const double gap = (neighbor.disc.p_W - own.p_W).norm() - neighbor.disc.position_sigma;
+    const DiscState& disc = other.neighbor.disc;
+    const double gap = (disc.p_W - own.p_W).norm() - disc.position_sigma;
     if (gap > config_.neighbor_dist) continue;
-    const bool late = other.status != TrackStatus::kMeasured ||
-                      seconds(t - other.capture_time) > config_.default_cycle;
-    candidates_.push_back({gap, other.robot_id, static_cast<int>(predicted_.size()),
-                           seconds(t - lastSeen(other)), late});
-    predicted_.push_back(neighbor);
+    candidates_.push_back({gap, other.robot_id, &other});
   }
   // Nearest first, ties by id: the same choice whatever order the states came in.
   const std::size_t keep =
       std::min<std::size_t>(candidates_.size(), std::max(config_.max_neighbors, 0));
+  const auto nearer = [](const Candidate& a, const Candidate& b) {
+    return a.gap != b.gap ? a.gap < b.gap : a.robot_id < b.robot_id;
+  };
   const auto kept_end = candidates_.begin() + static_cast<std::ptrdiff_t>(keep);
-  std::partial_sort(candidates_.begin(), kept_end, candidates_.end(),
-                    [](const Candidate& a, const Candidate& b) {
-                      return a.gap != b.gap ? a.gap < b.gap : a.robot_id < b.robot_id;
-                    });
+  // The kept ones first (linear), then only they are sorted: a few more than kept, as the batch
+  // run hands in, cost little more than the kept alone.
+  if (kept_end != candidates_.end()) {
+    std::nth_element(candidates_.begin(), kept_end, candidates_.end(), nearer);
+  }
+  std::sort(candidates_.begin(), kept_end, nearer);
   candidates_.resize(keep);
   neighbors_.clear();
   for (const Candidate& candidate : candidates_) {
-    const UnseenNeighbor& neighbor = predicted_[candidate.predicted];
+    const UnseenNeighbor& neighbor = candidate.neighbor->neighbor;
     neighbors_.push_back({neighbor.disc, neighbor.reciprocates});
   }
 }
@@ -394,7 +417,7 @@ bool AgentCore::contactWithin(const DiscState& self, double horizon) const {
   });
 }
 
-WheelOutput AgentCore::plan(WallTime now, std::span<const ObservedState> others) {
+WheelOutput AgentCore::plan(WallTime now, std::span<const PredictedNeighbor> others) {
   const ObservedState& own = *own_;
   WheelOutput output;
   output.state_capture_time = own.capture_time;
@@ -403,11 +426,11 @@ WheelOutput AgentCore::plan(WallTime now, std::span<const ObservedState> others)
   last_oldest_neighbor_ = 0.0;
   if (output.stop != StopReason::kNone) return output;
 
-  selectNeighbors(own, others, own.capture_time);
+  selectNeighbors(own, others);
   bool any_unseen = false;
   for (const Candidate& candidate : candidates_) {
-    any_unseen = any_unseen || candidate.late;
-    last_oldest_neighbor_ = std::max(last_oldest_neighbor_, candidate.unseen);
+    any_unseen = any_unseen || candidate.neighbor->late;
+    last_oldest_neighbor_ = std::max(last_oldest_neighbor_, candidate.neighbor->unseen);
   }
   if (any_unseen) ++counters_.unseen_neighbor_plans;
 

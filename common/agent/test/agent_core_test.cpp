@@ -225,8 +225,9 @@ TEST(AgentCore, AtRestTheEstimatesNoiseDoesNotMoveIt) {
 }
 
 TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
-  // onOwnState with the other robots' states handed in (any order, extra far ones included)
-  // picks the same neighbours and velocity as onState with the states kept from onState.
+  // onOwnState with the other robots handed in as predicted for the own state's frame (any
+  // order, extra far ones included) picks the same neighbours and velocity as onState with the
+  // states kept from onState.
   AgentConfig config = configFor(1);
   config.max_neighbors = 3;
   AgentCore kept(config), given(config);
@@ -243,7 +244,11 @@ TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
   std::reverse(others.begin(), others.end());
   const ObservedState own = stateOf(1, kT0, {0, 0}, 0, {0.2, 0});
   const auto a = kept.onState(own, at(kT0));
-  const auto b = given.onOwnState(own, at(kT0), others);
+  std::vector<PredictedNeighbor> predicted;
+  for (const ObservedState& other : others) {
+    predicted.push_back(predictNeighbor(other, own.capture_time, given.neighborPolicy()));
+  }
+  const auto b = given.onOwnState(own, at(kT0), predicted);
   ASSERT_TRUE(a && b);
   ASSERT_EQ(kept.lastNeighbors().size(), 3u);
   ASSERT_EQ(given.lastNeighbors().size(), 3u);
@@ -253,7 +258,7 @@ TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
   EXPECT_EQ(a->velocity, b->velocity);
   EXPECT_EQ(a->left, b->left);
   // Another robot's state is not an own state.
-  EXPECT_FALSE(given.onOwnState(others[0], at(kT0 + 0.1), others));
+  EXPECT_FALSE(given.onOwnState(others[0], at(kT0 + 0.1), predicted));
 }
 
 TEST(AgentCore, BadStatesAreDroppedAndCountedNeverMoveTheRobot) {

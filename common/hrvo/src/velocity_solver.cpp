@@ -42,20 +42,23 @@ bool VelocitySolver::isFree(const Vector2& v, std::span<const VelocityObstacle> 
   if (v.squaredNorm() > (max_speed + kSpeedTolerance) * (max_speed + kSpeedTolerance)) {
     return false;
   }
-  // Candidates near each other are mostly blocked by the same cone: try the last blocker first.
+  // Candidates near each other are mostly blocked by the same cone: try the last blocker first
+  // (tried again below when it does not hold v: cheaper than a test per cone to skip it).
   const int count = static_cast<int>(obstacles.size());
-  if (last_blocker_ < count && last_blocker_ != skip &&
-      obstacles[last_blocker_].contains(v)) {
+  if (last_blocker_ < count && last_blocker_ != skip && obstacles[last_blocker_].contains(v)) {
     return false;
   }
-  for (int k = 0; k < count; ++k) {
-    if (k == skip || k == last_blocker_) continue;
-    if (obstacles[k].contains(v)) {
-      last_blocker_ = k;
-      return false;
+  const auto blocked_in = [&](int from, int to) {
+    for (int k = from; k < to; ++k) {
+      if (obstacles[k].contains(v)) {
+        last_blocker_ = k;
+        return true;
+      }
     }
-  }
-  return true;
+    return false;
+  };
+  const int before_skip = skip < 0 ? count : skip;
+  return !blocked_in(0, before_skip) && !blocked_in(before_skip + 1, count);
 }
 
 bool VelocitySolver::nearestFreeOnRay(const Ray& ray, std::span<const VelocityObstacle> obstacles,
@@ -131,8 +134,14 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
               k);
     }
   }
-  std::sort(rays_.begin(), rays_.end(),
-            [](const Ray& a, const Ray& b) { return a.squared_distance < b.squared_distance; });
+  // Sorted by key and index rather than moving the rays themselves.
+  ray_order_.clear();
+  for (int r = 0; r < static_cast<int>(rays_.size()); ++r) {
+    ray_order_.push_back({rays_[r].squared_distance, r});
+  }
+  std::sort(ray_order_.begin(), ray_order_.end(), [](const auto& a, const auto& b) {
+    return a.first < b.first || (a.first == b.first && a.second < b.second);
+  });
 
   // Compared squared: no root per candidate.
   Vector2 best = Vector2::Zero();
@@ -146,8 +155,9 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
       best_squared = (pref_speed - max_speed) * (pref_speed - max_speed);
     }
   }
-  for (const Ray& ray : rays_) {
-    if (ray.squared_distance >= best_squared) break;
+  for (const auto& [squared_distance, r] : ray_order_) {
+    if (squared_distance >= best_squared) break;
+    const Ray& ray = rays_[r];
     Vector2 point;
     if (!nearestFreeOnRay(ray, obstacles, v_pref, max_speed, point)) continue;
     const double squared = (point - v_pref).squaredNorm();

@@ -226,7 +226,13 @@ TEST(BatchSimulation, PreselectedNeighboursAreTheAgentsOwnChoice) {
       agent::AgentCore everyone(config), chosen(config);
       everyone.onGoal({i + 1, *scenario.robots[i].goal_W, 0.25});
       chosen.onGoal({i + 1, *scenario.robots[i].goal_W, 0.25});
-      ASSERT_TRUE(everyone.onOwnState(*own, now, frame));
+      // `everyone` keeps the frame's states and selects as in the lab; `chosen` plans on the
+      // batch run's preselection.
+      for (const agent::ObservedState& state : frame) {
+        if (state.robot_id != own->robot_id) everyone.onState(state, now);
+      }
+      ASSERT_TRUE(everyone.onState(*own, now));
+      EXPECT_EQ(chosen.neighborPolicy().frame_allowance, everyone.neighborPolicy().frame_allowance);
       ASSERT_TRUE(chosen.onOwnState(*own, now, simulation.preselected(i)));
       ASSERT_EQ(everyone.lastNeighbors().size(), chosen.lastNeighbors().size());
       for (std::size_t k = 0; k < everyone.lastNeighbors().size(); ++k) {

@@ -184,10 +184,22 @@ struct DataAge {
   double oldest_neighbor = 0.0; ///< [s] longest a neighbour in the last plan had gone unseen
 };
 
-/// A neighbour's state as an agent avoids it at time `t`: its estimate predicted to t and
-/// grown for the time it went unmeasured (predictUnseen), sigmas from its covariance.
-/// `policy.frame_allowance` is the agent's frame period.
-UnseenNeighbor neighborAt(const ObservedState& other, WallTime t, const UnseenPolicy& policy);
+/// Another robot as a plan at time `at` avoids it: its estimate predicted to `at` and grown for
+/// the time it went unmeasured (predictUnseen), sigmas from its covariance; with what the plan
+/// reports of it. Every agent of a frame sees a robot alike, so a caller that plans many agents
+/// on one frame (the batch simulator) predicts each robot once.
+struct PredictedNeighbor {
+  int robot_id = -1;
+  WallTime at;              ///< the plan's time: the own state's capture time
+  UnseenNeighbor neighbor;  ///< predicted to `at`, grown
+  double unseen = 0.0;      ///< [s] at - its last measurement
+  bool late = false;        ///< not measured in its latest state, or that state is a frame old
+};
+
+/// `other` as seen by a plan at `t` with `policy` (an agent's AgentCore::neighborPolicy(), whose
+/// frame_allowance is the agent's frame period).
+PredictedNeighbor predictNeighbor(const ObservedState& other, WallTime t,
+                                  const UnseenPolicy& policy);
 
 /// The robot agent of Fig. 3, free of DDS, threads and clocks: states, goals and the emergency
 /// stop go in with the current time, wheel speeds come out.
@@ -225,13 +237,13 @@ class AgentCore {
   /// forward, stamp outside accepted_stamps around `now`) and a
   /// new robot beyond kMaxTrackedRobots are dropped and counted.
   std::optional<WheelOutput> onState(const ObservedState& state, WallTime now);
-  /// Takes this robot's own state like onState, but plans against `others` (the states of the
-  /// other robots for this frame, any order) instead of the ones kept from onState. For a caller
-  /// that preselects candidates from a crowd (the batch simulator's spatial index); the result is
-  /// the same as onState's whenever `others` holds every robot that ranks among the
-  /// max_neighbors nearest.
+  /// Takes this robot's own state like onState, but plans against `others` (the other robots
+  /// predicted to state.capture_time with neighborPolicy(), any order) instead of the states kept
+  /// from onState. For a caller that preselects candidates from a crowd (the batch simulator's
+  /// spatial index); the result is the same as onState's whenever `others` holds every robot that
+  /// ranks among the max_neighbors nearest. A prediction for another time is a programming error.
   std::optional<WheelOutput> onOwnState(const ObservedState& state, WallTime now,
-                                        std::span<const ObservedState> others);
+                                        std::span<const PredictedNeighbor> others);
   /// Takes a goal sample; other robots' goals are ignored, invalid ones dropped and counted.
   void onGoal(const GoalInput& goal);
   void onEmergencyStop(bool engaged);
@@ -241,6 +253,9 @@ class AgentCore {
   [[nodiscard]] WheelOutput hold(WallTime now) const;
 
   [[nodiscard]] const AgentCounters& counters() const { return counters_; }
+  /// How this agent grows neighbours it has not seen lately (the configured UnseenPolicy, its
+  /// frame allowance one default cycle).
+  [[nodiscard]] const UnseenPolicy& neighborPolicy() const { return neighbor_policy_; }
   /// Other robots whose latest state is kept (at most kMaxTrackedRobots).
   [[nodiscard]] std::size_t trackedRobots() const { return others_.size(); }
   /// True once a state of this robot has been seen.
@@ -262,12 +277,12 @@ class AgentCore {
   bool accept(const ObservedState& state, WallTime now);
   // Takes a valid own state and plans on it against `others`; nothing if it is not newer.
   std::optional<WheelOutput> planOwn(const ObservedState& state, WallTime now,
-                                     std::span<const ObservedState> others);
-  WheelOutput plan(WallTime now, std::span<const ObservedState> others);
+                                     std::span<const PredictedNeighbor> others);
+  WheelOutput plan(WallTime now, std::span<const PredictedNeighbor> others);
   // True if `self` would touch a neighbour of neighbors_ within `horizon` [s].
   [[nodiscard]] bool contactWithin(const DiscState& self, double horizon) const;
-  // Fills neighbors_ with the max_neighbors nearest of `others` as avoided at time t.
-  void selectNeighbors(const ObservedState& own, std::span<const ObservedState> others, WallTime t);
+  // Fills neighbors_ with the max_neighbors nearest of `others` (nearest first, ties by id).
+  void selectNeighbors(const ObservedState& own, std::span<const PredictedNeighbor> others);
   [[nodiscard]] double cycleTime() const;
   // [s] now - the last measurement of the own robot (infinite without one).
   [[nodiscard]] double ownAge(WallTime now) const;
@@ -286,6 +301,7 @@ class AgentCore {
   void planDetour(const ObservedState& own, const Vector2& v_pref, WallTime t);
 
   AgentConfig config_;
+  UnseenPolicy neighbor_policy_;
   HrvoPlanner planner_;
   std::vector<ObservedState> others_;  // the latest state of each other robot, one per id
   std::size_t listed_tracked_ = 0;     // of them, robots of config_.lab_ids
@@ -303,12 +319,10 @@ class AgentCore {
   struct Candidate {
     double gap;  // [m] from the own centre to the edge of its grown disc
     int robot_id;
-    int predicted;  // index into predicted_
-    double unseen;  // [s] since its last measurement
-    bool late;      // not measured in its latest state, or that state is older than a frame
+    const PredictedNeighbor* neighbor;
   };
-  std::vector<Candidate> candidates_;
-  std::vector<UnseenNeighbor> predicted_;  // this plan's view of each candidate
+  std::vector<Candidate> candidates_;         // this plan's, nearest first
+  std::vector<PredictedNeighbor> predicted_;  // others_ as seen by this plan (onState)
   std::vector<NeighborDisc> neighbors_;
   std::vector<WallSegment> walls_;        // of config_.map, free side left
   std::optional<arena::Roadmap> roadmap_;  // built on the first plan (needs the own radius)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "hrvo/hrvo/half_plane_program.h"
@@ -80,6 +81,7 @@ class VelocitySolver {
 
   Options options_;
   std::vector<Ray> rays_;
+  std::vector<std::pair<double, int>> ray_order_;  // (squared_distance, index into rays_)
   std::vector<HalfPlane> half_planes_;
   HalfPlaneProgram half_plane_program_;
   std::vector<Vector2> overlap_directions_;
