@@ -25,7 +25,7 @@ file(MAKE_DIRECTORY ${HRVO_TEST_OUT})
 # static obstacles (a robot touching one is a collision too).
 set(_scenarios four_corners moving_obstacle four_corners_5hz headon circle_16 circle_128
                four_corners_dropouts circle_16_dropouts parked_in_the_way random_room_20
-               doorway blocks lab_room u_trap)
+               random_room_32 doorway blocks lab_room u_trap)
 foreach(scenario IN LISTS _scenarios)
   foreach(kinematics holonomic differential_drive)
     add_test(NAME scenario.${scenario}.${kinematics}
@@ -38,6 +38,14 @@ add_test(NAME scenario.crowd_1024.holonomic
          COMMAND hrvo-sim --scenario ${HRVO_SCENARIO_DIR}/crowd_1024.yaml --quiet
                  --metrics ${HRVO_TEST_OUT}/crowd_1024.holonomic.json)
 set_tests_properties(scenario.crowd_1024.holonomic PROPERTIES LABELS scenario TIMEOUT 900)
+# The dense antipodal circle at the shipped dt 0.1 s and at 0.2 s (the fallback's speed limit
+# scales with the time step).
+foreach(time_step 0.1 0.2)
+  add_test(NAME scenario.circle_1024.dt_${time_step}
+           COMMAND hrvo-sim --scenario ${HRVO_SCENARIO_DIR}/circle_1024.yaml --time-step ${time_step}
+                   --quiet --metrics ${HRVO_TEST_OUT}/circle_1024.dt_${time_step}.json)
+  set_tests_properties(scenario.circle_1024.dt_${time_step} PROPERTIES LABELS scenario TIMEOUT 900)
+endforeach()
 
 # The command line: bad input gives one clear line, exit code 2, and writes nothing.
 add_test(NAME cli.hrvo_sim_bad_input

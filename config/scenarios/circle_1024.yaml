@@ -1,6 +1,7 @@
 # 1024 holonomic robots (radius 0.17 m, 0.25 m/s preferred, 0.5 m/s max) evenly on a circle of
-# radius 83.1 m, 3 radii apart along it, each to the antipode: the dense crowd at dt 0.1 s. All
-# arrive, but some pairs touch (services/batch_sim/README.md); not in ctest until none do.
+# radius 83.1 m, 3 radii apart along it, each to the antipode: the dense crowd at dt 0.1 s (and,
+# in ctest, at 0.2 s with hrvo-sim --time-step 0.2). Where they meet no velocity avoids every
+# neighbour for many cycles; none may touch.
 name: circle_1024
 time_step: 0.1
 max_time: 2659.7

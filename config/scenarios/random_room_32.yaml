@@ -1,7 +1,5 @@
 # 32 Create robots cross a 7 m x 7 m room at random: starts and goals drawn uniformly (seed 32),
-# at least 0.6 m apart among themselves. Not yet solved with holonomic kinematics: robot 32 stops
-# 0.3 m before its goal, where the infinite-horizon cones of two robots resting 0.8 m beyond it
-# cover the way to its goal (services/batch_sim/README.md). Not in ctest until it arrives.
+# at least 0.6 m apart among themselves, so that many goals lie on others' ways.
 name: random_room_32
 time_step: 0.1
 max_time: 150.0

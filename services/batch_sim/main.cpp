@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -27,6 +28,7 @@ struct Arguments {
   std::string trace;
   std::string metrics;
   hrvo::batch_sim::BatchOptions options;
+  std::optional<double> time_step;  // [s] over the scenario's
   bool quiet = false;
   hrvo::log::Level log_level = hrvo::log::Level::kInfo;
 };
@@ -59,6 +61,9 @@ std::optional<int> parseArguments(int argc, char** argv, Arguments& args) {
   app.add_option("--fallback-horizon", args.options.fallback_time_horizon,
                  "[s] collisions the fallback avoids when no velocity avoids all (default 10)")
       ->check(hrvo::cli::numberAtLeast(0.0));
+  app.add_option("--time-step", args.time_step,
+                 "[s] over the scenario's time_step (a sensing model keeps its rate)")
+      ->check(hrvo::cli::numberIn(0.001, 1.0));
   app.add_flag("--quiet", args.quiet, "no metrics on stdout, no progress");
   hrvo::cli::addLogLevelOption(app, args.log_level);
   if (const auto exit_status = hrvo::cli::parse(app, argc, argv)) return exit_status;
@@ -77,6 +82,7 @@ int run(int argc, char** argv) {
   hrvo::config::Scenario scenario;
   try {
     scenario = hrvo::config::loadScenario(args.scenario);
+    if (args.time_step) scenario.time_step = *args.time_step;
   } catch (const hrvo::config::ScenarioError& error) {
     std::cerr << error.what() << "\n";
     return hrvo::cli::kExitBadArguments;

@@ -37,6 +37,7 @@ expect unknown_key "$dir/unknown_key.yaml: colour: unknown key (got 'red')" "$go
 colour: red"
 expect bad_mode "hrvo-sim: --mode: expected hrvo, rvo or vo (got 'orca') (hrvo-sim --help)" "$good" --mode orca
 expect bad_seed "hrvo-sim: --seed: expected a non-negative integer (got '-3') (hrvo-sim --help)" "$good" --seed -3
+expect bad_time_step "hrvo-sim: --time-step: expected a number in [0.001, 1] (got '0') (hrvo-sim --help)" "$good" --time-step 0
 missing_stderr=$("$sim" --scenario "$dir/does_not_exist.yaml" 2>&1 >/dev/null)
 status=$?
 if [ "$status" -ne 2 ] || [ "$missing_stderr" != "$dir/does_not_exist.yaml: cannot open file" ]; then

@@ -104,7 +104,8 @@ bool VelocitySolver::nearestFreeOnRay(const Ray& ray, std::span<const VelocityOb
 }
 
 VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles,
-                                     const Vector2& v_pref, double max_speed) {
+                                     const Vector2& v_pref, double max_speed,
+                                     double fallback_speed) {
   max_speed = std::max(max_speed, 0.0);
   last_blocker_ = 0;
   if (isFree(v_pref, obstacles, max_speed, -1)) return {v_pref, true};
@@ -168,7 +169,7 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
   }
 
   if (best_squared < kInfinity) return {best, true};
-  return fallback(obstacles, v_pref, max_speed);
+  return fallback(obstacles, v_pref, std::clamp(fallback_speed, 0.0, max_speed));
 }
 
 VelocityChoice VelocitySolver::fallback(std::span<const VelocityObstacle> obstacles,

@@ -109,6 +109,16 @@ TEST(VelocitySolver, NoFreeVelocityFallsBackWithinMaxSpeed) {
   EXPECT_LE(choice.velocity.norm(), 0.5 + 1e-9);
 }
 
+TEST(VelocitySolver, FallbackKeepsToItsSpeedLimit) {
+  VelocitySolver solver;
+  const auto obstacles = surrounded();
+  const auto limited = solver.solve(obstacles, {0.3, 0.0}, 0.5, 0.1);
+  EXPECT_FALSE(limited.feasible);
+  EXPECT_LE(limited.velocity.norm(), 0.1 + 1e-9);
+  // A free velocity is not limited.
+  EXPECT_EQ(solver.solve({}, {0.3, 0.0}, 0.5, 0.1).velocity, Vector2(0.3, 0.0));
+}
+
 // Overlapping a neighbour straight ahead that comes closer: the fallback must not drive into it,
 // even though the goal is straight ahead.
 TEST(VelocitySolver, FallbackDoesNotApproachAnOverlappedNeighbour) {
@@ -141,6 +151,37 @@ TEST(HrvoPlanner, HeadOnRobotsPassOnTheSameSide) {
   EXPECT_GT(choice_b.velocity.y(), 0.0);  // B heads -x, its right is +y
   EXPECT_NEAR(choice_a.velocity.x(), -choice_b.velocity.x(), 1e-12);
   EXPECT_NEAR(choice_a.velocity.y(), -choice_b.velocity.y(), 1e-12);
+}
+
+// Boxed in by eight robots closing in: with no free velocity the robot moves at most
+// safety_margin / (2 response_time), so two in the fallback close by at most the margin within
+// their response time.
+TEST(HrvoPlanner, WithoutAFreeVelocityTheRobotMovesHalfItsMarginPerResponseTime) {
+  DiscState self;
+  self.radius = 0.17;
+  self.v_W = {0.25, 0.0};
+  std::vector<NeighborDisc> ring;
+  for (int k = 0; k < 8; ++k) {
+    const double angle = 2.0 * M_PI * k / 8.0;
+    const Vector2 direction(std::cos(angle), std::sin(angle));
+    // Closing in while the crowd drifts along +x, where the robot wants to go.
+    const Vector2 velocity = Vector2(0.3, 0.0) - 0.1 * direction;
+    ring.push_back({{0.6 * direction, velocity, 0.17, 0.0, 0.0}, true});
+  }
+  PlannerOptions options;
+  options.obstacle.safety_margin = 0.08;
+  options.response_time = 0.3;
+  HrvoPlanner planner(options);
+  const auto choice = planner.plan(self, {0.25, 0.0}, 0.5, ring);
+  ASSERT_FALSE(choice.feasible);
+  EXPECT_LE(choice.velocity.norm(), 0.5 * 0.08 / 0.3 + 1e-9);
+  // The limit is what holds it: on the same obstacles without one the fallback goes faster.
+  VelocitySolver unlimited;
+  EXPECT_GT(unlimited.solve(planner.lastObstacles(), {0.25, 0.0}, 0.5).velocity.norm(),
+            0.5 * 0.08 / 0.3 + 1e-3);
+  // Twice the response time (a time step twice as long): half the speed again.
+  planner.setResponseTime(0.6);
+  EXPECT_LE(planner.plan(self, {0.25, 0.0}, 0.5, ring).velocity.norm(), 0.5 * 0.08 / 0.6 + 1e-9);
 }
 
 TEST(HrvoPlanner, NonCooperativeNeighbourGetsPlainVo) {

@@ -149,6 +149,50 @@ TEST(GeneratedScenes, JitteredCirclesArriveWithoutCollisionAndHrvoIsCalmerThanRv
   }
 }
 
+// `count` holonomic robots 3 radii apart on a circle, each to the antipode (circle_1024's
+// geometry), exact or (seed > 0) each end moved by up to 3 cm.
+config::Scenario denseCircle(int count, double time_step, int seed) {
+  const double spacing = 3.0 * 0.17;  // [m] along the circle
+  const double radius = count * spacing / (2.0 * std::numbers::pi);
+  std::mt19937 random(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> jitter(-0.03, 0.03);
+  const auto moved = [&](double x) { return seed > 0 ? x + jitter(random) : x; };
+  std::ostringstream text;
+  text.precision(10);
+  text << "name: dense_circle_" << count << "_" << seed << "\ntime_step: " << time_step
+       << "\nmax_time: " << 6.0 * radius / 0.25 << "\nkinematics: holonomic\n"
+       << "defaults: {radius: 0.17, pref_speed: 0.25, max_speed: 0.5, goal_radius: 0.17, "
+          "neighbor_dist: 3.0, max_neighbors: 10}\nrobots:\n";
+  for (int k = 0; k < count; ++k) {
+    const double angle = 2.0 * std::numbers::pi * k / count;
+    const Vector2 start(moved(radius * std::cos(angle)), moved(radius * std::sin(angle)));
+    const Vector2 goal(moved(-start.x()), moved(-start.y()));
+    text << "  - {id: " << k + 1 << ", start: [" << start.x() << ", " << start.y() << ", "
+         << angle + std::numbers::pi << "], goal: [" << goal.x() << ", " << goal.y() << "]}\n";
+  }
+  return config::parseScenario(text.str(), "dense_circle");
+}
+
+// Everyone meets in the middle, where no velocity avoids every neighbour for many cycles: the
+// fallback must keep them apart at both time steps (before its speed limit, 256 robots at dt
+// 0.2 s touched, and 1024 at dt 0.1 s).
+TEST(GeneratedScenes, DenseCirclesOfHundredsArriveWithoutTouchingAtBothTimeSteps) {
+  for (const double time_step : {0.1, 0.2}) {
+    for (const int seed : {0, 1}) {
+      const config::Scenario scene = denseCircle(256, time_step, seed);
+      BatchSimulation simulation(scene, BatchOptions{});
+      while (simulation.step()) {
+      }
+      const world::Metrics metrics = simulation.metrics();
+      EXPECT_EQ(metrics.collisions, 0) << scene.name << " at dt " << time_step;
+      EXPECT_EQ(metrics.arrived, metrics.robots) << scene.name << " at dt " << time_step;
+      std::printf("%s, dt %.1f s: %d of %d arrived, min clearance %.3f m, time ratio %.2f\n",
+                  scene.name.c_str(), time_step, metrics.arrived, metrics.robots,
+                  metrics.min_clearance_m, metrics.mean_time_ratio);
+    }
+  }
+}
+
 // At main: 490 of 492 robots arrive (differential drive) and 489 of 492 (holonomic); the misses
 // are in two crowded scenes (24 and 32 robots) still sorting themselves out at 150 s, robots
 // resting on their goals near the room's edge giving way late.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 
+#include <cmath>
 #include <span>
 #include <utility>
 #include <vector>
@@ -57,8 +58,9 @@ class VelocitySolver {
   /// @param obstacles velocity obstacles of all neighbours
   /// @param v_pref [m/s] preferred velocity (finite)
   /// @param max_speed [m/s] radius of the admissible disc, >= 0
+  /// @param fallback_speed [m/s] the fallback's speed limit (at most max_speed is used)
   VelocityChoice solve(std::span<const VelocityObstacle> obstacles, const Vector2& v_pref,
-                       double max_speed);
+                       double max_speed, double fallback_speed = INFINITY);
 
  private:
   struct Ray {
