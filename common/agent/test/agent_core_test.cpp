@@ -245,6 +245,7 @@ TEST(AgentCore, PlanningAgainstGivenStatesChoosesAsAgainstKeptOnes) {
   const ObservedState own = stateOf(1, kT0, {0, 0}, 0, {0.2, 0});
   const auto a = kept.onState(own, at(kT0));
   std::vector<PredictedNeighbor> predicted;
+  predicted.reserve(others.size());
   for (const ObservedState& other : others) {
     predicted.push_back(predictNeighbor(other, own.capture_time, given.neighborPolicy()));
   }

@@ -138,7 +138,7 @@ VelocityChoice VelocitySolver::solve(std::span<const VelocityObstacle> obstacles
   // Sorted by key and index rather than moving the rays themselves.
   ray_order_.clear();
   for (int r = 0; r < static_cast<int>(rays_.size()); ++r) {
-    ray_order_.push_back({rays_[r].squared_distance, r});
+    ray_order_.emplace_back(rays_[r].squared_distance, r);
   }
   std::sort(ray_order_.begin(), ray_order_.end(), [](const auto& a, const auto& b) {
     return a.first < b.first || (a.first == b.first && a.second < b.second);
