@@ -131,8 +131,8 @@ constexpr config::Kinematics kKinematics[] = {config::Kinematics::kDifferentialD
 
 // Without collision, nearly all arrive (at most 1 % of the 528 robots per kinematics short of
 // their goals, none of the scenes more than 10 %), and the hybrid obstacle dances clearly less
-// than the reciprocal one, as the paper claims: at main all arrive, with 29.0 (differential
-// drive) and 14.8 (holonomic) heading reversals per robot against 47.5 and 26.3 for rvo.
+// than the reciprocal one, as the paper claims: at main all arrive, with 32.2 (differential
+// drive) and 16.6 (holonomic) heading reversals per robot against 54.1 and 28.5 for rvo.
 TEST(GeneratedScenes, JitteredCirclesArriveWithoutCollisionAndHrvoIsCalmerThanRvo) {
   std::vector<config::Scenario> scenes;
   for (const Circle& circle : {Circle{8, 2.5}, Circle{12, 3.0}, Circle{16, 3.0}, Circle{20, 3.5},
@@ -193,9 +193,8 @@ TEST(GeneratedScenes, DenseCirclesOfHundredsArriveWithoutTouchingAtBothTimeSteps
   }
 }
 
-// At main: 490 of 492 robots arrive (differential drive) and 489 of 492 (holonomic); the misses
-// are in two crowded scenes (24 and 32 robots) still sorting themselves out at 150 s, robots
-// resting on their goals near the room's edge giving way late.
+// At main all 492 robots arrive with both kinematics (before the fallback's speed limit 490 and
+// 489: two crowded scenes still sorting themselves out at 150 s).
 TEST(GeneratedScenes, RandomRoomsArriveWithoutCollision) {
   std::vector<config::Scenario> scenes;
   for (const int count : {10, 16, 24, 32}) {
