@@ -51,10 +51,10 @@ VelocityChoice HrvoPlanner::plan(const DiscState& self, const Vector2& v_pref, d
     if (obstacle.cut_offset >= max_speed) continue;
     obstacles_.push_back(obstacle);
   }
-  // No velocity avoids every neighbour: the fallback trades one constraint against another, and
-  // what it gets wrong grows with the way covered before the next plans correct it. Two robots
-  // in the fallback then close within their response time by no more than the safety margin (the
-  // room kept for what the model leaves out), each taking half: slower, the larger the time step.
+  // Should no velocity avoid every neighbour, the fallback trades one constraint against another,
+  // and what it gets wrong grows with the way covered before the next plans correct it: two
+  // robots in the fallback close within their response time by no more than the safety margin
+  // (the room kept for what the model leaves out), each taking half. Slower, the longer the step.
   const double margin = options_.obstacle.safety_margin;
   const double fallback_speed = margin > 0.0 && lead > 0.0 ? 0.5 * margin / lead : max_speed;
   return solver_.solve(obstacles_, v_pref, max_speed, fallback_speed);

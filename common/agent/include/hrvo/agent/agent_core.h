@@ -193,7 +193,7 @@ struct PredictedNeighbor {
   WallTime at;              ///< the plan's time: the own state's capture time
   UnseenNeighbor neighbor;  ///< predicted to `at`, grown
   double unseen = 0.0;      ///< [s] at - its last measurement
-  bool late = false;        ///< not measured in its latest state, or that state is a frame old
+  bool late = false;        ///< not measured in its latest state, or that state over a frame old
 };
 
 /// `other` as seen by a plan at `t` with `policy` (an agent's AgentCore::neighborPolicy(), whose
@@ -319,7 +319,7 @@ class AgentCore {
   struct Candidate {
     double gap;  // [m] from the own centre to the edge of its grown disc
     int robot_id;
-    const PredictedNeighbor* neighbor;
+    const PredictedNeighbor* neighbor;  // into plan()'s `others`: valid during plan() only
   };
   std::vector<Candidate> candidates_;         // this plan's, nearest first
   std::vector<PredictedNeighbor> predicted_;  // others_ as seen by this plan (onState)

@@ -51,6 +51,8 @@ class HrvoPlanner {
   explicit HrvoPlanner(const PlannerOptions& options = {})
       : options_(options), solver_(options.solver) {}
 
+  /// Without a free velocity the choice (VelocitySolver's fallback) is no faster than
+  /// obstacle.safety_margin / (2 * response_time), when both are > 0.
   /// @param self the agent, with its current velocity and uncertainties
   /// @param v_pref [m/s] preferred velocity
   /// @param max_speed [m/s]

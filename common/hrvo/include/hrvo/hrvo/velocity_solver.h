@@ -39,7 +39,8 @@ struct VelocityChoice {
 /// and asks less of each: only collisions within `fallback_time_horizon` must be avoided, through
 /// the reciprocal half-plane of each neighbour (its share 1/2, or 1 for a plain VO), and where
 /// even that is infeasible the velocity minimising the largest violation is taken
-/// (HalfPlaneProgram). Robots slow down and spread instead of ignoring a neighbour. Walls
+/// (HalfPlaneProgram), no faster than `fallback_speed` (HrvoPlanner: half the safety margin per
+/// response time). Robots slow down and spread instead of ignoring a neighbour. Walls
 /// (static obstacles) are not traded: each keeps its truncation half-plane, and where the minimax
 /// still crosses one the velocity is shortened until it does not (standing still always does,
 /// unless the robot already overlaps the wall).
