@@ -23,14 +23,23 @@ struct Endpoints {
   Vector2 goal;
 };
 
+// What a generated scene's file says besides its robots: the Create robots of the lab by default.
+struct SceneSettings {
+  double max_time = 150.0;  // [s]
+  const char* kinematics = "differential_drive";
+  const char* defaults =
+      "{radius: 0.17, pref_speed: 0.25, max_speed: 0.5, wheel_base: 0.26, goal_radius: 0.05, "
+      "neighbor_dist: 5.0, max_neighbors: 10}";
+};
+
+// Each robot starts facing its goal.
 config::Scenario scenarioOf(const std::string& name, const std::vector<Endpoints>& robots,
-                            double time_step) {
+                            double time_step, const SceneSettings& settings = {}) {
   std::ostringstream text;
-  text << "name: " << name << "\ntime_step: " << time_step << "\nmax_time: 150.0\n"
-       << "kinematics: differential_drive\n"
-       << "defaults: {radius: 0.17, pref_speed: 0.25, max_speed: 0.5, wheel_base: 0.26, "
-          "goal_radius: 0.05, neighbor_dist: 5.0, max_neighbors: 10}\nrobots:\n";
-  text.precision(10);
+  text << "name: " << name << "\ntime_step: " << time_step << "\nmax_time: " << settings.max_time
+       << "\nkinematics: " << settings.kinematics << "\ndefaults: " << settings.defaults
+       << "\nrobots:\n";
+  text.precision(10);  // the ends; the header at the default 6 digits (1/15 s as 0.0666667)
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Vector2 to_goal = robots[i].goal - robots[i].start;
     text << "  - {id: " << i + 1 << ", start: [" << robots[i].start.x() << ", "
@@ -157,20 +166,20 @@ config::Scenario denseCircle(int count, double time_step, int seed) {
   std::mt19937 random(static_cast<unsigned>(seed));
   std::uniform_real_distribution<double> jitter(-0.03, 0.03);
   const auto moved = [&](double x) { return seed > 0 ? x + jitter(random) : x; };
-  std::ostringstream text;
-  text.precision(10);
-  text << "name: dense_circle_" << count << "_" << seed << "\ntime_step: " << time_step
-       << "\nmax_time: " << 6.0 * radius / 0.25 << "\nkinematics: holonomic\n"
-       << "defaults: {radius: 0.17, pref_speed: 0.25, max_speed: 0.5, goal_radius: 0.17, "
-          "neighbor_dist: 3.0, max_neighbors: 10}\nrobots:\n";
+  std::vector<Endpoints> robots;
   for (int k = 0; k < count; ++k) {
     const double angle = 2.0 * std::numbers::pi * k / count;
     const Vector2 start(moved(radius * std::cos(angle)), moved(radius * std::sin(angle)));
-    const Vector2 goal(moved(-start.x()), moved(-start.y()));
-    text << "  - {id: " << k + 1 << ", start: [" << start.x() << ", " << start.y() << ", "
-         << angle + std::numbers::pi << "], goal: [" << goal.x() << ", " << goal.y() << "]}\n";
+    robots.push_back({start, Vector2(moved(-start.x()), moved(-start.y()))});
   }
-  return config::parseScenario(text.str(), "dense_circle");
+  SceneSettings settings;
+  settings.max_time = 6.0 * radius / 0.25;
+  settings.kinematics = "holonomic";
+  settings.defaults =
+      "{radius: 0.17, pref_speed: 0.25, max_speed: 0.5, goal_radius: 0.17, neighbor_dist: 3.0, "
+      "max_neighbors: 10}";
+  return scenarioOf("dense_circle_" + std::to_string(count) + "_" + std::to_string(seed), robots,
+                    time_step, settings);
 }
 
 // Everyone meets in the middle, where no velocity avoids every neighbour for many cycles: the
